@@ -1,0 +1,46 @@
+cmake_minimum_required(VERSION 3.25)
+project(lobe VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(LOBE_SKIP_DIRS "" CACHE STRING "Sub-folders to leave out (developer use), e.g. tests/gl;runtime/gl")
+option(LOBE_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+if(LOBE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_compile_options(-Wno-restrict)  # GCC 12 false positives in std::string concatenation (GCC bug 105329)
+endif()
+# Identical float results in the constant folder and the interpreter need no FMA contraction.
+add_compile_options(-ffp-contract=off)
+
+# --- Dependencies (Debian 12 packages; see ../shared/NOTES.md for the quirks handled here) ---
+find_package(Threads REQUIRED)                 # must precede glslang 12.0.0 (its OSDependent target needs it)
+find_package(glslang 12 CONFIG REQUIRED)
+find_package(glm CONFIG REQUIRED)
+find_package(nlohmann_json 3 CONFIG REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(tinyobjloader CONFIG REQUIRED)
+find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)  # the CMake config hard-codes /usr/include/opencv4
+find_package(GTest REQUIRED)
+find_package(benchmark REQUIRED)
+
+enable_testing()
+
+add_subdirectory(lang)
+add_subdirectory(stdlib)
+add_subdirectory(runtime)
+add_subdirectory(tests)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
+endif()

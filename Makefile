@@ -1,0 +1,54 @@
+# lobe — top-level entry points. `make demo` and `make test` work on a fresh Debian 12 machine as root:
+# both install any missing Debian package first (idempotent, quiet when nothing is missing).
+
+PACKAGES := cmake make g++ pkg-config libglm-dev glslang-dev glslang-tools spirv-tools \
+            libopenimageio-dev openimageio-tools libegl-dev libopengl-dev libgl-dev libegl-mesa0 \
+            libgl1-mesa-dri libtinyobjloader-dev nlohmann-json3-dev libcli11-dev libgtest-dev \
+            libgmock-dev libbenchmark-dev
+
+BUILD      ?= build
+BUILD_TYPE ?= Release
+JOBS       ?= $(shell nproc 2>/dev/null || echo 2)
+LOBE       := $(BUILD)/lobe
+DEMO       ?= examples/materials/plastic.lobe
+
+.PHONY: all deps configure build demo test bench format clean
+
+all: build
+
+deps:
+	@missing=""; \
+	for p in $(PACKAGES); do \
+	  dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q "install ok installed" || missing="$$missing $$p"; \
+	done; \
+	if [ -n "$$missing" ]; then \
+	  echo "lobe: installing missing packages:$$missing"; \
+	  if [ "$$(id -u)" != 0 ]; then SUDO=sudo; else SUDO=; fi; \
+	  $$SUDO apt-get update -qq && \
+	  DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y -qq --no-install-recommends $$missing >/dev/null || \
+	  { echo "lobe: apt-get install failed for:$$missing" >&2; exit 1; }; \
+	fi
+
+configure: deps
+	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=$(BUILD_TYPE) >/dev/null
+
+build: configure
+	@cmake --build $(BUILD) -j $(JOBS)
+
+demo: build
+	@mkdir -p out
+	$(LOBE) check stdlib/*.lobe examples/materials/*.lobe
+	$(LOBE) ir $(DEMO) -O2 -o out/demo.ir
+	@echo "lobe: wrote out/demo.ir"; cat out/demo.ir
+
+test: build
+	@cd $(BUILD) && MESA_SHADER_CACHE_DISABLE=true ctest --output-on-failure -j $(JOBS)
+
+bench: build
+	@echo "no benchmarks yet"
+
+format:
+	@clang-format -i $$(git ls-files '*.cpp' '*.h')
+
+clean:
+	rm -rf $(BUILD) out

@@ -1,0 +1,13 @@
+# lang/: front end, IR, passes. Never includes anything from runtime/.
+file(GLOB LOBE_LANG_SOURCES CONFIGURE_DEPENDS
+     ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/ir/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/passes/*.cpp)
+add_library(lobe_lang STATIC ${LOBE_LANG_SOURCES})
+target_include_directories(lobe_lang PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_features(lobe_lang PUBLIC cxx_std_20)
+
+# GLSL back end (emitter + in-process glslang validation) in its own library.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/glsl/CMakeLists.txt AND NOT "lang/glsl" IN_LIST LOBE_SKIP_DIRS)
+  add_subdirectory(glsl)
+endif()

@@ -1,0 +1,27 @@
+// Builtin functions, expanded from builtins.def into concrete overloads.
+#pragma once
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "lang/ir/ops.h"
+#include "lang/types.h"
+
+namespace lobe {
+
+struct BuiltinOverload {
+    std::string_view name;
+    Op op;
+    Type ret;
+    std::vector<Type> args;
+    std::string_view doc;
+};
+
+// All overloads named `name` (empty if it is not a builtin).
+const std::vector<const BuiltinOverload*>& builtin_overloads(std::string_view name);
+const BuiltinOverload& builtin(int index);
+int builtin_index(const BuiltinOverload* b);
+const std::vector<std::string>& builtin_names();
+std::string signature_text(std::string_view name, Type ret, const std::vector<Type>& args);
+
+}  // namespace lobe

@@ -1,0 +1,111 @@
+#include "lang/diagnostics.h"
+
+#include <algorithm>
+#include <ostream>
+#include <sstream>
+
+namespace lobe {
+
+Diagnostic& Diagnostics::error(Span s, std::string msg) {
+    if (errors_ >= kMaxErrors) {
+        sink_ = {};
+        return sink_;
+    }
+    ++errors_;
+    diags_.push_back({Severity::Error, s, std::move(msg), {}});
+    return diags_.back();
+}
+
+Diagnostic& Diagnostics::warning(Span s, std::string msg) {
+    ++warnings_;
+    diags_.push_back({Severity::Warning, s, std::move(msg), {}});
+    return diags_.back();
+}
+
+void Diagnostics::note(Diagnostic& d, Span s, std::string msg) {
+    d.notes.push_back({Severity::Note, s, std::move(msg), {}});
+}
+
+static const char* severity_name(Severity s) {
+    switch (s) {
+    case Severity::Error: return "error";
+    case Severity::Warning: return "warning";
+    case Severity::Note: return "note";
+    }
+    return "?";
+}
+
+void Diagnostics::render_one(std::ostream& out, const Diagnostic& d, bool color) const {
+    const char* bold = color ? "\033[1m" : "";
+    const char* reset = color ? "\033[0m" : "";
+    const char* sev_color = !color                           ? ""
+                            : d.severity == Severity::Error   ? "\033[1;31m"
+                            : d.severity == Severity::Warning ? "\033[1;35m"
+                                                              : "\033[1;36m";
+    if (!d.span.valid()) {
+        out << bold << "lobe: " << reset << sev_color << severity_name(d.severity) << ": " << reset << d.message
+            << "\n";
+        return;
+    }
+    const SourceFile& f = sm_.file(d.span.file);
+    LineCol lc = sm_.line_col(d.span.file, d.span.begin);
+    out << bold << f.name << ":" << lc.line << ":" << lc.col << ": " << reset << sev_color
+        << severity_name(d.severity) << ": " << reset << bold << d.message << reset << "\n";
+    std::string_view line = sm_.line_text(d.span.file, lc.line);
+    std::string num = std::to_string(lc.line);
+    std::string gutter(num.size(), ' ');
+    out << " " << num << " | " << line << "\n";
+    // The caret line reproduces tabs so it lines up in any terminal.
+    std::string marks;
+    uint32_t col0 = lc.col - 1;
+    for (uint32_t i = 0; i < col0 && i < line.size(); ++i) marks += line[i] == '\t' ? '\t' : ' ';
+    uint32_t len = d.span.end > d.span.begin ? d.span.end - d.span.begin : 1;
+    uint32_t room = line.size() > col0 ? static_cast<uint32_t>(line.size()) - col0 : 1;
+    len = std::max<uint32_t>(1, std::min(len, room));
+    marks += '^';
+    marks += std::string(len - 1, '~');
+    out << " " << gutter << " | " << (color ? "\033[1;32m" : "") << marks << reset << "\n";
+}
+
+void Diagnostics::render(std::ostream& out, bool color) const {
+    for (const auto& d : diags_) {
+        render_one(out, d, color);
+        for (const auto& n : d.notes) render_one(out, n, color);
+    }
+    if (errors_ >= kMaxErrors) out << "lobe: too many errors; stopping after " << kMaxErrors << "\n";
+}
+
+std::string Diagnostics::render_to_string() const {
+    std::ostringstream s;
+    render(s);
+    return s.str();
+}
+
+// Optimal string alignment distance: insertions, deletions, substitutions and adjacent transpositions
+// ("nromalize" is one edit from "normalize").
+static size_t edit_distance(std::string_view a, std::string_view b) {
+    std::vector<std::vector<size_t>> d(a.size() + 1, std::vector<size_t>(b.size() + 1));
+    for (size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
+    for (size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
+    for (size_t i = 1; i <= a.size(); ++i)
+        for (size_t j = 1; j <= b.size(); ++j) {
+            d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
+            if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
+                d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+        }
+    return d[a.size()][b.size()];
+}
+
+std::string closest_match(std::string_view word, const std::vector<std::string>& candidates) {
+    const size_t limit = std::max<size_t>(1, word.size() / 3);
+    std::string best;
+    size_t best_d = limit + 1;
+    for (const auto& c : candidates) {
+        if (c == word) continue;
+        size_t d = edit_distance(word, c);
+        if (d < best_d || (d == best_d && c < best)) best = c, best_d = d;
+    }
+    return best;
+}
+
+}  // namespace lobe

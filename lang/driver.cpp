@@ -1,0 +1,56 @@
+#include "lang/driver.h"
+
+#include <algorithm>
+
+#include "lang/ir/lower.h"
+#include "lang/parser.h"
+
+namespace lobe {
+
+static bool ends_with(std::string_view s, std::string_view suffix) {
+    return s.size() >= suffix.size() && s.substr(s.size() - suffix.size()) == suffix;
+}
+
+bool Compilation::load(const std::vector<SourceInput>& user, const std::vector<SourceInput>& stdlib) {
+    std::vector<bool> user_is_stdlib(user.size(), false);
+    for (const auto& s : stdlib) {
+        bool replaced = false;
+        for (size_t k = 0; k < user.size(); ++k)
+            if (ends_with(user[k].name, s.name) &&
+                (user[k].name.size() == s.name.size() || user[k].name[user[k].name.size() - s.name.size() - 1] == '/')) {
+                user_is_stdlib[k] = true;
+                replaced = true;
+            }
+        if (!replaced) prog_.units.push_back(parse(sm_, sm_.add(s.name, s.text), diags_, true));
+    }
+    for (size_t k = 0; k < user.size(); ++k) {
+        uint32_t id = sm_.add(user[k].name, user[k].text);
+        user_files_.push_back(id);
+        prog_.units.push_back(parse(sm_, id, diags_, user_is_stdlib[k]));
+    }
+    if (!diags_.too_many()) analyze(prog_, sm_, diags_);
+    return !diags_.has_errors();
+}
+
+std::vector<const MaterialDecl*> Compilation::user_materials() const {
+    std::vector<const MaterialDecl*> out;
+    for (const auto& u : prog_.units)
+        if (std::find(user_files_.begin(), user_files_.end(), u.file) != user_files_.end())
+            for (const auto& m : u.materials) out.push_back(m.get());
+    return out;
+}
+
+const MaterialDecl* Compilation::find_material(std::string_view name) const {
+    auto it = prog_.materials.find(name);
+    return it == prog_.materials.end() ? nullptr : it->second;
+}
+
+std::vector<std::string> Compilation::material_names() const {
+    std::vector<std::string> out;
+    for (const auto& [n, m] : prog_.materials) out.push_back(n);
+    return out;
+}
+
+Module Compilation::lower(const MaterialDecl& m) const { return lower_material(m); }
+
+}  // namespace lobe

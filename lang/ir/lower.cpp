@@ -1,0 +1,422 @@
+#include "lang/ir/lower.h"
+
+#include <cassert>
+#include <deque>
+#include <map>
+
+#include "lang/builtins.h"
+#include "lang/ir/eval_op.h"
+#include "lang/sema.h"
+
+namespace lobe {
+namespace {
+
+const double kBuiltinConstValues[] = {
+#define BUILTIN_CONST(id, name, value) value,
+#include "lang/globals.def"
+};
+
+bool contains_return(const Stmt& s) {
+    switch (s.kind) {
+    case StmtKind::Return: return true;
+    case StmtKind::Block:
+        for (const auto& b : s.body)
+            if (contains_return(*b)) return true;
+        return false;
+    case StmtKind::If: return contains_return(*s.then_s) || (s.else_s && contains_return(*s.else_s));
+    case StmtKind::For: case StmtKind::ForLights: case StmtKind::While: return contains_return(*s.loop_body);
+    default: return false;
+    }
+}
+
+// True when every return is a direct child of the body block (no early exits to eliminate).
+bool returns_only_at_top(const Stmt& body) {
+    for (const auto& s : body.body)
+        if (s->kind != StmtKind::Return && contains_return(*s)) return false;
+    return true;
+}
+
+class Lowerer {
+  public:
+    explicit Lowerer(const MaterialDecl& m) : mat_(m) {}
+
+    Module run() {
+        mod_.material = mat_.name;
+        mod_.loc = mat_.name_span;
+        for (const auto& p : mat_.params) {
+            mod_.params.push_back({p->name, p->type, p->def, p->lo, p->hi, p->doc, p->name_span, p->is_color});
+            if (p->lo && p->type != Type::Int) mod_.params.back().lo = round_to(*p->lo, Precision::Float);
+            if (p->hi && p->type != Type::Int) mod_.params.back().hi = round_to(*p->hi, Precision::Float);
+        }
+        const FuncDecl* entry = nullptr;
+        for (const auto& f : mat_.funcs)
+            if ((f->name == "brdf" && f->args.size() == 3) || (f->name == "surface" && f->args.empty())) entry = f.get();
+        assert(entry);
+        mod_.form = entry->name == "brdf" ? MaterialForm::Brdf : MaterialForm::Surface;
+        mod_.entry = func_index(entry);
+        while (!pending_.empty()) {
+            const FuncDecl* f = pending_.back();
+            pending_.pop_back();
+            lower_function(*f, index_[f]);
+        }
+        for (auto& f : funcs_) mod_.functions.push_back(std::move(f));
+        return std::move(mod_);
+    }
+
+  private:
+    int func_index(const FuncDecl* f) {
+        auto it = index_.find(f);
+        if (it != index_.end()) return it->second;
+        int idx = static_cast<int>(funcs_.size());
+        std::string name = f->name;
+        for (const auto& g : funcs_)
+            if (g.name == name) name = f->name + "#" + std::to_string(idx);
+        funcs_.emplace_back();  // a deque: fn_ stays valid while calls add functions
+        funcs_[idx].name = name;
+        index_[f] = idx;
+        pending_.push_back(f);
+        return idx;
+    }
+
+    // ---- emission helpers ----
+    ValueId emit(Op op, Type t, std::vector<ValueId> args, int imm = 0, Span loc = {}) {
+        Inst i;
+        i.op = op;
+        i.type = t;
+        i.args = std::move(args);
+        i.imm = imm;
+        i.loc = loc;
+        if (t != Type::Void) i.result = fn_->new_value(t);
+        cur_->insts.push_back(std::move(i));
+        return cur_->insts.back().result;
+    }
+    ValueId konst(Constant c, Span loc = {}) {
+        c = round_to(c, Precision::Float);
+        Inst i;
+        i.op = Op::Const;
+        i.type = c.type;
+        i.konst = c;
+        i.loc = loc;
+        i.result = fn_->new_value(c.type);
+        cur_->insts.push_back(std::move(i));
+        return cur_->insts.back().result;
+    }
+    int new_var(const std::string& name, Type t) {
+        fn_->vars.push_back({name, t});
+        return static_cast<int>(fn_->vars.size() - 1);
+    }
+    void store(int var, ValueId v, Span loc = {}) { emit(Op::Store, Type::Void, {v}, var, loc); }
+    ValueId load(int var, Span loc = {}) { return emit(Op::Load, fn_->vars[var].type, {}, var, loc); }
+    ValueId splat_to(ValueId v, Type t, Span loc) {
+        if (fn_->type_of(v) == t || !is_vector(t)) return v;
+        return emit(Op::Splat, t, {v}, 0, loc);
+    }
+    // Builds `body` into region `r` of `inst` (a local Inst, so the parent region is untouched).
+    template <class F> void in_region(Inst& inst, int r, F&& body) {
+        Region* saved = cur_;
+        cur_ = &inst.regions[r];
+        body();
+        cur_ = saved;
+    }
+    void push(Inst inst) { cur_->insts.push_back(std::move(inst)); }
+    Inst make_control(Op op, int nregions, Span loc) {
+        Inst i;
+        i.op = op;
+        i.loc = loc;
+        i.regions.resize(nregions);
+        return i;
+    }
+
+    // ---- functions ----
+    void lower_function(const FuncDecl& f, int idx) {
+        Function& fn = funcs_[idx];
+        fn_ = &fn;
+        fn.ret = f.ret;
+        fn.loc = f.name_span;
+        fn.values.assign(1, Type::Void);
+        arg_vars_.assign(f.args.size(), -1);
+        for (const auto& a : f.args) {
+            fn.arg_names.push_back(a.name);
+            fn.new_value(a.type);
+        }
+        vars_.clear();
+        cur_ = &fn.body;
+        for (size_t k = 0; k < f.args.size(); ++k)
+            if (f.args[k].assigned) {
+                arg_vars_[k] = new_var(f.args[k].name, f.args[k].type);
+                store(arg_vars_[k], static_cast<ValueId>(k + 1));
+            }
+        simple_ = returns_only_at_top(*f.body);
+        ret_var_ = flag_var_ = -1;
+        if (!simple_) {
+            flag_var_ = new_var("returned", Type::Bool);
+            store(flag_var_, konst(Constant::b(false)));
+            if (f.ret != Type::Void) {
+                ret_var_ = new_var("result", f.ret);
+                store(ret_var_, konst(Constant::zero(f.ret)));
+            }
+        }
+        loop_depth_ = 0;
+        bool ended = stmt_list(f.body->body, 0);
+        if (!ended || !simple_) {
+            if (ret_var_ >= 0) emit(Op::Ret, Type::Void, {load(ret_var_)}, 0, f.body->span);
+            else emit(Op::Ret, Type::Void, {}, 0, f.body->span);
+        }
+        fn_ = nullptr;
+    }
+
+    // Lowers list[from..]; returns true when the list ended the function (a `ret` was emitted).
+    bool stmt_list(const std::vector<StmtPtr>& list, size_t from) {
+        for (size_t i = from; i < list.size(); ++i) {
+            const Stmt& s = *list[i];
+            if (s.kind == StmtKind::Return) {
+                ret_stmt(s);
+                return simple_ && loop_depth_ == 0 && cur_ == &fn_->body;
+            }
+            if (s.kind == StmtKind::Break || s.kind == StmtKind::Continue) {
+                emit(s.kind == StmtKind::Break ? Op::Break : Op::Continue, Type::Void, {}, 0, s.span);
+                return false;  // the rest of the list is unreachable
+            }
+            stmt(s);
+            if (!simple_ && contains_return(s) && i + 1 < list.size()) {
+                ValueId flag = load(flag_var_);
+                if (loop_depth_ > 0) {
+                    Inst inst = make_control(Op::If, 2, s.span);
+                    inst.args = {flag};
+                    in_region(inst, 0, [&] { emit(Op::Break, Type::Void, {}); });
+                    push(std::move(inst));
+                } else {
+                    ValueId go_on = emit(Op::Not, Type::Bool, {flag});
+                    Inst inst = make_control(Op::If, 2, s.span);
+                    inst.args = {go_on};
+                    in_region(inst, 0, [&] { stmt_list(list, i + 1); });
+                    push(std::move(inst));
+                    return false;
+                }
+            }
+        }
+        return false;
+    }
+
+    void ret_stmt(const Stmt& s) {
+        ValueId v = s.value ? expr(*s.value) : 0;
+        if (simple_ && loop_depth_ == 0 && cur_ == &fn_->body) {
+            emit(Op::Ret, Type::Void, v ? std::vector<ValueId>{v} : std::vector<ValueId>{}, 0, s.span);
+            return;
+        }
+        if (ret_var_ >= 0) store(ret_var_, v, s.span);
+        store(flag_var_, konst(Constant::b(true)), s.span);
+        if (loop_depth_ > 0) emit(Op::Break, Type::Void, {}, 0, s.span);
+    }
+
+    // The body of an if / loop: a block, or a single statement such as `if (c) return x;`.
+    void block(const Stmt& s) {
+        if (s.kind == StmtKind::Block) stmt_list(s.body, 0);
+        else if (s.kind == StmtKind::Return) ret_stmt(s);
+        else if (s.kind == StmtKind::Break || s.kind == StmtKind::Continue)
+            emit(s.kind == StmtKind::Break ? Op::Break : Op::Continue, Type::Void, {}, 0, s.span);
+        else stmt(s);
+    }
+
+    void stmt(const Stmt& s) {
+        switch (s.kind) {
+        case StmtKind::Empty: break;
+        case StmtKind::Block: stmt_list(s.body, 0); break;
+        case StmtKind::Var:
+            for (const auto& v : s.vars) {
+                int var = new_var(v->name, v->type);
+                vars_[v.get()] = var;
+                store(var, v->init ? expr(*v->init) : konst(Constant::zero(v->type)), v->name_span);
+            }
+            break;
+        case StmtKind::Assign: assign(*s.target, s.op, s.value.get(), s.span); break;
+        case StmtKind::IncDec: assign(*s.target, s.op == Tok::PlusPlus ? Tok::PlusEq : Tok::MinusEq, nullptr, s.span); break;
+        case StmtKind::Expr: break;  // pure: no effect
+        case StmtKind::If: {
+            ValueId c = expr(*s.value);
+            Inst inst = make_control(Op::If, 2, s.span);
+            inst.args = {c};
+            in_region(inst, 0, [&] { block(*s.then_s); });
+            if (s.else_s) in_region(inst, 1, [&] { block(*s.else_s); });
+            push(std::move(inst));
+            break;
+        }
+        case StmtKind::For: {
+            if (s.init) stmt(*s.init);
+            Inst inst = make_control(Op::Loop, 2, s.span);
+            inst.imm = static_cast<int32_t>(s.trip_count);
+            ++loop_depth_;
+            in_region(inst, 0, [&] {
+                ValueId c = expr(*s.value);
+                ValueId stop = emit(Op::Not, Type::Bool, {c});
+                Inst exit = make_control(Op::If, 2, s.value->span);
+                exit.args = {stop};
+                in_region(exit, 0, [&] { emit(Op::Break, Type::Void, {}); });
+                push(std::move(exit));
+                block(*s.loop_body);
+            });
+            in_region(inst, 1, [&] { stmt(*s.step); });
+            --loop_depth_;
+            push(std::move(inst));
+            break;
+        }
+        case StmtKind::ForLights: {
+            Inst inst = make_control(Op::ForeachLight, 1, s.span);
+            ++loop_depth_;
+            in_region(inst, 0, [&] { block(*s.loop_body); });
+            --loop_depth_;
+            push(std::move(inst));
+            break;
+        }
+        case StmtKind::While: case StmtKind::Break: case StmtKind::Continue: case StmtKind::Return:
+            assert(false && "handled by stmt_list / rejected by sema");
+            break;
+        }
+    }
+
+    // target op= value (value null: ++/--)
+    void assign(const Expr& target, Tok op, const Expr* value, Span loc) {
+        const Expr& base = target.kind == ExprKind::Name ? target : *target.args[0];
+        int var = var_of(base);
+        ValueId v;
+        if (op == Tok::Eq) {
+            v = expr(*value);
+        } else {
+            ValueId cur = expr(target);
+            Type t = target.type;
+            ValueId rhs = value ? expr(*value) : konst(Constant::splat(t == Type::Int ? Type::Int : Type::Float, 1), loc);
+            rhs = splat_to(rhs, t, loc);
+            v = emit(binary_op(op), t, {cur, rhs}, 0, loc);
+        }
+        if (target.kind == ExprKind::Name) {
+            store(var, v, loc);
+            return;
+        }
+        ValueId whole = load(var, loc);
+        if (target.kind == ExprKind::Member) {
+            store(var, emit(Op::Insert, base.type, {whole, v}, target.index, loc), loc);
+        } else if (const Expr& idx = *target.args[1]; idx.kind == ExprKind::IntLit) {
+            int comp = static_cast<int>(idx.ival);
+            store(var, emit(Op::Insert, base.type, {whole, v}, make_swizzle(&comp, 1), loc), loc);
+        } else {
+            store(var, emit(Op::InsertDyn, base.type, {whole, expr(idx), v}, 0, loc), loc);
+        }
+    }
+
+    int var_of(const Expr& name) {
+        if (name.ref == RefKind::Local) return vars_.at(name.local);
+        assert(name.ref == RefKind::Arg);
+        return arg_vars_[name.index];
+    }
+
+    // ---- expressions ----
+    ValueId expr(const Expr& e) {
+        switch (e.kind) {
+        case ExprKind::IntLit: return konst(Constant::i(e.ival), e.span);
+        case ExprKind::FloatLit: return konst(Constant::f(e.fval), e.span);
+        case ExprKind::BoolLit: return konst(Constant::b(e.bval), e.span);
+        case ExprKind::Name: return name(e);
+        case ExprKind::Convert: {
+            ValueId v = expr(*e.args[0]);
+            if (is_vector(e.type)) return emit(Op::Splat, e.type, {v}, 0, e.span);
+            return emit(Op::Convert, e.type, {v}, 0, e.span);
+        }
+        case ExprKind::Unary: {
+            ValueId v = expr(*e.args[0]);
+            if (e.op == Tok::Plus) return v;
+            return emit(e.op == Tok::Minus ? Op::Neg : Op::Not, e.type, {v}, 0, e.span);
+        }
+        case ExprKind::Binary: {
+            ValueId a = expr(*e.args[0]);
+            ValueId b = expr(*e.args[1]);
+            return emit(binary_op(e.op), e.type, {a, b}, 0, e.name_span);
+        }
+        case ExprKind::Ternary: {
+            ValueId c = expr(*e.args[0]);
+            ValueId a = expr(*e.args[1]);
+            ValueId b = expr(*e.args[2]);
+            return emit(Op::Select, e.type, {c, a, b}, 0, e.span);
+        }
+        case ExprKind::Call: return call(e);
+        case ExprKind::Member:
+            if (e.ref == RefKind::LightField) return emit(Op::LightField, e.type, {}, e.index, e.span);
+            return emit(Op::Swizzle, e.type, {expr(*e.args[0])}, e.index, e.span);
+        case ExprKind::Index: {
+            ValueId v = expr(*e.args[0]);
+            const Expr& idx = *e.args[1];
+            if (idx.kind == ExprKind::IntLit) {
+                int comp = static_cast<int>(idx.ival);
+                return emit(Op::Swizzle, Type::Float, {v}, make_swizzle(&comp, 1), e.span);
+            }
+            return emit(Op::ExtractDyn, Type::Float, {v, expr(idx)}, 0, e.span);
+        }
+        }
+        return 0;
+    }
+
+    ValueId name(const Expr& e) {
+        switch (e.ref) {
+        case RefKind::Local: return load(vars_.at(e.local), e.span);
+        case RefKind::Arg:
+            if (arg_vars_[e.index] >= 0) return load(arg_vars_[e.index], e.span);
+            return static_cast<ValueId>(e.index + 1);
+        case RefKind::MaterialParam: {
+            int idx = 0;
+            for (size_t i = 0; i < mat_.params.size(); ++i)
+                if (mat_.params[i].get() == e.param) idx = static_cast<int>(i);
+            return emit(Op::Param, e.type, {}, idx, e.span);
+        }
+        case RefKind::Const: return konst(e.konst->value, e.span);
+        case RefKind::BuiltinConst: return konst(Constant::f(kBuiltinConstValues[e.index]), e.span);
+        case RefKind::Global: return emit(Op::Global, e.type, {}, e.index, e.span);
+        default: assert(false); return 0;
+        }
+    }
+
+    ValueId call(const Expr& e) {
+        std::vector<ValueId> args;
+        for (const auto& a : e.args) args.push_back(expr(*a));
+        if (e.ref == RefKind::Constructor) {
+            if (is_scalar(e.type)) {
+                if (fn_->type_of(args[0]) == e.type) return args[0];
+                return emit(Op::Convert, e.type, {args[0]}, 0, e.span);
+            }
+            for (auto& a : args)
+                if (fn_->type_of(a) == Type::Int || fn_->type_of(a) == Type::Bool) a = emit(Op::Convert, Type::Float, {a}, 0, e.span);
+            if (args.size() == 1 && fn_->type_of(args[0]) == Type::Float) return emit(Op::Splat, e.type, {args[0]}, 0, e.span);
+            if (args.size() == 1) {
+                if (fn_->type_of(args[0]) == e.type) return args[0];
+                int comps[4] = {0, 1, 2, 3};
+                return emit(Op::Swizzle, e.type, {args[0]}, make_swizzle(comps, width(e.type)), e.span);
+            }
+            return emit(Op::Construct, e.type, args, 0, e.span);
+        }
+        if (e.ref == RefKind::Builtin) {
+            const BuiltinOverload& b = builtin(e.index);
+            if (op_info(b.op).flags & CW)
+                for (auto& a : args) a = splat_to(a, b.ret, e.span);
+            return emit(b.op, b.ret, args, 0, e.span);
+        }
+        assert(e.ref == RefKind::UserFunc);
+        return emit(Op::Call, e.type, args, func_index(e.func), e.span);
+    }
+
+    const MaterialDecl& mat_;
+    Module mod_;
+    std::deque<Function> funcs_;
+    std::map<const FuncDecl*, int> index_;
+    std::vector<const FuncDecl*> pending_;
+    Function* fn_ = nullptr;
+    Region* cur_ = nullptr;
+    std::map<const VarDecl*, int> vars_;
+    std::vector<int> arg_vars_;
+    bool simple_ = true;
+    int ret_var_ = -1, flag_var_ = -1;
+    int loop_depth_ = 0;
+};
+
+}  // namespace
+
+Module lower_material(const MaterialDecl& m) { return Lowerer(m).run(); }
+
+}  // namespace lobe

@@ -1,0 +1,147 @@
+// The semantics of every pure IR op, defined once. The constant folder, the reference evaluator
+// and the batched interpreter all call these functions; the GLSL back end reproduces them with
+// helper functions. T is the working scalar type (float by default; double for the reference mode).
+//
+// Where GLSL leaves a case undefined, lobe defines it (docs/language.md, "Hard cases"):
+//   a / b (float)       non-finite quotient -> 0 (so x/0 = 0, 0/0 = 0)
+//   a / b, a % b (int)  b == 0 -> 0; INT_MIN / -1 -> INT_MIN
+//   pow(x, y)           y == 0 -> 1; x == 0 -> 0; x < 0 and y not an integer -> 0
+//   sqrt(x < 0)         0
+//   inversesqrt(x <= 0) 0
+//   log, log2 (x <= 0)  log of the smallest normal number
+//   asin, acos          argument clamped to [-1, 1]
+//   atan(0, 0)          0 (for either sign of zero)
+//   mod(x, 0)           0
+//   min, max, clamp     a NaN operand yields the other operand (clamp(NaN, lo, hi) = lo)
+//   smoothstep(e, e, x) step(e, x)
+//   sign(NaN)           0
+//   fract(x)            x - floor(x), at most the largest value below 1
+//   normalize(v)        v / length(v); 0 when dot(v, v) is 0 or not finite
+//   float -> int        truncation, NaN -> 0, saturating at the int range
+#pragma once
+#include <cmath>
+#include <cstdint>
+#include <limits>
+
+namespace lobe::sem {
+
+template <class T> inline T div(T a, T b) {
+    T q = a / b;
+    return std::isfinite(q) ? q : T(0);
+}
+inline int32_t idiv(int32_t a, int32_t b) {
+    if (b == 0) return 0;
+    if (a == std::numeric_limits<int32_t>::min() && b == -1) return a;
+    return a / b;
+}
+inline int32_t irem(int32_t a, int32_t b) {
+    if (b == 0 || (a == std::numeric_limits<int32_t>::min() && b == -1)) return 0;
+    return a % b;
+}
+// Wrapping int arithmetic (two's complement), without C++ undefined behaviour.
+inline int32_t iadd(int32_t a, int32_t b) { return static_cast<int32_t>(static_cast<uint32_t>(a) + static_cast<uint32_t>(b)); }
+inline int32_t isub(int32_t a, int32_t b) { return static_cast<int32_t>(static_cast<uint32_t>(a) - static_cast<uint32_t>(b)); }
+inline int32_t imul(int32_t a, int32_t b) { return static_cast<int32_t>(static_cast<uint32_t>(a) * static_cast<uint32_t>(b)); }
+inline int32_t ineg(int32_t a) { return static_cast<int32_t>(0u - static_cast<uint32_t>(a)); }
+
+template <class T> inline int32_t to_int(T x) {
+    if (!(x == x)) return 0;
+    if (x >= T(2147483647.0)) return std::numeric_limits<int32_t>::max();
+    if (x <= T(-2147483648.0)) return std::numeric_limits<int32_t>::min();
+    return static_cast<int32_t>(x);
+}
+
+template <class T> inline T abs(T x) { return std::fabs(x); }
+template <class T> inline T sign(T x) { return x > T(0) ? T(1) : x < T(0) ? T(-1) : T(0); }
+template <class T> inline T floor(T x) { return std::floor(x); }
+template <class T> inline T ceil(T x) { return std::ceil(x); }
+template <class T> inline T fract(T x) {
+    T f = x - std::floor(x);
+    constexpr T below_one = T(1) - std::numeric_limits<T>::epsilon() / T(2);
+    return f < below_one ? f : (f == f ? below_one : f);
+}
+template <class T> inline T sqrt(T x) { return x > T(0) ? std::sqrt(x) : T(0); }
+template <class T> inline T inversesqrt(T x) { return x > T(0) ? T(1) / std::sqrt(x) : T(0); }
+template <class T> inline T exp(T x) { return std::exp(x); }
+template <class T> inline T exp2(T x) { return std::exp2(x); }
+template <class T> inline T log(T x) { return std::log(x > T(0) ? x : std::numeric_limits<T>::min()); }
+template <class T> inline T log2(T x) { return std::log2(x > T(0) ? x : std::numeric_limits<T>::min()); }
+template <class T> inline T sin(T x) { return std::sin(x); }
+template <class T> inline T cos(T x) { return std::cos(x); }
+template <class T> inline T tan(T x) { return std::tan(x); }
+template <class T> inline T clamp_unit(T x) { return x < T(-1) ? T(-1) : x > T(1) ? T(1) : x; }
+template <class T> inline T asin(T x) { return std::asin(clamp_unit(x)); }
+template <class T> inline T acos(T x) { return std::acos(clamp_unit(x)); }
+template <class T> inline T atan(T x) { return std::atan(x); }
+template <class T> inline T atan2(T y, T x) { return (y == T(0) && x == T(0)) ? T(0) : std::atan2(y, x); }
+template <class T> inline T radians(T x) { return x * T(0.017453292519943295769); }
+template <class T> inline T degrees(T x) { return x * T(57.295779513082320877); }
+template <class T> inline T pow(T x, T y) {
+    if (y == T(0)) return T(1);
+    if (x == T(0)) return T(0);
+    if (x < T(0) && std::trunc(y) != y) return T(0);
+    return std::pow(x, y);
+}
+template <class T> inline T mod(T x, T y) {
+    if (y == T(0)) return T(0);
+    return x - y * std::floor(x / y);
+}
+template <class T> inline T min(T a, T b) { return std::fmin(a, b); }
+template <class T> inline T max(T a, T b) { return std::fmax(a, b); }
+template <class T> inline T clamp(T x, T lo, T hi) { return std::fmin(std::fmax(x, lo), hi); }
+template <class T> inline T mix(T a, T b, T t) { return a * (T(1) - t) + b * t; }
+template <class T> inline T step(T edge, T x) { return x < edge ? T(0) : T(1); }
+template <class T> inline T smoothstep(T e0, T e1, T x) {
+    T d = e1 - e0;
+    if (d == T(0)) return step(e0, x);
+    T t = clamp((x - e0) / d, T(0), T(1));
+    return t * t * (T(3) - T(2) * t);
+}
+
+// ---- geometric ops on n-component vectors (arrays), components in order x, y, z, w ----
+template <class T> inline T dot(const T* a, const T* b, int n) {
+    T s = a[0] * b[0];
+    for (int k = 1; k < n; ++k) s += a[k] * b[k];
+    return s;
+}
+template <class T> inline T length(const T* a, int n) { return std::sqrt(dot(a, a, n)); }
+template <class T> inline T distance(const T* a, const T* b, int n) {
+    T d[4] = {};
+    for (int k = 0; k < n; ++k) d[k] = a[k] - b[k];
+    return length(d, n);
+}
+template <class T> inline void normalize(const T* a, T* out, int n) {
+    T l2 = dot(a, a, n);
+    bool ok = l2 > T(0) && l2 <= std::numeric_limits<T>::max();
+    T len = ok ? std::sqrt(l2) : T(1);
+    for (int k = 0; k < n; ++k) out[k] = ok ? a[k] / len : T(0);
+}
+template <class T> inline void cross(const T* a, const T* b, T* out) {
+    T x = a[1] * b[2] - a[2] * b[1];
+    T y = a[2] * b[0] - a[0] * b[2];
+    T z = a[0] * b[1] - a[1] * b[0];
+    out[0] = x, out[1] = y, out[2] = z;
+}
+// GLSL: I - 2 dot(N, I) N
+template <class T> inline void reflect(const T* i, const T* nrm, T* out, int n) {
+    T d = T(2) * dot(nrm, i, n);
+    for (int k = 0; k < n; ++k) out[k] = i[k] - d * nrm[k];
+}
+// GLSL: k = 1 - eta^2 (1 - dot(N,I)^2); k < 0 -> 0, else eta I - (eta dot(N,I) + sqrt(k)) N
+template <class T> inline void refract(const T* i, const T* nrm, T eta, T* out, int n) {
+    T d = dot(nrm, i, n);
+    T k = T(1) - eta * eta * (T(1) - d * d);
+    if (k < T(0)) {
+        for (int c = 0; c < n; ++c) out[c] = T(0);
+        return;
+    }
+    T s = eta * d + std::sqrt(k);
+    for (int c = 0; c < n; ++c) out[c] = eta * i[c] - s * nrm[c];
+}
+// GLSL: dot(Nref, I) < 0 ? N : -N
+template <class T> inline void faceforward(const T* nrm, const T* i, const T* nref, T* out, int n) {
+    bool keep = dot(nref, i, n) < T(0);
+    for (int k = 0; k < n; ++k) out[k] = keep ? nrm[k] : -nrm[k];
+}
+
+}  // namespace lobe::sem

@@ -1,0 +1,192 @@
+#include "lang/lexer.h"
+
+#include <array>
+#include <cctype>
+#include <cstdio>
+#include <string>
+#include <unordered_map>
+
+namespace lobe {
+
+std::string_view tok_spelling(Tok t) {
+    static constexpr std::array spellings = {
+#define TOKEN(name, spelling) std::string_view(spelling),
+#define KEYWORD(name, spelling) std::string_view(spelling),
+#include "lang/tokens.def"
+    };
+    return spellings[static_cast<size_t>(t)];
+}
+
+bool is_type_keyword(Tok t) {
+    switch (t) {
+    case Tok::KwVoid: case Tok::KwBool: case Tok::KwInt: case Tok::KwFloat: case Tok::KwVec2:
+    case Tok::KwVec3: case Tok::KwVec4: case Tok::KwColor: return true;
+    default: return false;
+    }
+}
+
+static const std::unordered_map<std::string_view, Tok>& keywords() {
+    static const std::unordered_map<std::string_view, Tok> map = {
+#define KEYWORD(name, spelling) {spelling, Tok::name},
+#include "lang/tokens.def"
+    };
+    return map;
+}
+
+namespace {
+struct Lexer {
+    const std::string& src;
+    uint32_t file;
+    Diagnostics& diags;
+    LexResult out;
+    uint32_t i = 0;
+
+    char peek(uint32_t k = 0) const { return i + k < src.size() ? src[i + k] : '\0'; }
+    void push(Tok t, uint32_t b) { out.tokens.push_back({t, {file, b, i}}); }
+
+    void skip_space_and_comments() {
+        for (;;) {
+            char c = peek();
+            if (c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v') {
+                ++i;
+            } else if (c == '/' && peek(1) == '/') {
+                uint32_t b = i;
+                i += 2;
+                while (i < src.size() && src[i] != '\n') ++i;
+                std::string text = src.substr(b + 2, i - b - 2);
+                size_t s = text.find_first_not_of(" \t/");
+                size_t e = text.find_last_not_of(" \t\r");
+                out.comments.push_back({b, s == std::string::npos ? "" : text.substr(s, e - s + 1)});
+            } else if (c == '/' && peek(1) == '*') {
+                uint32_t b = i;
+                i += 2;
+                while (i < src.size() && !(src[i] == '*' && peek(1) == '/')) ++i;
+                if (i >= src.size()) {
+                    diags.error({file, b, b + 2}, "unterminated block comment");
+                    return;
+                }
+                i += 2;
+            } else {
+                return;
+            }
+        }
+    }
+
+    void number() {
+        uint32_t b = i;
+        bool is_float = false;
+        if (peek() == '0' && (peek(1) == 'x' || peek(1) == 'X')) {
+            i += 2;
+            while (std::isxdigit(static_cast<unsigned char>(peek()))) ++i;
+            if (i == b + 2) diags.error({file, b, i}, "hexadecimal literal has no digits");
+        } else {
+            while (std::isdigit(static_cast<unsigned char>(peek()))) ++i;
+            if (peek() == '.') {
+                is_float = true;
+                ++i;
+                while (std::isdigit(static_cast<unsigned char>(peek()))) ++i;
+            }
+            if (peek() == 'e' || peek() == 'E') {
+                uint32_t save = i;
+                ++i;
+                if (peek() == '+' || peek() == '-') ++i;
+                if (!std::isdigit(static_cast<unsigned char>(peek()))) {
+                    i = save + 1;
+                    diags.error({file, b, i}, "exponent has no digits");
+                } else {
+                    while (std::isdigit(static_cast<unsigned char>(peek()))) ++i;
+                }
+                is_float = true;
+            }
+            if (peek() == 'f' || peek() == 'F') {
+                is_float = true;
+                ++i;
+            }
+        }
+        if (std::isalnum(static_cast<unsigned char>(peek())) || peek() == '_') {
+            uint32_t s = i;
+            while (std::isalnum(static_cast<unsigned char>(peek())) || peek() == '_') ++i;
+            diags.error({file, s, i}, "invalid suffix '" + src.substr(s, i - s) + "' on numeric literal");
+        }
+        push(is_float ? Tok::FloatLit : Tok::IntLit, b);
+    }
+
+    void string_lit() {
+        uint32_t b = i++;
+        while (i < src.size() && src[i] != '"' && src[i] != '\n') {
+            if (src[i] == '\\' && i + 1 < src.size()) ++i;
+            ++i;
+        }
+        if (peek() != '"') {
+            diags.error({file, b, i}, "unterminated string literal");
+            push(Tok::Error, b);
+            return;
+        }
+        ++i;
+        push(Tok::StringLit, b);
+    }
+
+    bool punct() {
+        struct P { const char* s; Tok t; };
+        static constexpr P table[] = {
+            {"&&", Tok::AmpAmp},  {"||", Tok::PipePipe},    {"^^", Tok::CaretCaret}, {"==", Tok::EqEq},
+            {"!=", Tok::BangEq},  {"<=", Tok::LessEq},      {">=", Tok::GreaterEq},  {"+=", Tok::PlusEq},
+            {"-=", Tok::MinusEq}, {"*=", Tok::StarEq},      {"/=", Tok::SlashEq},    {"%=", Tok::PercentEq},
+            {"++", Tok::PlusPlus}, {"--", Tok::MinusMinus}, {"(", Tok::LParen},      {")", Tok::RParen},
+            {"{", Tok::LBrace},   {"}", Tok::RBrace},       {"[", Tok::LBracket},    {"]", Tok::RBracket},
+            {",", Tok::Comma},    {";", Tok::Semi},         {".", Tok::Dot},         {"?", Tok::Question},
+            {":", Tok::Colon},    {"+", Tok::Plus},         {"-", Tok::Minus},       {"*", Tok::Star},
+            {"/", Tok::Slash},    {"%", Tok::Percent},      {"!", Tok::Bang},        {"=", Tok::Eq},
+            {"<", Tok::Less},     {">", Tok::Greater},
+        };
+        for (const auto& p : table) {
+            std::string_view s(p.s);
+            if (std::string_view(src).substr(i, s.size()) == s) {
+                uint32_t b = i;
+                i += static_cast<uint32_t>(s.size());
+                push(p.t, b);
+                return true;
+            }
+        }
+        return false;
+    }
+
+    void run() {
+        for (;;) {
+            skip_space_and_comments();
+            if (i >= src.size()) break;
+            char c = peek();
+            uint32_t b = i;
+            if (std::isalpha(static_cast<unsigned char>(c)) || c == '_') {
+                while (std::isalnum(static_cast<unsigned char>(peek())) || peek() == '_') ++i;
+                auto it = keywords().find(std::string_view(src).substr(b, i - b));
+                push(it == keywords().end() ? Tok::Ident : it->second, b);
+            } else if (std::isdigit(static_cast<unsigned char>(c)) ||
+                       (c == '.' && std::isdigit(static_cast<unsigned char>(peek(1))))) {
+                number();
+            } else if (c == '"') {
+                string_lit();
+            } else if (c == '#') {
+                while (i < src.size() && src[i] != '\n') ++i;
+                diags.error({file, b, i}, "preprocessor directives are not supported in lobe");
+            } else if (!punct()) {
+                ++i;
+                char hex[8];
+                std::snprintf(hex, sizeof hex, "0x%02x", static_cast<unsigned char>(c));
+                std::string what = std::isprint(static_cast<unsigned char>(c)) ? std::string("'") + c + "'"
+                                                                               : std::string("byte ") + hex;
+                diags.error({file, b, i}, "unexpected character " + what);
+            }
+        }
+        out.tokens.push_back({Tok::Eof, {file, i, i}});
+    }
+};
+}  // namespace
+
+LexResult lex(const SourceManager& sm, uint32_t file, Diagnostics& diags) {
+    Lexer lx{sm.file(file).text, file, diags, {}};
+    lx.run();
+    return std::move(lx.out);
+}
+
+}  // namespace lobe

@@ -1,0 +1,38 @@
+// Lexer: source text -> tokens with byte ranges. Line comments are kept aside (param doc strings
+// may come from a trailing `// ...` comment).
+#pragma once
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "lang/diagnostics.h"
+
+namespace lobe {
+
+enum class Tok : uint8_t {
+#define TOKEN(name, spelling) name,
+#define KEYWORD(name, spelling) name,
+#include "lang/tokens.def"
+};
+
+std::string_view tok_spelling(Tok t);
+bool is_type_keyword(Tok t);
+
+struct Token {
+    Tok kind = Tok::Eof;
+    Span span;
+};
+
+struct LineComment {
+    uint32_t offset;   // of the `//`
+    std::string text;  // trimmed, without the slashes
+};
+
+struct LexResult {
+    std::vector<Token> tokens;  // always ends with Eof
+    std::vector<LineComment> comments;
+};
+
+LexResult lex(const SourceManager& sm, uint32_t file, Diagnostics& diags);
+
+}  // namespace lobe

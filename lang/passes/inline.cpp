@@ -1,0 +1,92 @@
+// inline: splices each callee's body in place of its call (callees end in their only `ret`,
+// see ir/lower.h), renumbering values and variables, until the entry function has no calls.
+// Then the module holds only the entry function.
+#include "lang/passes/passes.h"
+
+namespace lobe {
+namespace {
+
+struct Inliner {
+    Module& m;
+    Function& caller;
+    std::vector<ValueId> replace;  // call result -> returned value
+    bool changed = false;
+
+    // Copies `src` (from callee) into `dst`, mapping values and variables.
+    void clone_region(const Region& src, Region& dst, std::vector<ValueId>& vmap, int var_base, ValueId* ret_value) {
+        for (const Inst& in : src.insts) {
+            if (in.op == Op::Ret && ret_value) {
+                *ret_value = in.args.empty() ? 0 : vmap[in.args[0]];
+                continue;
+            }
+            Inst out = in;
+            for (ValueId& a : out.args) a = vmap[a];
+            if (in.result) {
+                out.result = caller.new_value(in.type);
+                vmap[in.result] = out.result;
+            }
+            if (in.op == Op::Load || in.op == Op::Store) out.imm = in.imm + var_base;
+            for (size_t r = 0; r < in.regions.size(); ++r) {
+                out.regions[r].insts.clear();
+                clone_region(in.regions[r], out.regions[r], vmap, var_base, nullptr);
+            }
+            dst.insts.push_back(std::move(out));
+        }
+    }
+
+    void region(Region& r) {
+        std::vector<Inst> out;
+        out.reserve(r.insts.size());
+        for (Inst& in : r.insts) {
+            if (in.op != Op::Call) {
+                for (auto& sub : in.regions) region(sub);
+                out.push_back(std::move(in));
+                continue;
+            }
+            changed = true;
+            const Function callee = m.functions[in.imm];  // copy: the caller may be the same vector's element
+            int var_base = static_cast<int>(caller.vars.size());
+            for (const Var& v : callee.vars) caller.vars.push_back(v);
+            std::vector<ValueId> vmap(callee.values.size(), 0);
+            for (size_t k = 0; k < callee.arg_count(); ++k) vmap[k + 1] = in.args[k];
+            Region body;
+            ValueId ret = 0;
+            clone_region(callee.body, body, vmap, var_base, &ret);
+            for (auto& bi : body.insts) out.push_back(std::move(bi));
+            if (in.result) {
+                replace.resize(caller.values.size(), 0);
+                replace[in.result] = ret;
+            }
+        }
+        r.insts = std::move(out);
+    }
+};
+
+bool has_calls(const Region& r) {
+    bool any = false;
+    for_each_inst(r, [&](const Inst& i) { any = any || i.op == Op::Call; });
+    return any;
+}
+
+}  // namespace
+
+bool inline_calls(Module& m) {
+    bool changed = false;
+    // no recursion exists (sema), so each round removes one level of the call tree
+    for (int round = 0; round < 1000 && has_calls(m.functions[m.entry].body); ++round) {
+        Inliner in{m, m.functions[m.entry], {}};
+        in.region(m.functions[m.entry].body);
+        replace_uses(m.functions[m.entry], in.replace);
+        changed = changed || in.changed;
+    }
+    if (m.functions.size() > 1) {
+        Function entry = std::move(m.functions[m.entry]);
+        m.functions.clear();
+        m.functions.push_back(std::move(entry));
+        m.entry = 0;
+        changed = true;
+    }
+    return changed;
+}
+
+}  // namespace lobe

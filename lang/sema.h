@@ -1,0 +1,25 @@
+// Semantic analysis: resolves names and overloads, inserts implicit conversions, checks types,
+// control flow (missing return, bounded loops, light loops) and materials. Annotates the AST
+// in place; lowering reads only annotated ASTs of programs without errors.
+#pragma once
+#include <map>
+#include <string>
+#include <vector>
+
+#include "lang/ast.h"
+
+namespace lobe {
+
+// Everything visible to a compilation: the stdlib units and the user's units.
+struct Program {
+    std::vector<Unit> units;
+    // filled by sema
+    std::map<std::string, MaterialDecl*, std::less<>> materials;  // user materials hide stdlib ones
+};
+
+void analyze(Program& prog, const SourceManager& sm, Diagnostics& diags);
+
+// Shared with lowering: the IR op of a binary / unary source operator.
+Op binary_op(Tok t);
+
+}  // namespace lobe

@@ -1,0 +1,77 @@
+// Internal to sema: the analyzer's state, split over sema.cpp (declarations and statements),
+// sema_expr.cpp (expressions and calls) and sema_const.cpp (constant evaluation, loop bounds).
+#pragma once
+#include <optional>
+#include <unordered_map>
+
+#include "lang/builtins.h"
+#include "lang/sema.h"
+
+namespace lobe {
+
+struct FuncLevel {  // one level of function lookup (material, user file scope, stdlib)
+    std::map<std::string, std::vector<FuncDecl*>, std::less<>> funcs;
+};
+
+class Sema {
+  public:
+    Sema(Program& p, const SourceManager& sm, Diagnostics& d) : prog_(p), sm_(sm), diags_(d) {}
+    void run();
+
+    // ---- expressions (sema_expr.cpp) ----
+    Type check_expr(ExprPtr& e);
+    bool coerce(ExprPtr& e, Type to, bool allow_splat = false);
+    bool implicitly_converts(Type from, Type to) const { return from == to || (from == Type::Int && to == Type::Float); }
+
+    // ---- constants (sema_const.cpp) ----
+    std::optional<Constant> eval_const(const Expr& e, bool report = true);
+    Constant const_value(ConstDecl& c);
+    void check_for_bounds(Stmt& s);
+
+  private:
+    friend struct ExprChecker;
+    // declarations and statements (sema.cpp)
+    void collect();
+    void check_material(MaterialDecl& m);
+    void check_function(FuncDecl& f);
+    void check_stmt(StmtPtr& s);
+    void check_block_list(std::vector<StmtPtr>& list);
+    void check_assign(Stmt& s);
+    bool check_lvalue(Expr& e, const char* what);
+    void check_call_graph();
+    static bool always_returns(const Stmt& s);
+
+    // expressions helpers (sema_expr.cpp)
+    Type check_name(Expr& e);
+    Type check_unary(ExprPtr& e);
+    Type check_binary(ExprPtr& e);
+    Type check_ternary(ExprPtr& e);
+    Type check_call(ExprPtr& e);
+    Type check_constructor(Expr& e, Type t);
+    Type check_member(Expr& e);
+    Type check_index(Expr& e);
+    std::vector<std::string> visible_names() const;
+    std::vector<std::string> visible_function_names() const;
+    const std::vector<FuncDecl*>* find_user_funcs(std::string_view name) const;
+
+  public:
+    Program& prog_;
+    const SourceManager& sm_;
+    Diagnostics& diags_;
+
+    FuncLevel stdlib_funcs_, user_funcs_;
+    std::map<std::string, ConstDecl*, std::less<>> stdlib_consts_, user_consts_;
+    std::map<std::string, MaterialDecl*, std::less<>> stdlib_materials_;
+
+    // per-function context
+    MaterialDecl* material_ = nullptr;
+    FuncLevel material_funcs_;
+    std::map<std::string, ConstDecl*, std::less<>> material_consts_;
+    FuncDecl* func_ = nullptr;
+    std::vector<std::unordered_map<std::string, VarDecl*>> scopes_;
+    std::vector<std::string> light_vars_;        // innermost light-loop variable last
+    int loop_depth_ = 0;
+    std::vector<const VarDecl*> loop_counters_;  // counters of the enclosing bounded loops
+};
+
+}  // namespace lobe

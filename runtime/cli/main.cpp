@@ -1,0 +1,32 @@
+// lobe: shading-language compiler and renderer. Subcommands are registered by commands_*.cpp.
+#include <CLI/CLI.hpp>
+#include <iostream>
+#include <unistd.h>
+
+#include "runtime/cli/commands.h"
+
+int main(int argc, char** argv) {
+    CLI::App app{"lobe: a shading language for illumination models, with a CPU renderer and a GLSL back end"};
+    app.set_version_flag("--version", std::string("lobe 0.1.0"));
+    app.require_subcommand(1);
+    lobe::CommonOptions common;
+    common.color = isatty(2) && getenv("NO_COLOR") == nullptr;
+    int exit_code = lobe::kExitOk;
+    lobe::add_lang_commands(app, common, exit_code);
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForAllHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForVersion& e) {
+        return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+        app.exit(e);
+        return lobe::kExitUsage;
+    } catch (const std::exception& e) {
+        std::cerr << "lobe: internal error: " << e.what() << "\n";
+        return lobe::kExitInternal;
+    }
+    return exit_code;
+}
