@@ -43,8 +43,10 @@ void Diagnostics::render_one(std::ostream& out, const Diagnostic& d, bool color)
                             : d.severity == Severity::Warning ? "\033[1;35m"
                                                               : "\033[1;36m";
     if (!d.span.valid()) {
-        out << bold << "lobe: " << reset << sev_color << severity_name(d.severity) << ": " << reset << d.message
-            << "\n";
+        // A note without a location (a builtin candidate, a general hint) continues the diagnostic
+        // above it; errors without a location come from the tool itself.
+        if (d.severity != Severity::Note) out << bold << "lobe: " << reset;
+        out << sev_color << severity_name(d.severity) << ": " << reset << d.message << "\n";
         return;
     }
     const SourceFile& f = sm_.file(d.span.file);
@@ -96,13 +98,22 @@ static size_t edit_distance(std::string_view a, std::string_view b) {
     return d[a.size()][b.size()];
 }
 
+static std::string lower(std::string_view s) {
+    std::string out(s);
+    for (char& c : out) c = static_cast<char>(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c);
+    return out;
+}
+
 std::string closest_match(std::string_view word, const std::vector<std::string>& candidates) {
     const size_t limit = std::max<size_t>(1, word.size() / 3);
     std::string best;
     size_t best_d = limit + 1;
     for (const auto& c : candidates) {
         if (c == word) continue;
+        if (lower(c) == lower(word)) return c;  // a case slip ('n' for 'N') beats any typo
         size_t d = edit_distance(word, c);
+        // a candidate sharing no character position with the word is no suggestion ('k' -> 'B')
+        if (d >= word.size() || d >= c.size()) continue;
         if (d < best_d || (d == best_d && c < best)) best = c, best_d = d;
     }
     return best;

@@ -171,11 +171,20 @@ struct Lexer {
                 diags.error({file, b, i}, "preprocessor directives are not supported in lobe");
             } else if (!punct()) {
                 ++i;
-                char hex[8];
-                std::snprintf(hex, sizeof hex, "0x%02x", static_cast<unsigned char>(c));
-                std::string what = std::isprint(static_cast<unsigned char>(c)) ? std::string("'") + c + "'"
-                                                                               : std::string("byte ") + hex;
+                unsigned char u = static_cast<unsigned char>(c);
+                std::string what;
+                if (u >= 0xc2 && u <= 0xf4) {  // a UTF-8 sequence (`N·L`, `π`) is one character
+                    while (i < src.size() && (static_cast<unsigned char>(src[i]) & 0xc0) == 0x80 && i - b < 4) ++i;
+                    what = "'" + src.substr(b, i - b) + "' (lobe source is ASCII outside comments and strings)";
+                } else if (std::isprint(u)) {
+                    what = std::string("'") + c + "'";
+                } else {
+                    char hex[8];
+                    std::snprintf(hex, sizeof hex, "0x%02x", u);
+                    what = std::string("byte ") + hex;
+                }
                 diags.error({file, b, i}, "unexpected character " + what);
+                push(Tok::Error, b);  // the parser stops the statement here without a second error
             }
         }
         out.tokens.push_back({Tok::Eof, {file, i, i}});

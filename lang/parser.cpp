@@ -72,8 +72,16 @@ class Parser {
         return {p.file, p.end, p.end + 1};
     }
     [[noreturn]] void fail(Span s, std::string msg) {
-        diags_.error(s, std::move(msg));
+        // an invalid token was reported by the lexer: stop the construct without a second error
+        if (!at(Tok::Error)) diags_.error(s, std::move(msg));
         throw ParseError{};
+    }
+    uint32_t line_of(uint32_t offset) const { return sm_.line_col(cur().span.file, offset).line; }
+    // A placeholder for a subexpression that failed to parse: sema reads it as already diagnosed.
+    ExprPtr error_expr(Span s) {
+        auto e = make_expr(ExprKind::Convert, s);
+        e->type = Type::Error;
+        return e;
     }
     std::string describe(const Token& t) const {
         switch (t.kind) {
@@ -89,6 +97,13 @@ class Parser {
         bool after = t == Tok::Semi || t == Tok::RParen || t == Tok::RBracket || t == Tok::Comma;
         std::string msg = "expected '" + std::string(tok_spelling(t)) + "' " + std::string(context);
         if (!after || at(Tok::Eof)) msg += ", found " + describe(cur());
+        // `x = 1` <newline> `y = 2;`: the ';' was forgotten at the end of the line. Report it and go
+        // on as if it were there, so the next line is not swallowed by recovery.
+        if (t == Tok::Semi && pos_ > 0 && !at(Tok::Eof) && !at(Tok::Error) &&
+            line_of(cur().span.begin) > line_of(toks_[pos_ - 1].span.end)) {
+            diags_.error(after_prev(), msg);
+            return toks_[pos_ - 1];
+        }
         fail(after ? after_prev() : cur().span, msg);
     }
     const Token& expect_ident(std::string_view what) {

@@ -1,6 +1,7 @@
 #include <functional>
 #include <set>
 
+#include "lang/flow.h"
 #include "lang/sema_impl.h"
 
 namespace lobe {
@@ -209,17 +210,7 @@ void Sema::check_function(FuncDecl& f) {
     func_ = nullptr;
 }
 
-bool Sema::always_returns(const Stmt& s) {
-    switch (s.kind) {
-    case StmtKind::Return: return true;
-    case StmtKind::Block:
-        for (const auto& b : s.body)
-            if (always_returns(*b)) return true;
-        return false;
-    case StmtKind::If: return s.else_s && always_returns(*s.then_s) && always_returns(*s.else_s);
-    default: return false;
-    }
-}
+bool Sema::always_returns(const Stmt& s) { return lobe::always_returns(s); }
 
 void Sema::check_block_list(std::vector<StmtPtr>& list) {
     bool warned = false;

@@ -5,6 +5,7 @@
 #include <map>
 
 #include "lang/builtins.h"
+#include "lang/flow.h"
 #include "lang/ir/eval_op.h"
 #include "lang/sema.h"
 
@@ -15,19 +16,6 @@ const double kBuiltinConstValues[] = {
 #define BUILTIN_CONST(id, name, value) value,
 #include "lang/globals.def"
 };
-
-bool contains_return(const Stmt& s) {
-    switch (s.kind) {
-    case StmtKind::Return: return true;
-    case StmtKind::Block:
-        for (const auto& b : s.body)
-            if (contains_return(*b)) return true;
-        return false;
-    case StmtKind::If: return contains_return(*s.then_s) || (s.else_s && contains_return(*s.else_s));
-    case StmtKind::For: case StmtKind::ForLights: case StmtKind::While: return contains_return(*s.loop_body);
-    default: return false;
-    }
-}
 
 // True when every return is a direct child of the body block (no early exits to eliminate).
 bool returns_only_at_top(const Stmt& body) {
@@ -176,6 +164,24 @@ class Lowerer {
             if (s.kind == StmtKind::Break || s.kind == StmtKind::Continue) {
                 emit(s.kind == StmtKind::Break ? Op::Break : Op::Continue, Type::Void, {}, 0, s.span);
                 return false;  // the rest of the list is unreachable
+            }
+            // `if (c) { ...return } rest` is `if (c) { ...return } else { rest }`: no flag needed
+            if (!simple_ && s.kind == StmtKind::If && i + 1 < list.size() &&
+                (always_returns(*s.then_s) || (s.else_s && always_returns(*s.else_s)))) {
+                bool then_returns = always_returns(*s.then_s);
+                ValueId c = expr(*s.value);
+                Inst inst = make_control(Op::If, 2, s.span);
+                inst.args = {c};
+                in_region(inst, 0, [&] {
+                    block(*s.then_s);
+                    if (!then_returns) stmt_list(list, i + 1);
+                });
+                in_region(inst, 1, [&] {
+                    if (s.else_s) block(*s.else_s);
+                    if (then_returns) stmt_list(list, i + 1);
+                });
+                push(std::move(inst));
+                return false;
             }
             stmt(s);
             if (!simple_ && contains_return(s) && i + 1 < list.size()) {

@@ -14,14 +14,29 @@
 namespace lobe {
 namespace {
 
-std::vector<SourceInput> embedded_stdlib() {
+bool is_stdlib_copy(const std::string& path, const std::string& stdlib_name) {
+    return path == stdlib_name || (path.size() > stdlib_name.size() && path.ends_with("/" + stdlib_name));
+}
+
+// The embedded stdlib, with every stdlib file named on the command line read from disk instead,
+// so that `lobe check stdlib/*.lobe mine.lobe` checks the files as they are now.
+std::vector<SourceInput> stdlib_for(const std::vector<std::string>& cli_files) {
     std::vector<SourceInput> out;
-    for (const auto& s : stdlib_sources()) out.push_back({s.name, s.text});
+    for (const auto& s : stdlib_sources()) {
+        SourceInput in{s.name, s.text};
+        for (const auto& f : cli_files) {
+            std::string err;
+            if (is_stdlib_copy(f, s.name))
+                if (auto text = read_file(f, &err)) in.text = std::move(*text);
+        }
+        out.push_back(std::move(in));
+    }
     return out;
 }
 
 // Reads and analyzes `files` together with the stdlib; prints diagnostics. Returns an exit code.
-int load(Compilation& comp, const std::vector<std::string>& files, const CommonOptions& common) {
+int load(Compilation& comp, const std::vector<std::string>& files, const CommonOptions& common,
+         const std::vector<std::string>& cli_files = {}) {
     std::vector<SourceInput> inputs;
     for (const auto& f : files) {
         std::string err;
@@ -32,7 +47,7 @@ int load(Compilation& comp, const std::vector<std::string>& files, const CommonO
         }
         inputs.push_back({f, std::move(*text)});
     }
-    bool ok = comp.load(inputs, embedded_stdlib());
+    bool ok = comp.load(inputs, stdlib_for(cli_files.empty() ? files : cli_files));
     comp.diagnostics().render(std::cerr, common.color);
     return ok ? kExitOk : kExitErrors;
 }
@@ -93,7 +108,7 @@ void add_lang_commands(CLI::App& app, const CommonOptions& common, int& exit_cod
         int rc = kExitOk;
         for (const auto& f : check_files) {
             Compilation comp;
-            int r = load(comp, {f}, common);
+            int r = load(comp, {f}, common, check_files);
             if (r == kExitOk && werror && comp.diagnostics().warning_count() > 0) r = kExitErrors;
             rc = std::max(rc, r);
         }
