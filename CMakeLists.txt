@@ -10,6 +10,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 set(LOBE_SKIP_DIRS "" CACHE STRING "Sub-folders to leave out (developer use), e.g. tests/gl;runtime/gl")
+option(LOBE_NATIVE "Build the interpreter and rasterizer for the host CPU (vector width)" ON)
 option(LOBE_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 if(LOBE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)

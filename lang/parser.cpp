@@ -97,6 +97,7 @@ class Parser {
         bool after = t == Tok::Semi || t == Tok::RParen || t == Tok::RBracket || t == Tok::Comma;
         std::string msg = "expected '" + std::string(tok_spelling(t)) + "' " + std::string(context);
         if (!after || at(Tok::Eof)) msg += ", found " + describe(cur());
+        if (at(Tok::Eof)) after = true;  // point at the end of the text, not at a line past it
         // `x = 1` <newline> `y = 2;`: the ';' was forgotten at the end of the line. Report it and go
         // on as if it were there, so the next line is not swallowed by recovery.
         if (t == Tok::Semi && pos_ > 0 && !at(Tok::Eof) && !at(Tok::Error) &&
@@ -115,6 +116,28 @@ class Parser {
     }
 
     void cur_as_ident() { toks_[pos_].kind = Tok::Ident; }
+    // A token that can begin an operand (where a ',' is missing between two of them).
+    static bool starts_operand(Tok t) {
+        return t == Tok::Ident || t == Tok::IntLit || t == Tok::FloatLit || t == Tok::KwTrue || t == Tok::KwFalse ||
+               t == Tok::LParen || is_type_keyword(t);
+    }
+
+    // `vec5 v` / `flaot x`: the current identifier is used as a type name.
+    void report_unknown_type() {
+        std::string name(text(cur()));
+        Diagnostic& d = diags_.error(cur().span, "unknown type '" + name + "'");
+        std::string best = closest_match(name, {"bool", "int", "float", "vec2", "vec3", "vec4", "color", "void"});
+        if (name.rfind("vec", 0) == 0)
+            Diagnostics::note(d, cur().span, "lobe's vectors are vec2, vec3 and vec4 (and color, an alias of vec3)");
+        else if (!best.empty())
+            Diagnostics::note(d, cur().span, "did you mean '" + best + "'?");
+        else
+            Diagnostics::note(d, cur().span, "the types are bool, int, float, vec2, vec3, vec4 and color");
+    }
+    [[noreturn]] void fail_unknown_type() {
+        report_unknown_type();
+        throw ParseError{};
+    }
 
     // ---- recovery ----
     void sync_top_level() {
@@ -160,6 +183,10 @@ class Parser {
         if (span) *span = t.span;
         return *parse_type_name(text(t));
     }
+    // `float g(` or `material`: the start of a definition, which no statement can be.
+    bool at_next_definition() const {
+        return at(Tok::KwMaterial) || (at_type() && peek().kind == Tok::Ident && peek(2).kind == Tok::LParen);
+    }
     // `ident ident` at statement start looks like a declaration with an unknown type name.
     bool at_unknown_type_decl() const { return at(Tok::Ident) && peek().kind == Tok::Ident; }
 
@@ -172,7 +199,7 @@ class Parser {
         } else if (at_type()) {
             unit_.funcs.push_back(function(nullptr));
         } else if (at_unknown_type_decl()) {
-            fail(cur().span, "unknown type '" + std::string(text(cur())) + "'");
+            fail_unknown_type();
         } else if (at(Tok::KwParam)) {
             fail(cur().span, "'param' is only allowed inside a material");
         } else {
@@ -195,14 +222,23 @@ class Parser {
                 if (at(Tok::KwParam)) mp->params.push_back(param());
                 else if (at(Tok::KwConst)) mp->consts.push_back(const_decl());
                 else if (at_type()) mp->funcs.push_back(function(mp));
-                else if (at_unknown_type_decl()) fail(cur().span, "unknown type '" + std::string(text(cur())) + "'");
+                else if (at_unknown_type_decl()) fail_unknown_type();
                 else fail(cur().span, "expected 'param', 'const' or a function in material '" + mp->name +
                                           "', found " + describe(cur()));
             } catch (ParseError&) {
                 sync_statement();
             }
         }
+        if (at(Tok::KwMaterial)) {  // the next material starts: this one was never closed
+            if (unclosed_reported_at_ != pos_) {
+                Diagnostic& d = diags_.error(after_prev(), "expected '}' to close material '" + mp->name + "' before the next material");
+                Diagnostics::note(d, mp->name_span, "material '" + mp->name + "' starts here");
+            }
+            mp->span = Span::join(kw, toks_[pos_ - 1].span);
+            return;
+        }
         Span end = cur().span;
+        if (at(Tok::Eof) && eof_reported_) return;  // an unclosed block inside was reported
         expect(Tok::RBrace, "to close material '" + mp->name + "'");
         mp->span = Span::join(kw, end);
     }
@@ -211,7 +247,7 @@ class Parser {
         auto p = std::make_unique<ParamDecl>();
         Span kw = advance().span;
         if (!at_type()) {
-            if (at_unknown_type_decl()) fail(cur().span, "unknown type '" + std::string(text(cur())) + "'");
+            if (at_unknown_type_decl()) fail_unknown_type();
             fail(cur().span, "expected a type after 'param', found " + describe(cur()));
         }
         p->is_color = at(Tok::KwColor);
@@ -220,9 +256,23 @@ class Parser {
         const Token& name = expect_ident("a parameter name");
         p->name = std::string(text(name));
         p->name_span = name.span;
-        if (!at(Tok::Eq)) fail(after_prev(), "parameter '" + p->name + "' needs a default value ('= ...')");
+        if (!at(Tok::Eq)) {
+            // report, and keep the parameter so that its uses stay quiet
+            diags_.error(after_prev(), "parameter '" + p->name + "' needs a default value ('= ...')");
+            p->default_value = error_expr(p->name_span);
+            sync_statement();
+            p->span = Span::join(kw, toks_[pos_ - 1].span);
+            return p;
+        }
         advance();
-        p->default_value = expression();
+        try {
+            p->default_value = expression();
+        } catch (ParseError&) {
+            p->default_value = error_expr(p->name_span);
+            sync_statement();
+            p->span = Span::join(kw, toks_[pos_ - 1].span);
+            return p;
+        }
         if (accept(Tok::KwIn)) {
             expect(Tok::LBracket, "to open the parameter range");
             p->range_lo = expression();
@@ -233,6 +283,13 @@ class Parser {
         if (at(Tok::StringLit)) {
             std::string_view s = text(advance());
             p->doc = std::string(s.substr(1, s.size() - 2));
+        } else if (at(Tok::Error) && text(cur()).substr(0, 1) == "\"") {
+            // an unterminated doc string (reported by the lexer) ran to the end of the line and took
+            // the ';' with it: keep the parameter and go on with the next line
+            Span str = advance().span;
+            accept(Tok::Semi);
+            p->span = Span::join(kw, str);
+            return p;
         }
         const Token& semi = expect(Tok::Semi, "after the parameter declaration");
         p->span = Span::join(kw, semi.span);
@@ -276,7 +333,8 @@ class Parser {
         f->name_span = name.span;
         if (!at(Tok::LParen)) {
             if (at(Tok::Eq) || at(Tok::Semi))
-                fail(cur().span, "global variables are not supported; use 'const' (or 'param' inside a material)");
+                fail(name.span, "global variables are not supported: make '" + f->name +
+                                    "' a 'const' (or a 'param' inside a material)");
             expect(Tok::LParen, "after the function name");
         }
         advance();
@@ -288,7 +346,7 @@ class Parser {
                     else fail(cur().span, "'" + std::string(text(cur())) + "' parameters are not supported; return a value instead");
                 }
                 if (!at_type()) {
-                    if (at_unknown_type_decl()) fail(cur().span, "unknown type '" + std::string(text(cur())) + "'");
+                    if (at_unknown_type_decl()) fail_unknown_type();
                     fail(cur().span, "expected a parameter type, found " + describe(cur()));
                 }
                 FuncArg a;
@@ -301,6 +359,7 @@ class Parser {
                 f->args.push_back(std::move(a));
             } while (accept(Tok::Comma));
         }
+        if (at_type()) fail(after_prev(), "expected ',' between the parameters of '" + f->name + "'");
         expect(Tok::RParen, "to close the parameter list");
         if (at(Tok::Semi)) fail(cur().span, "function declarations without a body are not needed in lobe; define '" +
                                                 f->name + "' here");
@@ -321,6 +380,18 @@ class Parser {
         Span open = expect(Tok::LBrace, "to open a block").span;
         auto b = make(StmtKind::Block, open);
         while (!at(Tok::RBrace) && !at(Tok::Eof) && !diags_.too_many()) {
+            if (at_next_definition()) {
+                // `float g(` or `material` cannot start a statement: this block was never closed.
+                // Report once (every enclosing block stops here too) and let the caller go on.
+                if (unclosed_reported_at_ != pos_) {
+                    unclosed_reported_at_ = pos_;
+                    Diagnostic& d = diags_.error(after_prev(), std::string("expected '}' to close the block before the next ") +
+                                                                   (at(Tok::KwMaterial) ? "material" : "function"));
+                    Diagnostics::note(d, open, "the block opened here");
+                }
+                b->span = Span::join(open, toks_[pos_ - 1].span);
+                return b;
+            }
             try {
                 b->body.push_back(statement());
             } catch (ParseError&) {
@@ -328,8 +399,10 @@ class Parser {
             }
         }
         Span close = cur().span;
-        if (!accept(Tok::RBrace)) {
-            Diagnostic& d = diags_.error(cur().span, "expected '}' to close the block");
+        if (!accept(Tok::RBrace) && !eof_reported_) {
+            // every enclosing block and material is unclosed too: one error says it all
+            eof_reported_ = true;
+            Diagnostic& d = diags_.error(after_prev(), "expected '}' to close the block, found end of file");
             Diagnostics::note(d, open, "the block opened here");
         }
         b->span = Span::join(open, close);
@@ -361,12 +434,12 @@ class Parser {
         case Tok::KwParam: fail(cur().span, "'param' is only allowed at material scope");
         default: break;
         }
-        if (at_type() || at(Tok::KwConst)) {
+        if (at_type() || at(Tok::KwConst) || at_unknown_type_decl()) {
+            recovered_ = false;
             auto st = var_decl();
-            expect(Tok::Semi, "after the declaration");
+            if (!recovered_) expect(Tok::Semi, "after the declaration");
             return st;
         }
-        if (at_unknown_type_decl()) fail(cur().span, "unknown type '" + std::string(text(cur())) + "'");
         auto st = simple_statement();
         expect(Tok::Semi, st->kind == StmtKind::Expr ? "after the expression" : "after the statement");
         return st;
@@ -375,9 +448,16 @@ class Parser {
     StmtPtr var_decl() {
         Span begin = cur().span;
         bool is_const = accept(Tok::KwConst);
-        if (!at_type()) fail(cur().span, "expected a type, found " + describe(cur()));
         Span ts;
-        Type t = parse_type(&ts);
+        Type t = Type::Error;
+        if (at_unknown_type_decl()) {
+            // `vec5 v = ...`: declare v with an error type so that its uses stay quiet
+            report_unknown_type();
+            ts = advance().span;
+        } else {
+            if (!at_type()) fail(cur().span, "expected a type, found " + describe(cur()));
+            t = parse_type(&ts);
+        }
         if (t == Type::Void) fail(ts, "a variable cannot have type 'void'");
         auto st = make(StmtKind::Var, begin);
         do {
@@ -388,9 +468,26 @@ class Parser {
             const Token& n = expect_ident("a variable name");
             v->name = std::string(text(n));
             v->name_span = n.span;
-            if (at(Tok::LBracket)) fail(cur().span, "arrays are not supported in lobe");
-            if (accept(Tok::Eq)) v->init = expression();
-            else if (is_const) fail(after_prev(), "constant '" + v->name + "' needs an initializer");
+            if (at(Tok::LBracket)) {
+                // report, skip the brackets, and keep the name declared (with an error type)
+                diags_.error(cur().span, "arrays are not supported in lobe");
+                while (!at(Tok::RBracket) && !at(Tok::Semi) && !at(Tok::Eof)) advance();
+                accept(Tok::RBracket);
+                v->type = Type::Error;
+            }
+            if (accept(Tok::Eq)) {
+                try {
+                    v->init = expression();
+                } catch (ParseError&) {
+                    // keep the variable declared so that its later uses report nothing
+                    v->init = error_expr(v->name_span);
+                    st->vars.push_back(std::move(v));
+                    st->span = Span::join(begin, toks_[pos_ - 1].span);
+                    sync_statement();
+                    recovered_ = true;
+                    return st;
+                }
+            } else if (is_const) fail(after_prev(), "constant '" + v->name + "' needs an initializer");
             st->vars.push_back(std::move(v));
         } while (accept(Tok::Comma));
         st->span = Span::join(begin, toks_[pos_ - 1].span);
@@ -400,6 +497,9 @@ class Parser {
     // Assignment, increment/decrement or expression statement (no trailing ';').
     StmtPtr simple_statement() {
         Span begin = cur().span;
+        uint32_t saved_begin = stmt_begin_;
+        stmt_begin_ = begin.begin;
+        struct Restore { uint32_t& r; uint32_t v; ~Restore() { r = v; } } restore{stmt_begin_, saved_begin};
         if (at(Tok::PlusPlus) || at(Tok::MinusMinus)) {
             Tok op = advance().kind;
             auto st = make(StmtKind::IncDec, begin);
@@ -457,7 +557,9 @@ class Parser {
         }
         auto st = make(StmtKind::For, kw);
         expect(Tok::LParen, "after 'for'");
+        recovered_ = false;
         if (!at(Tok::Semi)) st->init = (at_type() || at(Tok::KwConst)) ? var_decl() : simple_statement();
+        if (recovered_) throw ParseError{};  // reported; recovery already skipped past a ';'
         expect(Tok::Semi, "after the loop initializer");
         if (!at(Tok::Semi)) st->value = expression();
         expect(Tok::Semi, "after the loop condition");
@@ -566,6 +668,12 @@ class Parser {
                 e = std::move(ix);
             } else if (at(Tok::LParen)) {
                 fail(cur().span, "only named functions can be called");
+            } else if (at(Tok::PlusPlus) || at(Tok::MinusMinus)) {
+                // `i++;` as a whole statement (or a for step) is fine; inside an expression it is not
+                Tok next = peek().kind;
+                if (e->span.begin == stmt_begin_ && (next == Tok::Semi || next == Tok::RParen)) return e;
+                fail(cur().span, "'" + std::string(text(cur())) + "' is a statement in lobe, not an expression; write '" +
+                                     std::string(sm_.text(e->span)) + std::string(text(cur())) + ";' on its own");
             } else {
                 return e;
             }
@@ -644,6 +752,7 @@ class Parser {
             do e->args.push_back(expression());
             while (accept(Tok::Comma));
         }
+        if (starts_operand(cur().kind)) fail(after_prev(), "expected ',' between the arguments of '" + e->name + "'");
         Span close = expect(Tok::RParen, "to close the argument list").span;
         e->span = Span::join(t.span, close);
         return e;
@@ -655,6 +764,10 @@ class Parser {
     std::vector<Token>& toks_;
     size_t pos_ = 0;
     Unit unit_;
+    bool eof_reported_ = false;    // a missing '}' at the end of the file was reported
+    size_t unclosed_reported_at_ = ~size_t{0};  // a missing '}' before the definition at this token was reported
+    bool recovered_ = false;       // var_decl skipped to the end of its statement after an error
+    uint32_t stmt_begin_ = ~0u;    // where the current simple statement starts (for `i++;`)
 };
 
 }  // namespace

@@ -1,3 +1,5 @@
+#include <algorithm>
+#include <cctype>
 #include <functional>
 #include <set>
 
@@ -17,10 +19,76 @@ static bool is_global_name(std::string_view n) {
     return false;
 }
 
-static std::string func_signature(const FuncDecl& f) {
-    std::vector<Type> args;
-    for (const auto& a : f.args) args.push_back(a.type);
-    return signature_text(f.name, f.ret, args);
+// A type as the user spelled it ('color' rather than 'vec3'), given the span of its keyword.
+static std::string spelled(const SourceManager& sm, Span type_span, Type t) {
+    if (type_span.valid()) {
+        std::string_view text = sm.text(type_span);
+        if (parse_type_name(text) == t) return std::string(text);
+    }
+    return std::string(type_name(t));
+}
+
+// The signature as written: `color brdf(vec3, vec3)` (a parameter's type keyword precedes its name).
+static std::string func_signature(const SourceManager& sm, const FuncDecl& f) {
+    std::string out = spelled(sm, f.ret_span, f.ret) + " " + f.name + "(";
+    for (size_t k = 0; k < f.args.size(); ++k) {
+        const FuncArg& a = f.args[k];
+        Span ts{};
+        if (a.span.valid()) {
+            const std::string& text = sm.file(a.span.file).text;
+            uint32_t e = a.span.begin;
+            while (e > 0 && std::isspace(static_cast<unsigned char>(text[e - 1]))) --e;
+            uint32_t b = e;
+            while (b > 0 && (std::isalnum(static_cast<unsigned char>(text[b - 1])) || text[b - 1] == '_')) --b;
+            ts = {a.span.file, b, e};
+        }
+        out += (k ? ", " : "") + spelled(sm, ts, a.type);
+    }
+    return out + ")";
+}
+
+// True when an error lies inside `s`. Called before a construct is checked, it sees the lexer's and
+// parser's errors only: sema then skips checks that recovery would make spurious (missing return
+// after a statement the parser dropped, a material whose 'brdf' did not parse).
+static bool error_within(const Diagnostics& diags, Span s) {
+    for (const auto& d : diags.all())
+        if (d.severity == Severity::Error && s.valid() && d.span.file == s.file && d.span.begin >= s.begin &&
+            d.span.begin <= s.end)
+            return true;
+    return false;
+}
+
+// The first call of `to` inside an expression / statement (for diagnostics about call edges).
+static const Expr* find_call(const Expr& e, const FuncDecl* to) {
+    if (e.kind == ExprKind::Call && e.ref == RefKind::UserFunc && e.func == to) return &e;
+    for (const auto& a : e.args)
+        if (const Expr* r = find_call(*a, to)) return r;
+    return nullptr;
+}
+static const Expr* find_call(const Stmt& s, const FuncDecl* to) {
+    const Expr* r = nullptr;
+    auto ex = [&](const ExprPtr& e) { if (!r && e) r = find_call(*e, to); };
+    auto st = [&](const StmtPtr& x) { if (!r && x) r = find_call(*x, to); };
+    for (const auto& b : s.body) st(b);
+    for (const auto& v : s.vars) ex(v->init);
+    ex(s.target), ex(s.value), st(s.then_s), st(s.else_s), st(s.init), st(s.step), st(s.loop_body);
+    return r;
+}
+static Span call_site(const FuncDecl& from, const FuncDecl* to) {
+    const Expr* e = from.body ? find_call(*from.body, to) : nullptr;
+    return e ? e->name_span : from.name_span;
+}
+
+// The outermost light loop of `root` whose body contains `inner`.
+static const Stmt* enclosing_light_loop(const Stmt& root, const Stmt& inner) {
+    if (root.kind == StmtKind::ForLights && &root != &inner && root.loop_body && root.loop_body->span.begin <= inner.span.begin &&
+        inner.span.begin < root.loop_body->span.end)
+        return &root;
+    const Stmt* r = nullptr;
+    auto st = [&](const StmtPtr& x) { if (!r && x) r = enclosing_light_loop(*x, inner); };
+    for (const auto& b : root.body) st(b);
+    st(root.then_s), st(root.else_s), st(root.init), st(root.step), st(root.loop_body);
+    return r;
 }
 
 static bool same_args(const FuncDecl& a, const FuncDecl& b) {
@@ -31,11 +99,11 @@ static bool same_args(const FuncDecl& a, const FuncDecl& b) {
 }
 
 // Adds f to a lookup level, reporting a redefinition with the same parameter types.
-static void add_func(FuncLevel& level, FuncDecl* f, Diagnostics& diags) {
+static void add_func(FuncLevel& level, FuncDecl* f, Diagnostics& diags, const SourceManager& sm) {
     auto& list = level.funcs[f->name];
     for (FuncDecl* g : list)
         if (same_args(*f, *g)) {
-            Diagnostic& d = diags.error(f->name_span, "redefinition of '" + func_signature(*f) + "'");
+            Diagnostic& d = diags.error(f->name_span, "redefinition of '" + func_signature(sm, *f) + "'");
             Diagnostics::note(d, g->name_span, "previous definition is here");
             return;
         }
@@ -58,7 +126,7 @@ void Sema::collect() {
     for (auto& u : prog_.units) {
         FuncLevel& funcs = u.is_stdlib ? stdlib_funcs_ : user_funcs_;
         auto& consts = u.is_stdlib ? stdlib_consts_ : user_consts_;
-        for (auto& f : u.funcs) add_func(funcs, f.get(), diags_);
+        for (auto& f : u.funcs) add_func(funcs, f.get(), diags_, sm_);
         for (auto& c : u.consts) {
             if (is_global_name(c->var.name))
                 diags_.error(c->var.name_span, "constant '" + c->var.name + "' would hide the shading global '" +
@@ -87,6 +155,7 @@ void Sema::run() {
 }
 
 void Sema::check_material(MaterialDecl& m) {
+    const bool parse_errors = error_within(diags_, m.span);  // a member may have been dropped
     material_ = &m;
     material_funcs_ = {};
     material_consts_.clear();
@@ -96,7 +165,7 @@ void Sema::check_material(MaterialDecl& m) {
             diags_.error(c->var.name_span, "constant '" + c->var.name + "' would hide the shading global '" + c->var.name + "'");
         add_named(material_consts_, c->var.name, c.get(), c->var.name_span, const_span, diags_, "constant");
     }
-    for (auto& f : m.funcs) add_func(material_funcs_, f.get(), diags_);
+    for (auto& f : m.funcs) add_func(material_funcs_, f.get(), diags_, sm_);
 
     for (auto& p : m.params) {
         if (is_global_name(p->name)) {
@@ -114,12 +183,12 @@ void Sema::check_material(MaterialDecl& m) {
         if (check_expr(p->default_value) != Type::Error) {
             Type got = p->default_value->type;
             if (!coerce(p->default_value, p->type)) {
+                const std::string want = spelled(sm_, p->type_span, p->type);
                 Diagnostic& d = diags_.error(p->default_value->span, "default value of parameter '" + p->name + "' has type '" +
-                                                                         std::string(type_name(got)) + "', expected '" +
-                                                                         std::string(type_name(p->type)) + "'");
+                                                                         std::string(type_name(got)) + "', expected '" + want + "'");
                 if (is_vector(p->type) && is_scalar(got))
                     Diagnostics::note(d, p->default_value->span,
-                                      "write " + std::string(type_name(p->type)) + "(" +
+                                      "write " + want + "(" +
                                           std::string(sm_.text(p->default_value->span)) + ") to give every component that value");
             } else if (auto v = eval_const(*p->default_value)) {
                 p->def = *v;
@@ -164,14 +233,14 @@ void Sema::check_material(MaterialDecl& m) {
             for (auto& a : f->args) ok = ok && a.type == Type::Vec3;
             if (!ok) {
                 Diagnostic& d = diags_.error(f->name_span, "'brdf' must have the signature 'color brdf(vec3 L, vec3 V, vec3 N)'");
-                Diagnostics::note(d, f->name_span, "found '" + func_signature(*f) + "'");
+                Diagnostics::note(d, f->name_span, "found '" + func_signature(sm_, *f) + "'");
             } else if (!brdf) {
                 brdf = f.get();
             }
         } else if (f->name == "surface") {
             if (f->ret != Type::Vec3 || !f->args.empty()) {
                 Diagnostic& d = diags_.error(f->name_span, "'surface' must have the signature 'color surface()'");
-                Diagnostics::note(d, f->name_span, "found '" + func_signature(*f) + "'");
+                Diagnostics::note(d, f->name_span, "found '" + func_signature(sm_, *f) + "'");
             } else if (!surface) {
                 surface = f.get();
             }
@@ -182,7 +251,7 @@ void Sema::check_material(MaterialDecl& m) {
     if (brdf && surface) {
         Diagnostic& d = diags_.error(surface->name_span, "material '" + m.name + "' defines both 'brdf' and 'surface'");
         Diagnostics::note(d, brdf->name_span, "'brdf' is defined here; a material has exactly one of the two forms");
-    } else if (!has_brdf_name && !has_surface_name) {
+    } else if (!has_brdf_name && !has_surface_name && !parse_errors) {
         Diagnostic& d = diags_.error(m.name_span, "material '" + m.name + "' defines neither 'brdf' nor 'surface'");
         Diagnostics::note(d, m.name_span,
                           "add 'color brdf(vec3 L, vec3 V, vec3 N)' (the renderer sums the lights) or 'color surface()' "
@@ -201,11 +270,16 @@ void Sema::check_function(FuncDecl& f) {
     std::set<std::string> seen;
     for (auto& a : f.args)
         if (!seen.insert(a.name).second) diags_.error(a.span, "duplicate parameter name '" + a.name + "'");
+    const bool parse_errors = error_within(diags_, f.body->span);  // recovery may have dropped a return
     check_stmt(f.body);
-    if (f.ret != Type::Void && !always_returns(*f.body)) {
+    if (f.ret != Type::Void && !always_returns(*f.body) && !parse_errors) {
         Span end = {f.body->span.file, f.body->span.end - 1, f.body->span.end};
-        Diagnostic& d = diags_.error(end, "missing return at the end of '" + func_signature(f) + "'");
-        Diagnostics::note(d, f.name_span, "every path through a non-void function must return a value");
+        Diagnostic& d = diags_.error(end, "missing return at the end of '" + func_signature(sm_, f) + "'");
+        const Stmt* last = f.body->body.empty() ? nullptr : f.body->body.back().get();
+        if (last && last->kind == StmtKind::If && !last->else_s && always_returns(*last->then_s))
+            Diagnostics::note(d, last->span, "this 'if' returns, but it has no 'else': the other path falls off the end");
+        else
+            Diagnostics::note(d, f.name_span, "every path through a non-void function must return a value");
     }
     func_ = nullptr;
 }
@@ -217,8 +291,10 @@ void Sema::check_block_list(std::vector<StmtPtr>& list) {
     for (size_t i = 0; i < list.size(); ++i) {
         check_stmt(list[i]);
         const Stmt& s = *list[i];
-        bool exits = always_returns(s) || s.kind == StmtKind::Break || s.kind == StmtKind::Continue;
-        if (exits && i + 1 < list.size() && !warned && list[i + 1]->kind != StmtKind::Empty) {
+        // a break/continue outside a loop is an error already, not an exit
+        bool exits = always_returns(s) || (loop_depth_ > 0 && (s.kind == StmtKind::Break || s.kind == StmtKind::Continue));
+        if (exits && i + 1 < list.size() && !warned && list[i + 1]->kind != StmtKind::Empty &&
+            !(func_ && error_within(diags_, func_->body->span))) {  // after an error the shape may be recovery's
             diags_.warning(list[i + 1]->span, "unreachable code");
             warned = true;
         }
@@ -236,12 +312,15 @@ void Sema::check_stmt(StmtPtr& sp) {
         break;
     case StmtKind::Var:
         for (auto& v : s.vars) {
-            if (v->init && check_expr(v->init) != Type::Error && !coerce(v->init, v->type)) {
-                Diagnostic& d = diags_.error(v->init->span, "cannot initialize '" + std::string(type_name(v->type)) + " " + v->name +
+            // an unknown type (already reported) declares the name without checking the initializer's type
+            if (v->init && check_expr(v->init) != Type::Error && v->type != Type::Error && !coerce(v->init, v->type)) {
+                const std::string want = spelled(sm_, v->type_span, v->type);
+                Diagnostic& d = diags_.error(v->init->span, "cannot initialize '" + want + " " + v->name +
                                                                 "' with a value of type '" +
                                                                 std::string(type_name(v->init->type)) + "'");
                 if (is_vector(v->type) && is_scalar(v->init->type))
-                    Diagnostics::note(d, v->init->span, "write " + std::string(type_name(v->type)) + "(...) to build a vector");
+                    Diagnostics::note(d, v->init->span, "write " + want + "(" + std::string(sm_.text(v->init->span)) +
+                                                            ") to give every component that value");
             }
             if (v->is_const && v->init && v->init->type != Type::Error && !eval_const(*v->init, false))
                 diags_.error(v->init->span, "the initializer of const '" + v->name + "' is not a constant expression");
@@ -280,8 +359,13 @@ void Sema::check_stmt(StmtPtr& sp) {
     case StmtKind::If: {
         if (check_expr(s.value) != Type::Error && s.value->type != Type::Bool) {
             Diagnostic& d = diags_.error(s.value->span, "condition must be 'bool', found '" + std::string(type_name(s.value->type)) + "'");
-            if (is_numeric(s.value->type) && is_scalar(s.value->type))
-                Diagnostics::note(d, s.value->span, "compare explicitly, e.g. '(" + std::string(sm_.text(s.value->span)) + ") > 0.0'");
+            if (is_numeric(s.value->type) && is_scalar(s.value->type)) {
+                std::string text(sm_.text(s.value->span));
+                ExprKind k = s.value->kind;
+                if (k == ExprKind::Binary || k == ExprKind::Ternary || k == ExprKind::Unary) text = "(" + text + ")";
+                Diagnostics::note(d, s.value->span, "lobe has no implicit truth values; compare explicitly: '" + text +
+                                                        (s.value->type == Type::Int ? " != 0'" : " != 0.0'"));
+            }
         }
         scopes_.emplace_back();
         check_stmt(s.then_s);
@@ -295,11 +379,12 @@ void Sema::check_stmt(StmtPtr& sp) {
     }
     case StmtKind::For: {
         scopes_.emplace_back();
+        const int errors_before = diags_.error_count();
         if (s.init) check_stmt(s.init);
         if (s.value && check_expr(s.value) != Type::Error && s.value->type != Type::Bool)
             diags_.error(s.value->span, "loop condition must be 'bool', found '" + std::string(type_name(s.value->type)) + "'");
         if (s.step) check_stmt(s.step);
-        check_for_bounds(s);
+        if (diags_.error_count() == errors_before) check_for_bounds(s);  // a broken header says enough
         const VarDecl* counter = s.init && s.init->kind == StmtKind::Var && s.init->vars.size() == 1 ? s.init->vars[0].get() : nullptr;
         if (counter) loop_counters_.push_back(counter);
         ++loop_depth_;
@@ -312,7 +397,8 @@ void Sema::check_stmt(StmtPtr& sp) {
     case StmtKind::ForLights: {
         if (!light_vars_.empty()) {
             Diagnostic& d = diags_.error(s.span, "light loops cannot be nested");
-            Diagnostics::note(d, {}, "each light is visited once per shading point; loop over one light at a time");
+            if (const Stmt* outer = enclosing_light_loop(*func_->body, s))
+                Diagnostics::note(d, outer->span, "inside this light loop; each light is visited once per shading point");
         }
         if (!func_->uses_surface_only) func_->uses_surface_only = true, func_->surface_only_span = s.span;
         light_vars_.push_back(s.light_var);
@@ -426,9 +512,11 @@ bool Sema::check_lvalue(Expr& e, const char* what) {
         Diagnostics::note(d, base->param->name_span, "parameters are read-only; copy it into a local variable first");
         return false;
     }
-    case RefKind::Const: case RefKind::BuiltinConst:
-        diags_.error(e.span, "cannot " + std::string(what) + " constant '" + n + "'");
+    case RefKind::Const: case RefKind::BuiltinConst: {
+        Diagnostic& d = diags_.error(e.span, "cannot " + std::string(what) + " constant '" + n + "'");
+        if (base->ref == RefKind::Const && base->konst) Diagnostics::note(d, base->konst->var.name_span, "declared const here");
         return false;
+    }
     case RefKind::Global:
         diags_.error(e.span, "cannot " + std::string(what) + " shading global '" + n + "' (globals are read-only)");
         return false;
@@ -450,16 +538,30 @@ void Sema::check_call_graph() {
             for (auto& f : m->funcs) all.push_back(f.get());
     }
     std::map<const FuncDecl*, int> state;  // 0 new, 1 on stack, 2 done
+    std::vector<const FuncDecl*> path;     // the call chain being explored
     std::function<void(const FuncDecl*)> dfs = [&](const FuncDecl* f) {
         state[f] = 1;
+        path.push_back(f);
         for (const FuncDecl* g : f->callees) {
             if (state[g] == 1) {
-                Diagnostic& d = diags_.error(g->name_span, "recursive call cycle through '" + g->name + "'");
-                Diagnostics::note(d, f->name_span, "'" + f->name + "' calls '" + g->name + "'; shaders cannot recurse");
+                // the cycle is path[g..f] -> g; report it at the call that closes it
+                std::vector<const FuncDecl*> cycle(std::find(path.begin(), path.end(), g), path.end());
+                if (cycle.size() == 1) {
+                    diags_.error(call_site(*f, g), "'" + f->name + "' calls itself: lobe functions cannot be recursive");
+                } else {
+                    std::string chain;
+                    for (const FuncDecl* c : cycle) chain += "'" + c->name + "' -> ";
+                    Diagnostic& d = diags_.error(call_site(*f, g), "recursive call cycle " + chain + "'" + g->name +
+                                                                       "': lobe functions cannot be recursive");
+                    for (size_t k = 0; k + 1 < cycle.size(); ++k)
+                        Diagnostics::note(d, call_site(*cycle[k], cycle[k + 1]),
+                                          "'" + cycle[k]->name + "' calls '" + cycle[k + 1]->name + "' here");
+                }
             } else if (state[g] == 0) {
                 dfs(g);
             }
         }
+        path.pop_back();
         state[f] = 2;
     };
     for (FuncDecl* f : all)
@@ -468,19 +570,26 @@ void Sema::check_call_graph() {
     for (auto& [name, m] : prog_.materials)
         for (auto& f : m->funcs) {
             if (f->name != "brdf") continue;
-            std::set<const FuncDecl*> seen;
-            std::vector<const FuncDecl*> stack = {f.get()};
-            while (!stack.empty()) {
-                const FuncDecl* g = stack.back();
-                stack.pop_back();
-                if (!seen.insert(g).second) continue;
+            // breadth first, remembering who called whom, to show the path from brdf
+            std::map<const FuncDecl*, const FuncDecl*> caller = {{f.get(), nullptr}};
+            std::vector<const FuncDecl*> queue = {f.get()};
+            for (size_t q = 0; q < queue.size(); ++q) {
+                const FuncDecl* g = queue[q];
                 if (g->uses_surface_only) {
-                    Diagnostic& d = diags_.error(g->surface_only_span, "light loops and 'ambient' are only available in the surface form");
-                    Diagnostics::note(d, f->name_span, "reached from 'brdf' of material '" + m->name +
-                                                           "'; in the brdf form the renderer sums the lights");
+                    bool is_ambient = sm_.text(g->surface_only_span) == "ambient";
+                    Diagnostic& d = diags_.error(g->surface_only_span, std::string(is_ambient ? "'ambient' is" : "a light loop is") +
+                                                                           " only available in the surface form");
+                    std::vector<const FuncDecl*> chain;
+                    for (const FuncDecl* c = g; c; c = caller[c]) chain.insert(chain.begin(), c);
+                    for (size_t k = 0; k + 1 < chain.size(); ++k)
+                        Diagnostics::note(d, call_site(*chain[k], chain[k + 1]),
+                                          "'" + chain[k]->name + "' calls '" + chain[k + 1]->name + "' here");
+                    Diagnostics::note(d, f->name_span, "material '" + m->name + "' has the brdf form: the renderer sums the lights; "
+                                                       "write 'color surface()' to loop over them yourself");
                     break;
                 }
-                for (const FuncDecl* h : g->callees) stack.push_back(h);
+                for (const FuncDecl* h : g->callees)
+                    if (caller.emplace(h, g).second) queue.push_back(h);
             }
         }
 }

@@ -1,5 +1,7 @@
 // Constant expressions (const initializers, parameter defaults and ranges, loop bounds), evaluated
 // through the same op semantics as the IR folder (ir/eval_op.h), and the bounded-loop check.
+#include <cmath>
+
 #include "lang/ir/eval_op.h"
 #include "lang/sema_impl.h"
 
@@ -72,6 +74,8 @@ std::optional<Constant> Sema::eval_const(const Expr& e, bool report) {
         case RefKind::Local:
             if (e.local->is_const && e.local->init) return eval_const(*e.local->init, report);
             return fail(e, "'" + e.name + "' is not a constant");
+        case RefKind::Global: return fail(e, "'" + e.name + "' is a shading global, not a constant: it varies over the surface");
+        case RefKind::MaterialParam: return fail(e, "'" + e.name + "' is a material parameter, not a constant");
         default: return fail(e, "'" + e.name + "' is not a constant");
         }
     case ExprKind::Convert:
@@ -186,8 +190,19 @@ void Sema::check_for_bounds(Stmt& s) {
         Constant pair[2] = {counter_left ? i : b, counter_left ? b : i};
         if (eval_pure_op(cmp, 0, Type::Bool, pair).v[0] == 0) break;
         if (++trips > kMaxTrips) {
-            Diagnostic& d = diags_.error(s.span, "loop runs more than " + std::to_string(kMaxTrips) + " iterations (or forever)");
-            Diagnostics::note(d, s.step->span, "check the direction of the step against the condition");
+            // tell a step in the wrong direction (or one that jumps over a '!=' bound) from a large count
+            Constant s0 = start->type == i.type ? *start : eval_pure_op(Op::Convert, 0, i.type, std::span<const Constant>(&*start, 1));
+            Constant first[2] = {s0, step};
+            double d0 = std::abs(b.v[0] - s0.v[0]);
+            double d1 = std::abs(b.v[0] - eval_pure_op(advance, 0, i.type, first).v[0]);
+            if (d1 >= d0 || cmp == Op::Ne) {
+                Diagnostic& d = diags_.error(s.span, "this loop never ends: the counter never reaches its bound");
+                Diagnostics::note(d, s.step->span, cmp == Op::Ne && d1 < d0 ? "the step jumps over the value that '!=' waits for"
+                                                                            : "the step moves the counter away from the bound");
+            } else {
+                Diagnostic& d = diags_.error(s.span, "loop runs more than " + std::to_string(kMaxTrips) + " iterations");
+                Diagnostics::note(d, cond.span, "a loop may run at most " + std::to_string(kMaxTrips) + " times");
+            }
             return;
         }
         Constant ops[2] = {i, step};

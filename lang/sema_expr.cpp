@@ -173,7 +173,6 @@ Type Sema::check_name(Expr& e) {
             e.index = static_cast<int>(i);
             if (kGlobals[i].surface_only && func_ && !func_->uses_surface_only)
                 func_->uses_surface_only = true, func_->surface_only_span = e.span;
-            if (kGlobals[i].surface_only && !func_) diags_.error(e.span, "'" + n + "' is not a constant");
             return kGlobals[i].type;
         }
     for (size_t i = 0; i < std::size(kBuiltinConsts); ++i)
@@ -359,17 +358,22 @@ Type Sema::check_call(ExprPtr& ep) {
                                           (cands[0].args.size() == 1 ? "" : "s") + ", got " + std::to_string(got.size()));
         else
             d = &diags_.error(e.span, "no matching overload for '" + call + "'");
+        // for a builtin with the wrong argument count the message says it all; user candidates point
+        // at their definitions
+        bool arity_only = arity_known && cands[0].args.size() != got.size();
         int shown = 0;
         for (const auto& c : cands) {
+            if (arity_only && !c.user) continue;
             if (shown++ == 6) break;
-            Diagnostics::note(*d, c.decl, "candidate: " + signature_text(e.name, c.ret, c.args));
+            Diagnostics::note(*d, c.decl, "candidate: " + signature_text(e.name, c.ret, c.args) + (c.user ? "" : " (builtin)"));
         }
         return Type::Error;
     }
     if (best_count > 1) {
         Diagnostic& d = diags_.error(e.span, "call to '" + call + "' is ambiguous");
         for (const auto& c : cands)
-            if (c.args.size() == got.size()) Diagnostics::note(d, c.decl, "candidate: " + signature_text(e.name, c.ret, c.args));
+            if (c.args.size() == got.size())
+                Diagnostics::note(d, c.decl, "candidate: " + signature_text(e.name, c.ret, c.args) + (c.user ? "" : " (builtin)"));
         return Type::Error;
     }
     for (size_t i = 0; i < e.args.size(); ++i) coerce(e.args[i], best->args[i]);
@@ -378,7 +382,6 @@ Type Sema::check_call(ExprPtr& ep) {
         e.func = best->user;
         if (func_ && std::find(func_->callees.begin(), func_->callees.end(), best->user) == func_->callees.end())
             func_->callees.push_back(best->user);
-        if (!func_) diags_.error(e.span, "function calls are not allowed in constant expressions");
     } else {
         e.ref = RefKind::Builtin;
         e.index = builtin_index(best->builtin);
@@ -406,7 +409,11 @@ Type Sema::check_member(Expr& e) {
     }
     if (base.kind == ExprKind::Name && light_vars_.empty() && base.name == "light") {
         Diagnostic& d = diags_.error(e.span, "'light." + e.name + "' is only available inside 'for light in lights { ... }'");
-        Diagnostics::note(d, e.span, "in the brdf form the light direction is brdf's first argument");
+        bool brdf_form = false;
+        if (material_)
+            for (const auto& f : material_->funcs) brdf_form |= f->name == "brdf";
+        if (brdf_form) Diagnostics::note(d, e.span, "in the brdf form the renderer owns the lights: the light direction is brdf's first argument");
+        else Diagnostics::note(d, e.span, "loop over the lights with 'for light in lights { ... light.L ... }'");
         return Type::Error;
     }
     Type t = check_expr(e.args[0]);
@@ -438,8 +445,10 @@ Type Sema::check_member(Expr& e) {
         }
         set = fs;
         if (found >= width(t)) {
+            std::string have;
+            for (int c = 0; c < width(t); ++c) have += std::string(c ? (c + 1 == width(t) ? " and " : ", ") : "") + "'" + sets[fs][c] + "'";
             diags_.error(e.name_span, "swizzle '" + e.name + "' reads component '" + std::string(1, e.name[k]) +
-                                          "' of a '" + tname(t) + "'");
+                                          "', but a '" + tname(t) + "' has only " + have);
             return Type::Error;
         }
         comps[k] = found;

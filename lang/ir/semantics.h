@@ -86,9 +86,10 @@ template <class T> inline T mod(T x, T y) {
     if (y == T(0)) return T(0);
     return x - y * std::floor(x / y);
 }
-template <class T> inline T min(T a, T b) { return std::fmin(a, b); }
-template <class T> inline T max(T a, T b) { return std::fmax(a, b); }
-template <class T> inline T clamp(T x, T lo, T hi) { return std::fmin(std::fmax(x, lo), hi); }
+// Written as compare-and-select (not std::fmin) so batched loops vectorize; same NaN rule.
+template <class T> inline T min(T a, T b) { return (b < a || a != a) ? b : a; }
+template <class T> inline T max(T a, T b) { return (b > a || a != a) ? b : a; }
+template <class T> inline T clamp(T x, T lo, T hi) { return min(max(x, lo), hi); }
 template <class T> inline T mix(T a, T b, T t) { return a * (T(1) - t) + b * t; }
 template <class T> inline T step(T edge, T x) { return x < edge ? T(0) : T(1); }
 template <class T> inline T smoothstep(T e0, T e1, T x) {

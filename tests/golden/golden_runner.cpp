@@ -137,6 +137,7 @@ int main(int argc, char** argv) {
     std::sort(files.begin(), files.end());
     int failed = 0;
     for (const auto& f : files) failed += one(lobe, f, update);
-    if (files.size() > 1) std::cout << files.size() - failed << " passed, " << failed << " failed\n";
+    if (update) std::cout << files.size() << " updated; review them with `git diff`\n";
+    else if (files.size() > 1) std::cout << files.size() - failed << " passed, " << failed << " failed\n";
     return failed ? 1 : 0;
 }

@@ -12,6 +12,7 @@
 #include "lang/ir/print.h"
 #include "lang/ir/verify.h"
 #include "lang/passes/passes.h"
+#include "tests/lang/hard_cases.h"
 #include "tests/lang/test_util.h"
 
 namespace lobe {
@@ -131,27 +132,14 @@ TEST(Passes, PreserveEveryStdlibAndExampleMaterial) {
 // the same expression is compiled once with literal operands (folded to one constant at -O2)
 // and once reading them from the shading global P (evaluated), and the bits must agree.
 TEST(Passes, FoldingAgreesWithRunTimeEvaluation) {
-    const std::vector<std::string> exprs = {
-        "$a + $b", "$a - $b", "$a * $b", "$a / $b", "pow($a, $b)", "mod($a, $b)", "min($a, $b)", "max($a, $b)",
-        "clamp($a, $b, $c)", "mix($a, $b, $c)", "step($a, $b)", "smoothstep($a, $b, $c)", "atan($a, $b)", "sqrt($a)",
-        "inversesqrt($a)", "log($a)", "log2($a)", "exp($a)", "exp2($a)", "sin($a)", "cos($a)", "tan($a)", "asin($a)",
-        "acos($a)", "atan($a)", "abs($a)", "sign($a)", "floor($a)", "ceil($a)", "fract($a)", "radians($a)",
-        "degrees($a)", "normalize(vec3($a, $b, $c)).x", "normalize(vec3($a, $b, $c)).z", "length(vec3($a, $b, $c))",
-        "distance(vec2($a, $b), vec2($c))", "dot(vec3($a, $b, $c), vec3($c, $a, $b))",
-        "cross(vec3($a, $b, $c), vec3($c, $a, $b)).y", "reflect(vec3($a, $b, $c), vec3(0.0, 1.0, 0.0)).y",
-        "refract(vec3($a, $b, $c), vec3(0.0, 1.0, 0.0), 1.5).x", "faceforward(vec3($a), vec3($b), vec3($c)).x",
-        "float(int($a))", "$a < $b ? $a : $b", "float($a == $b)", "float($a >= $b)"};
-    const std::vector<double> values = {0.0, -0.0, 1.0, -1.0, 2.5, -2.5, 0.5, 1e30, -1e-30, 1e-45, 3.0, 1e39};
+    const auto& exprs = test::hard_case_expressions();
+    const auto& values = test::hard_case_values();
     auto lit = [](double v) {
         std::string s = format_number(static_cast<float>(v), true);
         if (s == "inf") s = "1e39";  // rounds to +inf as a float literal
         return "(" + s + ")";
     };
-    auto subst = [](std::string s, const std::string& a, const std::string& b, const std::string& c) {
-        for (auto [key, val] : {std::pair{"$a", a}, {"$b", b}, {"$c", c}})
-            for (size_t at; (at = s.find(key)) != std::string::npos;) s.replace(at, 2, val);
-        return s;
-    };
+    auto subst = test::substitute;
     int checked = 0;
     for (const auto& e : exprs)
         for (size_t i = 0; i < values.size(); ++i)

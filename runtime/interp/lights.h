@@ -1,0 +1,46 @@
+// What a light delivers to a shading point: the one definition used by the interpreter, the
+// hand-written C++ baseline and (reproduced) the GLSL back end. Arithmetic goes through lobe's
+// op semantics, so a light exactly at the point gives L = 0 and no NaN.
+#pragma once
+#include <glm/glm.hpp>
+#include <limits>
+
+#include "lang/ir/semantics.h"
+
+namespace lobe {
+
+struct LightDesc {
+    enum class Kind : uint8_t { Directional, Point, Spot };
+    Kind kind = Kind::Directional;
+    glm::vec3 position{0.0f};
+    glm::vec3 direction{0.0f, -1.0f, 0.0f};  // unit; the direction light travels
+    glm::vec3 radiance{1.0f};                // colour x intensity
+    bool inverse_square = true;              // point/spot attenuation 1/d^2
+    float cos_outer = -1.0f, cos_inner = -1.0f;  // spot cone: full beyond inner, zero beyond outer
+};
+
+struct LightSample {
+    glm::vec3 L;      // unit vector to the light
+    glm::vec3 color;  // radiance arriving at P
+    float distance;
+};
+
+// Spot falloff: smoothstep between the outer and inner cone cosines.
+inline float spot_falloff(const LightDesc& l, float cos_angle) {
+    return sem::smoothstep(l.cos_outer, l.cos_inner, cos_angle);
+}
+
+inline LightSample sample_light(const LightDesc& l, float px, float py, float pz) {
+    if (l.kind == LightDesc::Kind::Directional)
+        return {-l.direction, l.radiance, std::numeric_limits<float>::infinity()};
+    float d[3] = {l.position.x - px, l.position.y - py, l.position.z - pz};
+    float dist = sem::length(d, 3);
+    float L[3];
+    sem::normalize(d, L, 3);
+    float atten = l.inverse_square ? sem::div(1.0f, dist * dist) : 1.0f;
+    if (l.kind == LightDesc::Kind::Spot)
+        atten *= spot_falloff(l, -(L[0] * l.direction.x + L[1] * l.direction.y + L[2] * l.direction.z));
+    return {{L[0], L[1], L[2]}, l.radiance * atten, dist};
+}
+
+}  // namespace lobe

@@ -1,0 +1,6 @@
+include(GoogleTest)
+add_executable(interp_tests interp_test.cpp)
+target_link_libraries(interp_tests PRIVATE lobe_interp lobe_stdlib GTest::gtest_main)
+target_include_directories(interp_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(interp_tests PRIVATE LOBE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(interp_tests TEST_PREFIX "interp." DISCOVERY_TIMEOUT 60)

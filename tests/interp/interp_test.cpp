@@ -1,0 +1,234 @@
+// The batched interpreter computes exactly (bit for bit) what the reference evaluator computes,
+// lane by lane, for every stdlib and example material, optimized and not, on random and on
+// degenerate shading points; and its program uses only the globals it reads.
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <filesystem>
+#include <random>
+
+#include "lang/ir/eval.h"
+#include "lang/ir/print.h"
+#include "lang/ir/reflection.h"
+#include "lang/passes/passes.h"
+#include "runtime/interp/interpreter.h"
+#include "tests/lang/hard_cases.h"
+#include "tests/lang/test_util.h"
+
+namespace lobe {
+namespace {
+
+struct Point {
+    float g[kGlobalCount][4] = {};
+};
+
+glm::vec3 unit(std::mt19937& rng) {
+    std::normal_distribution<float> n(0, 1);
+    glm::vec3 v(n(rng), n(rng), n(rng));
+    return glm::normalize(v);
+}
+
+std::vector<Point> make_points(int count, std::mt19937& rng, bool degenerate) {
+    std::uniform_real_distribution<float> u(0, 1);
+    std::vector<Point> pts(count);
+    for (int k = 0; k < count; ++k) {
+        Point& p = pts[k];
+        auto set = [&](GlobalId id, glm::vec3 v) {
+            for (int c = 0; c < 3; ++c) p.g[static_cast<int>(id)][c] = v[c];
+        };
+        glm::vec3 n = unit(rng), v = unit(rng);
+        if (degenerate) {  // zero vectors, grazing and back-facing directions, a light at P
+            switch (k % 5) {
+            case 0: n = glm::vec3(0); break;
+            case 1: v = glm::vec3(0); break;
+            case 2: v = glm::normalize(glm::cross(n, unit(rng))); break;  // V exactly perpendicular-ish
+            case 3: v = -n; break;
+            default: break;
+            }
+        }
+        set(GlobalId::P, degenerate && k % 7 == 0 ? glm::vec3(1, 2, 3) : glm::vec3(u(rng) * 4 - 2, u(rng) * 4 - 2, u(rng) * 4 - 2));
+        set(GlobalId::N, n);
+        set(GlobalId::Ng, n);
+        set(GlobalId::V, v);
+        p.g[static_cast<int>(GlobalId::UV)][0] = u(rng);
+        p.g[static_cast<int>(GlobalId::UV)][1] = u(rng);
+        set(GlobalId::T, unit(rng));
+        set(GlobalId::B, unit(rng));
+        set(GlobalId::Ambient, glm::vec3(0.05f, 0.1f, 0.02f));
+        set(GlobalId::Environment, glm::vec3(0.3f, 0.4f, 0.5f));
+    }
+    return pts;
+}
+
+std::vector<LightDesc> make_lights() {
+    std::vector<LightDesc> ls(3);
+    ls[0].kind = LightDesc::Kind::Directional;
+    ls[0].direction = glm::normalize(glm::vec3(-1, -1, -1));
+    ls[0].radiance = glm::vec3(1.0f, 0.9f, 0.8f);
+    ls[1].kind = LightDesc::Kind::Point;
+    ls[1].position = glm::vec3(1, 2, 3);  // some degenerate points sit exactly here
+    ls[1].radiance = glm::vec3(20.0f);
+    ls[2].kind = LightDesc::Kind::Spot;
+    ls[2].position = glm::vec3(0, 4, 0);
+    ls[2].direction = glm::vec3(0, -1, 0);
+    ls[2].radiance = glm::vec3(10.0f);
+    ls[2].cos_outer = std::cos(glm::radians(30.0f));
+    ls[2].cos_inner = std::cos(glm::radians(25.0f));
+    return ls;
+}
+
+bool same(float a, double b) {
+    float fb = static_cast<float>(b);
+    return std::memcmp(&a, &fb, sizeof a) == 0;
+}
+
+void check_module(const Module& m, const std::string& what) {
+    interp::Program prog = interp::compile(m);
+    interp::Frame frame(prog);
+    std::mt19937 rng(42);
+    auto lights = make_lights();
+    for (int round = 0; round < 4; ++round) {
+        const int count = round == 1 ? 37 : interp::kLanes;
+        auto pts = make_points(count, rng, round >= 2);
+        for (int g = 0; g < kGlobalCount; ++g)
+            for (int c = 0; c < 4; ++c)
+                if (float* dst = frame.global(static_cast<GlobalId>(g), c))
+                    for (int i = 0; i < count; ++i) dst[i] = pts[i].g[g][c];
+        frame.run(count, lights);
+        for (int i = 0; i < count; ++i) {
+            EvalInputs in;
+            for (int g = 0; g < kGlobalCount; ++g)
+                in.globals[g] = {g == static_cast<int>(GlobalId::UV) ? Type::Vec2 : Type::Vec3,
+                                 {pts[i].g[g][0], pts[i].g[g][1], pts[i].g[g][2], 0}};
+            for (const auto& l : lights) {
+                LightSample s = sample_light(l, pts[i].g[0][0], pts[i].g[0][1], pts[i].g[0][2]);
+                in.lights.push_back({{Type::Vec3, {s.L.x, s.L.y, s.L.z, 0}}, {Type::Vec3, {s.color.x, s.color.y, s.color.z, 0}},
+                                     Constant::f(s.distance)});
+            }
+            EvalResult want = evaluate(m, in);
+            ASSERT_TRUE(want.ok) << want.error;
+            for (int c = 0; c < 3; ++c)
+                ASSERT_TRUE(same(frame.result(c)[i], want.value.v[c]))
+                    << what << ": lane " << i << " round " << round << " component " << c << ": interpreter "
+                    << frame.result(c)[i] << ", evaluator " << want.value.v[c] << "\n" << print_module(m) << prog.describe();
+        }
+    }
+}
+
+void check_material(const Compilation& comp, const MaterialDecl& mat) {
+    Module base = comp.lower(mat);
+    if (base.form == MaterialForm::Brdf) base = wrap_brdf(base, {true, true, 8});
+    Module inlined = base;
+    ASSERT_EQ(run_passes(inlined, {"inline"}, true), "");
+    check_module(inlined, mat.name + " (inline only)");
+    Module o2 = base;
+    ASSERT_EQ(run_passes(o2, optimization_pipeline(2), true), "");
+    check_module(o2, mat.name + " (-O2)");
+}
+
+TEST(Interpreter, MatchesTheReferenceEvaluatorOnEveryMaterial) {
+    std::vector<SourceInput> files;
+    for (const auto& e : std::filesystem::directory_iterator(std::filesystem::path(LOBE_SOURCE_DIR) / "examples" / "materials"))
+        if (e.path().extension() == ".lobe") files.push_back({e.path().filename().string(), test::read_text(e.path())});
+    int checked = 0;
+    for (const auto& f : files) {
+        Compilation c;
+        ASSERT_TRUE(c.load({f}, test::stdlib_inputs())) << c.diagnostics().render_to_string();
+        for (const MaterialDecl* m : c.user_materials()) check_material(c, *m), ++checked;
+    }
+    Compilation std_only;
+    ASSERT_TRUE(std_only.load({}, test::stdlib_inputs()));
+    for (const auto& name : std_only.material_names()) check_material(std_only, *std_only.find_material(name)), ++checked;
+    EXPECT_GE(checked, 10);
+}
+
+TEST(Interpreter, ControlFlowWithBreakContinueAndEarlyReturn) {
+    auto c = test::compile_ok(R"(
+float f(float x) {
+    if (x < 0.0) return -1.0;
+    float s = 0.0;
+    for (int i = 0; i < 10; i++) {
+        if (i == 2) continue;
+        s += x;
+        if (s > 3.0) break;
+    }
+    return s;
+}
+material m { color surface() {
+    color c = color(f(P.x), f(P.y), 0.0);
+    for light in lights { if (light.distance > 5.0) continue; c.z += light.distance; }
+    vec3 v = N;
+    v[int(uv.x * 3.0)] = 9.0;
+    return c + v * (uv.y > 0.5 ? 1.0 : 2.0);
+} })");
+    Module m = test::lower_first(*c);
+    Module inlined = m;
+    ASSERT_EQ(run_passes(inlined, {"inline"}, true), "");
+    check_module(inlined, "control flow");
+    ASSERT_EQ(run_passes(m, optimization_pipeline(2), true), "");
+    check_module(m, "control flow -O2");
+}
+
+// Every hard case, computed over a batch, agrees bit for bit with the reference evaluator.
+TEST(Interpreter, HardCasesMatchTheEvaluator) {
+    const auto& values = test::hard_case_values();
+    std::vector<Point> pts;
+    for (double a : values)
+        for (double b : values)
+            for (double c : {0.0, -1.0, 2.5, 1e39}) {
+                Point p;
+                p.g[static_cast<int>(GlobalId::P)][0] = static_cast<float>(a);
+                p.g[static_cast<int>(GlobalId::P)][1] = static_cast<float>(b);
+                p.g[static_cast<int>(GlobalId::P)][2] = static_cast<float>(c);
+                pts.push_back(p);
+            }
+    for (const auto& e : test::hard_case_expressions()) {
+        SCOPED_TRACE(e);
+        Compilation comp;
+        ASSERT_TRUE(comp.load({{"t.lobe", "material t { color surface() { return vec3(" + test::substitute(e, "P.x", "P.y", "P.z") + "); } }"}}, {}));
+        Module m = test::lower_first(comp);
+        ASSERT_EQ(run_passes(m, optimization_pipeline(2), true), "");
+        interp::Program prog = interp::compile(m);
+        interp::Frame frame(prog);
+        for (size_t base = 0; base < pts.size(); base += interp::kLanes) {
+            int count = static_cast<int>(std::min<size_t>(interp::kLanes, pts.size() - base));
+            for (int c = 0; c < 3; ++c)
+                if (float* d = frame.global(GlobalId::P, c))
+                    for (int i = 0; i < count; ++i) d[i] = pts[base + i].g[static_cast<int>(GlobalId::P)][c];
+            frame.run(count, {});
+            for (int i = 0; i < count; ++i) {
+                EvalInputs in;
+                const float* p = pts[base + i].g[static_cast<int>(GlobalId::P)];
+                in.globals[static_cast<int>(GlobalId::P)] = {Type::Vec3, {p[0], p[1], p[2], 0}};
+                EvalResult want = evaluate(m, in);
+                ASSERT_TRUE(want.ok);
+                ASSERT_TRUE(same(frame.result(0)[i], want.value.v[0]))
+                    << "P = (" << p[0] << ", " << p[1] << ", " << p[2] << "): interpreter " << frame.result(0)[i]
+                    << ", evaluator " << want.value.v[0];
+            }
+        }
+    }
+}
+
+TEST(Interpreter, ReportsOnlyTheGlobalsItReads) {
+    auto c = test::compile_ok("material m { color surface() { return N * 0.5 + 0.5; } }");
+    Module m = test::lower_first(*c);
+    ASSERT_EQ(run_passes(m, optimization_pipeline(2), true), "");
+    interp::Program p = interp::compile(m);
+    EXPECT_TRUE(p.globals_needed[static_cast<int>(GlobalId::N)]);
+    EXPECT_FALSE(p.globals_needed[static_cast<int>(GlobalId::P)]);
+    EXPECT_FALSE(p.globals_needed[static_cast<int>(GlobalId::V)]);
+    EXPECT_FALSE(p.uses_lights);
+}
+
+TEST(Interpreter, SlotsAreReused) {
+    auto c = test::compile_ok("material m { color surface() { color x = N; for (int i = 0; i < 4; i++) x = normalize(x * 2.0 + V); return x; } }");
+    Module m = test::lower_first(*c);
+    ASSERT_EQ(run_passes(m, {"inline"}, true), "");
+    interp::Program p = interp::compile(m);
+    size_t values = m.functions[0].values.size();
+    EXPECT_LT(static_cast<size_t>(p.slot_count), values * 3);
+}
+
+}  // namespace
+}  // namespace lobe
