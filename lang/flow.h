@@ -32,4 +32,17 @@ inline bool contains_return(const Stmt& s) {
     }
 }
 
+// Some return in `s` sits inside a loop nested in `s` (its `break` leaves only that loop).
+inline bool returns_from_inner_loop(const Stmt& s) {
+    switch (s.kind) {
+    case StmtKind::Block:
+        for (const auto& b : s.body)
+            if (returns_from_inner_loop(*b)) return true;
+        return false;
+    case StmtKind::If: return returns_from_inner_loop(*s.then_s) || (s.else_s && returns_from_inner_loop(*s.else_s));
+    case StmtKind::For: case StmtKind::ForLights: case StmtKind::While: return contains_return(*s.loop_body);
+    default: return false;
+    }
+}
+
 }  // namespace lobe

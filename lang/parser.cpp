@@ -98,6 +98,8 @@ class Parser {
         std::string msg = "expected '" + std::string(tok_spelling(t)) + "' " + std::string(context);
         if (!after || at(Tok::Eof)) msg += ", found " + describe(cur());
         if (at(Tok::Eof)) after = true;  // point at the end of the text, not at a line past it
+        if (at(Tok::Eq) && t != Tok::Eq)  // `if (x = 1.0)`: an assignment where a value belongs
+            fail(cur().span, "'=' assigns, and an assignment is a statement in lobe; did you mean '=='?");
         // `x = 1` <newline> `y = 2;`: the ';' was forgotten at the end of the line. Report it and go
         // on as if it were there, so the next line is not swallowed by recovery.
         if (t == Tok::Semi && pos_ > 0 && !at(Tok::Eof) && !at(Tok::Error) &&
@@ -217,7 +219,7 @@ class Parser {
         expect(Tok::LBrace, "to open the material body");
         MaterialDecl* mp = m.get();
         unit_.materials.push_back(std::move(m));
-        while (!at(Tok::RBrace) && !at(Tok::Eof) && !diags_.too_many()) {
+        while (!at(Tok::RBrace) && !at(Tok::Eof) && !at(Tok::KwMaterial) && !diags_.too_many()) {
             try {
                 if (at(Tok::KwParam)) mp->params.push_back(param());
                 else if (at(Tok::KwConst)) mp->consts.push_back(const_decl());

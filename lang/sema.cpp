@@ -430,7 +430,7 @@ void Sema::check_stmt(StmtPtr& sp) {
         Type want = func_->ret;
         if (!s.value) {
             if (want != Type::Void)
-                diags_.error(s.span, "'" + func_->name + "' must return a value of type '" + std::string(type_name(want)) + "'");
+                diags_.error(s.span, "'" + func_->name + "' must return a value of type '" + spelled(sm_, func_->ret_span, want) + "'");
             break;
         }
         if (check_expr(s.value) == Type::Error) break;
@@ -438,7 +438,7 @@ void Sema::check_stmt(StmtPtr& sp) {
             diags_.error(s.value->span, "void function '" + func_->name + "' cannot return a value");
         } else if (!coerce(s.value, want)) {
             Diagnostic& d = diags_.error(s.value->span, "returning '" + std::string(type_name(s.value->type)) + "' from '" +
-                                                            func_->name + "', which returns '" + std::string(type_name(want)) + "'");
+                                                            func_->name + "', which returns '" + spelled(sm_, func_->ret_span, want) + "'");
             Diagnostics::note(d, func_->ret_span, "return type declared here");
         }
         break;

@@ -24,6 +24,18 @@ const BuiltinConstInfo kBuiltinConsts[] = {
 
 std::string tname(Type t) { return std::string(type_name(t)); }
 
+// True when `message` was already reported inside `f`'s body: an unknown name is reported at its
+// first use in a function, not at every use.
+bool reported_in(const Diagnostics& diags, const FuncDecl* f, const std::string& message) {
+    if (!f || !f->body) return false;
+    Span b = f->body->span;
+    for (const auto& d : diags.all())
+        if (d.severity == Severity::Error && d.message == message && d.span.file == b.file && d.span.begin >= b.begin &&
+            d.span.begin <= b.end)
+            return true;
+    return false;
+}
+
 ExprPtr wrap_convert(ExprPtr e, Type to) {
     auto c = std::make_unique<Expr>();
     c->kind = ExprKind::Convert;
@@ -185,7 +197,9 @@ Type Sema::check_name(Expr& e) {
         diags_.error(e.span, "'" + n + "' is a function; call it with '" + n + "(...)'");
         return Type::Error;
     }
-    Diagnostic& d = diags_.error(e.span, "unknown name '" + n + "'");
+    const std::string message = "unknown name '" + n + "'";
+    if (reported_in(diags_, func_, message)) return Type::Error;
+    Diagnostic& d = diags_.error(e.span, message);
     std::string best = closest_match(n, visible_names());
     if (!best.empty()) Diagnostics::note(d, e.span, "did you mean '" + best + "'?");
     else if (n == "L" || n == "light")
@@ -331,7 +345,9 @@ Type Sema::check_call(ExprPtr& ep) {
         for (const BuiltinOverload* b : builtin_overloads(e.name)) cands.push_back({b->args, b->ret, nullptr, b, {}});
     }
     if (cands.empty()) {
-        Diagnostic& d = diags_.error(e.name_span, "unknown function '" + e.name + "'");
+        const std::string message = "unknown function '" + e.name + "'";
+        if (reported_in(diags_, func_, message)) return Type::Error;
+        Diagnostic& d = diags_.error(e.name_span, message);
         std::string best = closest_match(e.name, visible_function_names());
         if (!best.empty()) Diagnostics::note(d, e.name_span, "did you mean '" + best + "'?");
         return Type::Error;

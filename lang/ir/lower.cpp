@@ -184,7 +184,11 @@ class Lowerer {
                 return false;
             }
             stmt(s);
-            if (!simple_ && contains_return(s) && i + 1 < list.size()) {
+            // Inside a loop a return breaks out by itself, unless it sits in an inner loop: then the flag
+            // is tested after that loop, even after the last statement, or this loop would go on.
+            // Outside loops, the rest of the list runs only while the flag is clear.
+            bool guard = loop_depth_ > 0 ? returns_from_inner_loop(s) : contains_return(s) && i + 1 < list.size();
+            if (!simple_ && guard) {
                 ValueId flag = load(flag_var_);
                 if (loop_depth_ > 0) {
                     Inst inst = make_control(Op::If, 2, s.span);

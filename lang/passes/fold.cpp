@@ -7,7 +7,7 @@
 //   int: x + 0, x - 0 -> x; x * 0 -> 0
 //   neg(neg x) -> x, not(not x) -> x
 //   select(true, a, b) -> a, select(false, a, b) -> b, select(c, a, a) -> a
-//   and/or with a constant operand
+//   and/or with a constant operand; x && x -> x, x || x -> x
 //   swizzle: identity -> x; of a swizzle -> one swizzle; of a splat -> the scalar or a splat;
 //            one component of a construct -> that scalar
 // Not applied (wrong for some inputs): x * 0 -> 0 (NaN, inf), x / 1 -> x (lobe's x/1 is 0 for
@@ -86,6 +86,7 @@ struct Folder {
             if (a[1] == a[2]) return to(in, a[1]), false;
             break;
         case Op::And: case Op::Or:
+            if (a[0] == a[1]) return to(in, a[0]), false;  // x && x, x || x
             for (int k = 0; k < 2; ++k)
                 if (const Constant* x = c(a[k])) {
                     bool v = x->v[0] != 0;

@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
     common.color = isatty(2) && getenv("NO_COLOR") == nullptr;
     int exit_code = lobe::kExitOk;
     lobe::add_lang_commands(app, common, exit_code);
+    lobe::add_render_command(app, common, exit_code);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
@@ -22,7 +23,7 @@ int main(int argc, char** argv) {
     } catch (const CLI::CallForVersion& e) {
         return app.exit(e);
     } catch (const CLI::ParseError& e) {
-        app.exit(e);
+        std::cerr << "lobe: error: " << e.what() << "\nRun 'lobe --help' (or 'lobe COMMAND --help') for usage.\n";
         return lobe::kExitUsage;
     } catch (const std::exception& e) {
         std::cerr << "lobe: internal error: " << e.what() << "\n";

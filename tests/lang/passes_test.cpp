@@ -191,6 +191,24 @@ TEST(Passes, IdentitiesAreExactForSpecialValues) {
     }
 }
 
+// Return elimination: a return inside a loop nested in a loop leaves both loops at once.
+TEST(Passes, EarlyReturnFromNestedLoops) {
+    auto c = test::compile_ok(R"(
+float f() { for (int i = 0; i < 3; i++) { for (int j = 0; j < 3; j++) { if (j == 1) return float(i) + 0.5; } } return 9.0; }
+float g(float x) { for (int i = 0; i < 4; i++) { if (x > 0.0) { for (int j = 0; j < 2; j++) { if (j == 1) return float(i * 10 + j); } } } return -1.0; }
+material m { color surface() { return color(f(), g(1.0), g(-1.0)); } })");
+    Module m = test::lower_first(*c);
+    for (int level : {0, 2}) {
+        Module o = m;
+        ASSERT_EQ(run_passes(o, optimization_pipeline(level), true), "");
+        EvalResult r = evaluate(o, {});
+        ASSERT_TRUE(r.ok) << r.error;
+        EXPECT_EQ(r.value.v[0], 0.5) << print_module(o);
+        EXPECT_EQ(r.value.v[1], 1.0);
+        EXPECT_EQ(r.value.v[2], -1.0);
+    }
+}
+
 TEST(Verifier, RejectsBrokenModules) {
     auto c = test::compile_ok("material m { color surface() { color c = N; for light in lights { c += light.color; } return c; } }");
     Module good = test::lower_first(*c);

@@ -1,0 +1,67 @@
+// lobe render: draw a scene with the CPU renderer and write the image.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <iostream>
+#include <unistd.h>
+
+#include "runtime/cli/commands.h"
+#include "runtime/image/image_io.h"
+#include "runtime/render/render.h"
+
+namespace lobe {
+
+void add_render_command(CLI::App& app, const CommonOptions& common, int& exit_code) {
+    auto* cmd = app.add_subcommand("render", "Render a scene (JSON) with the CPU renderer and write an image");
+    static std::string scene_path, out_path, shading;
+    static int samples = 0, threads = 0, width = 0, height = 0, env_samples = 64;
+    static bool cull_back = false, quiet = false;
+    cmd->add_option("scene", scene_path, "scene file (docs/scene.md)")->required()->check(CLI::ExistingFile);
+    cmd->add_option("-o,--output", out_path, "output image: .png .jpg .tif (sRGB 8-bit), .exr .hdr (linear float)")->required();
+    cmd->add_option("--shading", shading, "override every object's shading rate")->check(CLI::IsMember({"flat", "gouraud", "phong"}));
+    cmd->add_option("--samples", samples, "samples per pixel (a perfect square: 1, 4, 9, 16, ...)")->check(CLI::PositiveNumber);
+    cmd->add_option("--threads", threads, "worker threads (default: all cores); the image does not depend on it")->check(CLI::NonNegativeNumber);
+    cmd->add_option("--width", width, "image width (overrides the scene)")->check(CLI::PositiveNumber);
+    cmd->add_option("--height", height, "image height (overrides the scene)")->check(CLI::PositiveNumber);
+    cmd->add_option("--env-samples", env_samples, "directions for an environment light's integral")->check(CLI::Range(1, 4096));
+    cmd->add_flag("--cull-back", cull_back, "do not draw back faces");
+    cmd->add_flag("-q,--quiet", quiet, "no summary line");
+    cmd->callback([&] {
+        try {
+            Scene scene = load_scene(scene_path);
+            RenderOptions opts;
+            if (shading == "flat") opts.shading = Shading::Flat;
+            if (shading == "gouraud") opts.shading = Shading::Gouraud;
+            if (shading == "phong") opts.shading = Shading::Phong;
+            if (samples > 0) opts.samples = samples;
+            if (width > 0) opts.width = width;
+            if (height > 0) opts.height = height;
+            opts.threads = threads;
+            opts.env_samples = env_samples;
+            opts.cull_back = cull_back;
+            RenderResult r = render_scene(scene, scene_path, opts, std::cerr);
+            write_image(out_path, r.image.width, r.image.height, r.image.rgb.data());
+            if (!quiet) {
+                const RenderStats& s = r.stats;
+                std::fprintf(stderr,
+                             "lobe: %s: %dx%d, %zu triangles, %llu samples shaded, %d threads; compile %.1f ms, meshes %.1f ms, "
+                             "raster %.1f ms, shade %.1f ms, total %.1f ms\n",
+                             out_path.c_str(), r.image.width, r.image.height, s.triangles,
+                             static_cast<unsigned long long>(s.frame.samples_shaded), s.frame.threads, s.compile_ms, s.mesh_ms,
+                             s.frame.raster_ms, s.frame.shade_ms, s.total_ms);
+            }
+            exit_code = kExitOk;
+        } catch (const SceneError& e) {
+            std::cerr << e.what() << "\n";
+            exit_code = kExitErrors;
+        } catch (const ImageError& e) {
+            std::cerr << "lobe: error: " << e.what() << "\n";
+            exit_code = kExitErrors;
+        } catch (const std::invalid_argument& e) {
+            std::cerr << "lobe: error: " << e.what() << "\n";
+            exit_code = kExitErrors;
+        }
+    });
+    (void)common;
+}
+
+}  // namespace lobe

@@ -1,0 +1,11 @@
+# lobe_raster: the CPU rasterizer (OpenGL conventions; see docs/rasterizer.md). Independent of lang/.
+add_library(lobe_raster STATIC
+  clip.cpp
+  parallel.cpp
+  render.cpp
+  resolve.cpp
+  setup.cpp
+  tile.cpp)
+target_include_directories(lobe_raster PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_features(lobe_raster PUBLIC cxx_std_20)
+target_link_libraries(lobe_raster PUBLIC glm::glm Threads::Threads)

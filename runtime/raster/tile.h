@@ -1,0 +1,72 @@
+// The per-tile stages: visibility (coverage + depth into a visibility buffer), shading of the visible
+// samples in batches, and the box-filter resolve into the framebuffer.
+#pragma once
+
+#include "runtime/raster/setup.h"
+
+#include <memory>
+#include <span>
+#include <vector>
+
+namespace lobe::raster::detail {
+
+// The triangles set up by one chunk of the input, and for each tile the ones whose bounding box touches it.
+struct Chunk {
+    std::vector<SetupTri> tris;
+    std::vector<std::vector<uint32_t>> bins; // per tile: indices into tris, in submission order
+    uint64_t rejected = 0, clipped = 0, culled = 0, degenerate = 0;
+};
+
+// Everything the tile workers read; nothing in it is written during the tile stages except the
+// framebuffer, where every tile owns a disjoint set of pixels.
+struct Frame {
+    std::span<const DrawCall> draws;
+    std::span<const Chunk> chunks;
+    Viewport vp;   // sample grid
+    int k = 1;     // samples per pixel side
+    int tile = 64; // tile side in samples (a multiple of k)
+    int tiles_x = 0, tiles_y = 0;
+    int width = 0, height = 0; // pixels
+    glm::vec3 background{0.0f};
+    float* out = nullptr; // width * height * 3, rows top to bottom
+};
+
+struct TileStats {
+    uint64_t covered = 0, shaded = 0, batches = 0;
+    double raster_ms = 0, shade_ms = 0, resolve_ms = 0;
+};
+
+// Per-thread scratch memory, reused from tile to tile and from frame to frame.
+class TileWorker {
+  public:
+    explicit TileWorker(int thread) : thread_(thread) {}
+    ~TileWorker();
+    TileWorker(const TileWorker&) = delete;
+    TileWorker& operator=(const TileWorker&) = delete;
+    // Sizes the buffers for a frame; then run() any of its tiles.
+    void prepare(const Frame& frame);
+    void run(int tile, TileStats& stats);
+
+  private:
+    void rasterize(const SetupTri& t, int sx0, int sy0, int tw, int th, TileStats& stats);
+    void shade(int sx0, int sy0, int tw, int th, TileStats& stats);
+    void flush(const DrawCall& draw, int draw_index, int n, TileStats& stats);
+    void resolve(int sx0, int sy0, int tw, int th);
+
+    const Frame* frame_ = nullptr;
+    int thread_;
+    std::vector<float> depth_;
+    std::vector<const SetupTri*> vis_;
+    std::vector<float> color_;      // 3 floats per sample
+    std::vector<uint64_t> order_;   // (draw << 32 | sample) of the visible samples
+    uint32_t sample_of_[kMaxBatch]; // batch fragment -> tile sample
+    // Batch arrays (64-byte aligned, kMaxBatch floats each): vary[max_vary], bary[3], x, y, depth, rgb[3].
+    float* arena_ = nullptr;
+    size_t arena_arrays_ = 0;
+    std::vector<float*> vary_;
+    float *bary_[3] = {}, *x_ = nullptr, *y_ = nullptr, *depth_b_ = nullptr, *rgb_[3] = {};
+    uint32_t prim_[kMaxBatch];
+    uint8_t front_[kMaxBatch];
+};
+
+} // namespace lobe::raster::detail

@@ -1,0 +1,133 @@
+#include "runtime/render/material_setup.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <ostream>
+#include <sstream>
+
+#include "lang/driver.h"
+#include "lang/ir/reflection.h"
+#include "lang/passes/passes.h"
+#include "stdlib/stdlib_sources.h"
+
+namespace lobe {
+namespace {
+
+int count_ops(const Module& m) {
+    int n = 0;
+    for (const auto& f : m.functions) for_each_inst(f.body, [&](const Inst&) { ++n; });
+    return n;
+}
+
+}  // namespace
+
+std::string bind_param(const IrParam& p, const nlohmann::json& value, Constant& out) {
+    const int n = width(p.type);
+    out = Constant{p.type, {}};
+    std::string want = p.type == Type::Bool ? "true or false"
+                       : p.type == Type::Int ? "an integer"
+                       : p.type == Type::Float ? "a number"
+                                               : "an array of " + std::to_string(n) + " numbers";
+    if (p.type == Type::Bool) {
+        if (!value.is_boolean()) return "expected " + want;
+        out.v[0] = value.get<bool>() ? 1 : 0;
+        return {};
+    }
+    std::vector<double> vals;
+    if (n == 1) {
+        if (!value.is_number()) return "expected " + want;
+        vals.push_back(value.get<double>());
+    } else {
+        if (!value.is_array() || static_cast<int>(value.size()) != n)
+            return "expected " + want + (value.is_number() ? " (write [x, x, x] for a grey)" : "");
+        for (const auto& x : value) {
+            if (!x.is_number()) return "expected " + want;
+            vals.push_back(x.get<double>());
+        }
+    }
+    for (int k = 0; k < n; ++k) {
+        double v = vals[k];
+        if (!std::isfinite(v)) return "value is not finite";
+        if (p.type == Type::Int && (v != std::floor(v) || std::fabs(v) > 2147483647.0)) return "expected " + want;
+        if ((p.lo && v < p.lo->v[0]) || (p.hi && v > p.hi->v[0]))
+            return format_number(v, false) + " is outside the range [" + p.lo->to_string() + ", " + p.hi->to_string() + "]";
+        out.v[k] = p.type == Type::Int ? v : static_cast<float>(v);
+    }
+    return {};
+}
+
+CompiledMaterial compile_material(const Scene& scene, const std::string& key, const MaterialRef& ref,
+                                  const MaterialOptions& opts, std::ostream& diag) {
+    const std::string where = "/materials/" + key;
+    std::vector<SourceInput> stdlib;
+    for (const auto& s : stdlib_sources()) stdlib.push_back({s.name, s.text});
+    std::vector<SourceInput> user;
+    if (!ref.is_stdlib()) {
+        std::ifstream in(ref.file);
+        if (!in) throw SceneError("error: " + where + "/shader: cannot read '" + ref.file.string() + "'");
+        std::ostringstream s;
+        s << in.rdbuf();
+        std::error_code ec;
+        auto rel = std::filesystem::relative(ref.file, std::filesystem::current_path(), ec);
+        user.push_back({ec || rel.empty() ? ref.file.string() : rel.string(), s.str()});
+    }
+    Compilation comp;
+    bool ok = comp.load(user, stdlib);
+    comp.diagnostics().render(diag);
+    if (!ok) throw SceneError("error: " + where + "/shader: the material does not compile");
+    const MaterialDecl* decl = nullptr;
+    if (ref.is_stdlib()) {
+        decl = comp.find_material(ref.stdlib);
+        if (!decl) {
+            std::string best = closest_match(ref.stdlib, comp.material_names());
+            throw SceneError("error: " + where + "/shader: no stdlib material named '" + ref.stdlib + "'" +
+                             (best.empty() ? "" : "; did you mean '" + best + "'?"));
+        }
+    } else {
+        auto mats = comp.user_materials();
+        if (mats.empty()) throw SceneError("error: " + where + "/shader: '" + ref.file.string() + "' declares no material");
+        decl = mats.front();
+    }
+    CompiledMaterial out;
+    out.name = key;
+    out.shader = decl->name;
+    Module m = comp.lower(*decl);
+
+    // scene parameter values, checked against the declarations
+    out.params.reserve(m.params.size());
+    for (const auto& p : m.params) out.params.push_back(p.def);
+    for (const auto& [pname, value] : ref.params.items()) {
+        auto it = std::find_if(m.params.begin(), m.params.end(), [&](const IrParam& p) { return p.name == pname; });
+        if (it == m.params.end()) {
+            std::vector<std::string> names;
+            for (const auto& p : m.params) names.push_back(p.name);
+            std::string best = closest_match(pname, names);
+            std::string list;
+            for (const auto& nm : names) list += (list.empty() ? "" : ", ") + nm;
+            throw SceneError("error: " + where + "/params/" + pname + ": material '" + decl->name + "' has no parameter '" +
+                             pname + "'" + (best.empty() ? "" : "; did you mean '" + best + "'?") +
+                             " (parameters: " + (list.empty() ? "none" : list) + ")");
+        }
+        Constant c;
+        std::string err = bind_param(*it, value, c);
+        if (!err.empty())
+            throw SceneError("error: " + where + "/params/" + pname + ": " + err + " (parameter '" + pname + "' of material '" +
+                             decl->name + "' is " + std::string(type_name(it->type)) + ")");
+        out.params[static_cast<size_t>(it - m.params.begin())] = c;
+    }
+
+    bool has_env = false;
+    for (const auto& l : scene.lights) has_env |= l.type == LightType::Environment;
+    if (m.form == MaterialForm::Brdf) m = wrap_brdf(m, {true, true, has_env ? opts.env_samples : 0});
+    run_passes(m, {"inline"}, true);
+    out.ops_before = count_ops(m);
+    if (auto err = run_passes(m, optimization_pipeline(opts.opt_level), true); !err.empty())
+        throw std::runtime_error("internal error: " + err);
+    out.ops_after = count_ops(m);
+    out.program = interp::compile(m, out.params);
+    out.module = std::move(m);
+    return out;
+}
+
+}  // namespace lobe

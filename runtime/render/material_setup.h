@@ -1,0 +1,39 @@
+// From a scene's material reference to a program the interpreter runs: compile the lobe source
+// (a stdlib name or a file), check and bind the scene's parameter values, wrap a brdf-form
+// material in the reflection equation, optimize, and compile to the batched interpreter.
+#pragma once
+#include <iosfwd>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "lang/ir/ir.h"
+#include "runtime/interp/program.h"
+#include "runtime/scene/scene.h"
+
+namespace lobe {
+
+struct MaterialOptions {
+    int env_samples = 64;  // directions for the environment integral (brdf form)
+    int opt_level = 2;
+};
+
+struct CompiledMaterial {
+    std::string name;          // the scene's key
+    std::string shader;        // the lobe material's name
+    Module module;             // after wrapping and optimization (what both back ends run)
+    std::vector<Constant> params;
+    interp::Program program;
+    int ops_before = 0, ops_after = 0;
+};
+
+// Throws SceneError (bad parameter values, unknown material) with a message naming the JSON path;
+// lobe compile errors are rendered to `diag` and reported as a SceneError too.
+CompiledMaterial compile_material(const Scene& scene, const std::string& key, const MaterialRef& ref,
+                                  const MaterialOptions& opts, std::ostream& diag);
+
+// Converts a scene JSON value to a constant of the parameter's type, checking the range.
+// Returns an error message (empty when fine).
+std::string bind_param(const IrParam& p, const nlohmann::json& value, Constant& out);
+
+}  // namespace lobe

@@ -1,0 +1,54 @@
+// The CPU renderer: a scene whose materials are lobe scripts, drawn by the tile rasterizer with
+// every visible sample shaded by the batched interpreter. docs/rendering.md describes the
+// conventions (shading rates, two-sided shading, the globals each rate provides).
+#pragma once
+#include <functional>
+#include <iosfwd>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "runtime/raster/raster.h"
+#include "runtime/render/material_setup.h"
+#include "runtime/scene/scene.h"
+
+namespace lobe {
+
+struct RenderOptions {
+    std::optional<Shading> shading;   // overrides the scene and every object
+    std::optional<int> samples, width, height;
+    int threads = 0;                  // 0: all cores
+    int env_samples = 64;             // directions for an environment light
+    bool cull_back = false;
+    std::function<void(int done, int total)> progress;  // tiles done (called from worker threads)
+};
+
+struct RenderStats {
+    raster::FrameStats frame;
+    size_t triangles = 0;
+    size_t vertices_shaded = 0;   // Gouraud
+    size_t faces_shaded = 0;      // flat
+    double compile_ms = 0, mesh_ms = 0, vertex_ms = 0, total_ms = 0;
+    std::vector<std::string> materials;  // "key (shader): ops before -> after"
+};
+
+struct RenderResult {
+    raster::Framebuffer image;
+    RenderStats stats;
+};
+
+// A custom shading function can replace the interpreter for a material (the C++ baseline of the
+// benchmark uses this). It receives the filled globals for `count` lanes and writes rgb.
+struct ShadingGlobals {
+    int count = 0;
+    const float* P[3] = {};
+    const float* N[3] = {};
+    const float* V[3] = {};
+};
+using NativeShader = std::function<void(const ShadingGlobals&, float* const rgb[3])>;
+
+// Throws SceneError for bad scenes (messages start with `scene_name`), ImageError never.
+RenderResult render_scene(const Scene& scene, const std::string& scene_name, const RenderOptions& opts,
+                          std::ostream& diag, const NativeShader* native = nullptr);
+
+}  // namespace lobe

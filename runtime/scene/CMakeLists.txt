@@ -1,0 +1,18 @@
+# lobe_scene: scene files (JSON), cameras, lights, built-in and OBJ meshes. Independent of lang/.
+add_library(lobe_scene STATIC
+  build_mesh.cpp
+  camera.cpp
+  json_reader.cpp
+  light.cpp
+  mesh.cpp
+  normals.cpp
+  obj_loader.cpp
+  primitives.cpp
+  scene_parse.cpp
+  scene_write.cpp
+  transform.cpp)
+target_include_directories(lobe_scene PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_features(lobe_scene PUBLIC cxx_std_20)
+target_link_libraries(lobe_scene
+  PUBLIC glm::glm nlohmann_json::nlohmann_json
+  PRIVATE tinyobjloader::tinyobjloader)

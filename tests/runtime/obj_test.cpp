@@ -1,0 +1,101 @@
+// OBJ loading (tinyobjloader) with and without normals; the shipped example meshes.
+#include "mesh_test_util.h"
+
+#include "runtime/scene/obj_loader.h"
+#include "runtime/scene/scene_error.h"
+
+#include <filesystem>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <string>
+#include <unistd.h>
+
+namespace lobe {
+namespace {
+
+namespace fs = std::filesystem;
+const fs::path kMeshes = fs::path(LOBE_SOURCE_DIR) / "examples" / "meshes";
+
+fs::path write_temp(const std::string& name, const std::string& text) {
+    fs::path dir = fs::temp_directory_path() / ("lobe_obj_test_" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    std::ofstream(dir / name) << text;
+    return dir / name;
+}
+
+TEST(Obj, TetrahedronWithoutNormals) {
+    Mesh m = load_obj(kMeshes / "tetrahedron.obj");
+    EXPECT_EQ(m.vertex_count(), 4u);
+    EXPECT_EQ(m.triangle_count(), 4u);
+    EXPECT_TRUE(m.uvs.empty());
+    EXPECT_TRUE(m.tangents.empty());
+    // Regular and centred: by symmetry the angle-weighted normal points straight away from the centre.
+    for (size_t i = 0; i < 4; ++i)
+        EXPECT_LT(glm::length(m.normals[i] - glm::normalize(m.positions[i])), 1e-6f);
+    EXPECT_EQ(test::open_edges(m), 0);
+    EXPECT_GT(test::signed_volume(m), 0.0);
+}
+
+TEST(Obj, CubeWithNormalsAndUvs) {
+    Mesh m = load_obj(kMeshes / "cube.obj");
+    EXPECT_EQ(m.vertex_count(), 24u);   // 8 positions x 3 faces each: distinct (v, vt, vn) triples
+    EXPECT_EQ(m.triangle_count(), 12u); // quads triangulated
+    EXPECT_EQ(m.uvs.size(), 24u);
+    ASSERT_EQ(m.tangents.size(), 24u);
+    for (size_t i = 0; i < 24; ++i) {
+        // The file's normals are axis-aligned; each is the face's outward direction.
+        const glm::vec3& n = m.normals[i];
+        EXPECT_EQ(std::abs(n.x) + std::abs(n.y) + std::abs(n.z), 1.0f);
+        EXPECT_EQ(glm::dot(n, m.positions[i]), 0.5f);
+        EXPECT_EQ(glm::dot(n, glm::vec3(m.tangents[i])), 0.0f);
+    }
+    EXPECT_EQ(test::misoriented_triangles(m), 0);
+    EXPECT_EQ(test::open_edges(m), 0);
+    EXPECT_NEAR(test::signed_volume(m), 1.0, 1e-6);
+}
+
+TEST(Obj, BlobIsClosedAndSmooth) {
+    Mesh m = load_obj(kMeshes / "blob.obj");
+    EXPECT_EQ(m.vertex_count(), 162u);
+    EXPECT_EQ(m.triangle_count(), 320u);
+    EXPECT_EQ(test::open_edges(m), 0);
+    EXPECT_GT(test::signed_volume(m), 0.0);
+    EXPECT_EQ(test::non_unit_normals(m), 0);
+    EXPECT_EQ(test::misoriented_triangles(m), 0);
+}
+
+TEST(Obj, MixedNormalsAreRegeneratedAndDegenerateFacesAreHarmless) {
+    // One face has normals, one has none, one is degenerate (two equal corners): all normals are
+    // generated, none is NaN.
+    fs::path p = write_temp("mixed.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nvn 0 0 -1\n"
+                                         "f 1//1 2//1 3//1\nf 2 4 3\nf 1 1 4\n");
+    Mesh m = load_obj(p);
+    EXPECT_EQ(test::non_unit_normals(m), 0);
+    for (const glm::vec3& n : m.normals) EXPECT_EQ(n, glm::vec3(0, 0, 1)); // from the winding, not the file
+}
+
+TEST(Obj, MergesShapes) {
+    fs::path p = write_temp(
+        "two.obj", "o a\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\no b\nv 0 0 1\nv 1 0 1\nv 0 1 1\nf 4 5 6\n");
+    Mesh m = load_obj(p);
+    EXPECT_EQ(m.triangle_count(), 2u);
+    EXPECT_EQ(m.vertex_count(), 6u);
+}
+
+TEST(Obj, Errors) {
+    try {
+        load_obj(kMeshes / "missing.obj");
+        FAIL() << "no error";
+    } catch (const SceneError& e) {
+        EXPECT_NE(std::string(e.what()).find((kMeshes / "missing.obj").string() + ": error: "),
+                  std::string::npos)
+            << e.what();
+    }
+    fs::path p = write_temp("bad.obj", "v 0 0 0\nv 1 0 0\nf 1 2 9\n");
+    EXPECT_THROW(load_obj(p), SceneError);
+    p = write_temp("empty.obj", "v 0 0 0\n");
+    EXPECT_THROW(load_obj(p), SceneError);
+}
+
+} // namespace
+} // namespace lobe
