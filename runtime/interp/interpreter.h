@@ -6,7 +6,7 @@
 #include <span>
 #include <vector>
 
-#include "runtime/interp/lights.h"
+#include "runtime/scene/light_sample.h"
 #include "runtime/interp/program.h"
 
 namespace lobe::interp {

@@ -118,19 +118,7 @@ FrameConsts frame_consts(const Scene& scene) {
         switch (l.type) {
         case LightType::Ambient: fc.ambient += l.radiance(); break;
         case LightType::Environment: fc.environment += l.radiance(); break;
-        default: {
-            LightDesc d;
-            d.kind = l.type == LightType::Directional ? LightDesc::Kind::Directional
-                     : l.type == LightType::Point     ? LightDesc::Kind::Point
-                                                      : LightDesc::Kind::Spot;
-            d.position = l.position;
-            d.direction = glm::normalize(l.direction);
-            d.radiance = l.radiance();
-            d.inverse_square = l.attenuation == Attenuation::InverseSquare;
-            d.cos_outer = std::cos(glm::radians(l.angle));
-            d.cos_inner = std::cos(glm::radians(l.inner_angle));
-            fc.lights.push_back(d);
-        }
+        default: fc.lights.push_back(l.desc()); break;
         }
     }
     fc.ortho = scene.camera.type == Projection::Orthographic;

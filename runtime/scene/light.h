@@ -4,6 +4,8 @@
 
 #include <glm/glm.hpp>
 
+#include "runtime/scene/light_sample.h"
+
 namespace lobe {
 
 enum class LightType { Directional, Point, Spot, Ambient, Environment };
@@ -27,6 +29,8 @@ struct Light {
     };
 
     glm::vec3 radiance() const { return color * intensity; }
+    // The shading description of a directional, point or spot light (light_sample.h).
+    LightDesc desc() const;
     // Directional, point and spot lights only (ambient/environment have no direction).
     Sample illuminate(const glm::vec3& p) const;
     // Smooth spot falloff for the cosine of the angle between the spot axis and the ray to the point.

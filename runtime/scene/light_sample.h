@@ -1,6 +1,7 @@
-// What a light delivers to a shading point: the one definition used by the interpreter, the
-// hand-written C++ baseline and (reproduced) the GLSL back end. Arithmetic goes through lobe's
-// op semantics, so a light exactly at the point gives L = 0 and no NaN.
+// What a light delivers to a shading point: the one definition, used by the scene's Light, the
+// interpreter's light loop, the hand-written C++ baseline and (transcribed) the GLSL back end.
+// Arithmetic goes through lobe's op semantics: a light exactly at the point gives L = 0 and, for
+// inverse-square attenuation, 1/0 = 0 (lobe's division), so never NaN or inf.
 #pragma once
 #include <glm/glm.hpp>
 #include <limits>
