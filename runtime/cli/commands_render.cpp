@@ -1,5 +1,6 @@
 // lobe render: draw a scene with the CPU renderer and write the image.
 #include <CLI/CLI.hpp>
+#include <atomic>
 #include <cstdio>
 #include <iostream>
 #include <unistd.h>
@@ -38,6 +39,18 @@ void add_render_command(CLI::App& app, const CommonOptions& common, int& exit_co
             opts.threads = threads;
             opts.env_samples = env_samples;
             opts.cull_back = cull_back;
+            // a progress bar on stderr when it is a terminal (quiet otherwise)
+            std::atomic<int> shown{-1};
+            if (isatty(2) && !quiet)
+                opts.progress = [&shown](int done, int total) {
+                    int pct = static_cast<int>(100LL * done / total);
+                    int prev = shown.load();
+                    if (pct > prev && shown.compare_exchange_strong(prev, pct)) {
+                        int bar = pct * 30 / 100;
+                        std::fprintf(stderr, "\r[%.*s%*s] %3d%%", bar, "==============================", 30 - bar, "", pct);
+                        if (done == total) std::fprintf(stderr, "\r%*s\r", 40, "");
+                    }
+                };
             RenderResult r = render_scene(scene, scene_path, opts, std::cerr);
             write_image(out_path, r.image.width, r.image.height, r.image.rgb.data());
             if (!quiet) {

@@ -119,14 +119,7 @@ void Frame::exec(uint32_t begin, uint32_t end, uint32_t* mask, int depth, LoopSt
                 }
                 float* dist = p_.light_distance == kNoSlot ? nullptr : slot(p_.light_distance);
                 for (const LightDesc& l : lights_) {
-                    for (int i = 0; i < n; ++i) {
-                        LightSample s = sample_light(l, px[i], py[i], pz[i]);
-                        for (int c = 0; c < 3; ++c) {
-                            if (L[c]) L[c][i] = s.L[c];
-                            if (col[c]) col[c][i] = s.color[c];
-                        }
-                        if (dist) dist[i] = s.distance;
-                    }
+                    sample_light_batch(l, n, px, py, pz, L, col, dist);
                     if (!pass(pc + 1, in.end)) break;
                 }
             }

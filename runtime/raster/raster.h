@@ -58,6 +58,8 @@ struct RasterOptions {
     int threads = 0;            // 0: std::thread::hardware_concurrency()
     int tile_size = 0;          // tile side in pixels; 0: chosen from samples (the image never depends on it)
     glm::vec3 background{0.0f}; // linear RGB of samples no triangle covers
+    // Called after each tile, from the worker that finished it (so possibly concurrently).
+    std::function<void(int tiles_done, int tiles_total)> progress;
 };
 
 // Linear float RGB image, rows top to bottom, 3 floats per pixel.

@@ -4,6 +4,8 @@
 // any number of threads.
 #include "runtime/raster/raster.h"
 
+#include <atomic>
+
 #include "runtime/raster/clip.h"
 #include "runtime/raster/parallel.h"
 #include "runtime/raster/setup.h"
@@ -187,8 +189,11 @@ FrameStats Rasterizer::render(Framebuffer& out, std::span<const DrawCall> draws,
         workers.push_back(std::make_unique<TileWorker>(int(workers.size())));
     for (int t = 0; t < threads; ++t) workers[size_t(t)]->prepare(f);
     std::vector<TileStats> tile_stats(static_cast<size_t>(threads));
-    parallel_for(threads, f.tiles_x * f.tiles_y, [&](int tile, int thread) {
+    const int tile_total = f.tiles_x * f.tiles_y;
+    std::atomic<int> tiles_done{0};
+    parallel_for(threads, tile_total, [&](int tile, int thread) {
         workers[size_t(thread)]->run(tile, tile_stats[size_t(thread)]);
+        if (opt.progress) opt.progress(++tiles_done, tile_total);
     });
     for (const TileStats& s : tile_stats) {
         stats.samples_covered += s.covered;

@@ -117,9 +117,14 @@ CompiledMaterial compile_material(const Scene& scene, const std::string& key, co
         out.params[static_cast<size_t>(it - m.params.begin())] = c;
     }
 
-    bool has_env = false;
-    for (const auto& l : scene.lights) has_env |= l.type == LightType::Environment;
-    if (m.form == MaterialForm::Brdf) m = wrap_brdf(m, {true, true, has_env ? opts.env_samples : 0});
+    // the reflection equation's terms for the light kinds the scene has (the others are zero)
+    bool has_env = false, has_ambient = false, has_lights = false;
+    for (const auto& l : scene.lights) {
+        has_env |= l.type == LightType::Environment;
+        has_ambient |= l.type == LightType::Ambient;
+        has_lights |= l.type == LightType::Directional || l.type == LightType::Point || l.type == LightType::Spot;
+    }
+    if (m.form == MaterialForm::Brdf) m = wrap_brdf(m, {has_ambient, has_lights, has_env ? opts.env_samples : 0});
     run_passes(m, {"inline"}, true);
     out.ops_before = count_ops(m);
     if (auto err = run_passes(m, optimization_pipeline(opts.opt_level), true); !err.empty())

@@ -346,6 +346,7 @@ RenderResult render_scene(const Scene& scene, const std::string& scene_name, con
     ro.samples = samples;
     ro.threads = threads;
     ro.background = scene.image.background;
+    ro.progress = opts.progress;
     st.frame = raster::render(res.image, calls, ro);
     st.total_ms = ms_since(t0);
     return res;

@@ -44,4 +44,36 @@ inline LightSample sample_light(const LightDesc& l, float px, float py, float pz
     return {{L[0], L[1], L[2]}, l.radiance * atten, dist};
 }
 
+// sample_light for `n` points at once (SoA), with the light's kind decided once, not per point.
+// Lane by lane it performs exactly the operations of sample_light, so the results are identical.
+// Any output pointer may be null.
+inline void sample_light_batch(const LightDesc& l, int n, const float* px, const float* py, const float* pz, float* const L[3],
+                               float* const color[3], float* dist) {
+    if (l.kind == LightDesc::Kind::Directional) {
+        for (int c = 0; c < 3; ++c) {
+            if (L[c])
+                for (int i = 0; i < n; ++i) L[c][i] = -l.direction[c];
+            if (color[c])
+                for (int i = 0; i < n; ++i) color[c][i] = l.radiance[c];
+        }
+        if (dist)
+            for (int i = 0; i < n; ++i) dist[i] = std::numeric_limits<float>::infinity();
+        return;
+    }
+    const bool spot = l.kind == LightDesc::Kind::Spot;
+    for (int i = 0; i < n; ++i) {
+        float d[3] = {l.position.x - px[i], l.position.y - py[i], l.position.z - pz[i]};
+        float len = sem::length(d, 3);
+        float u[3];
+        sem::normalize(d, u, 3);
+        float atten = l.inverse_square ? sem::div(1.0f, len * len) : 1.0f;
+        if (spot) atten *= spot_falloff(l, -(u[0] * l.direction.x + u[1] * l.direction.y + u[2] * l.direction.z));
+        for (int c = 0; c < 3; ++c) {
+            if (L[c]) L[c][i] = u[c];
+            if (color[c]) color[c][i] = l.radiance[c] * atten;
+        }
+        if (dist) dist[i] = len;
+    }
+}
+
 }  // namespace lobe

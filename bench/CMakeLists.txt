@@ -1,0 +1,8 @@
+# Benchmarks (not tests): `make bench` runs them. They print ratios against a baseline run side by side.
+add_executable(bench_interp_vs_cpp interp_vs_cpp.cpp)
+target_link_libraries(bench_interp_vs_cpp PRIVATE lobe_render)
+target_compile_options(bench_interp_vs_cpp PRIVATE -O3)
+if(LOBE_NATIVE)
+  target_compile_options(bench_interp_vs_cpp PRIVATE -march=native)
+endif()
+target_compile_definitions(bench_interp_vs_cpp PRIVATE LOBE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,104 @@
+// The same scene, drawn by the same rasterizer, shaded once by the batched interpreter running the
+// stdlib's blinn_phong and once by that material written by hand in C++ (the baseline). Prints
+// the median frame times and their ratio (interpreted / C++). Usage:
+//   bench_interp_vs_cpp [--runs N] [--threads T] [--width W --height H] [--segments S]
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "lang/ir/semantics.h"
+#include "runtime/render/render.h"
+
+using namespace lobe;
+
+namespace {
+
+std::string scene_json(int width, int height, int segments) {
+    std::ostringstream s;
+    s << R"({ "image": { "width": )" << width << R"(, "height": )" << height << R"( },
+  "camera": { "type": "perspective", "eye": [0, 0.6, 3.2], "target": [0, 0, 0], "fov": 45 },
+  "lights": [ { "type": "point", "position": [3, 3, 3], "color": [1, 0.4, 0.4], "intensity": 20 },
+              { "type": "point", "position": [-3, 2, 3], "color": [0.4, 1, 0.4], "intensity": 20 },
+              { "type": "point", "position": [0, 4, -2], "color": [0.4, 0.4, 1], "intensity": 20 } ],
+  "materials": { "m": { "shader": "blinn_phong", "params": { "kd": [0.6, 0.6, 0.6], "ks": [0.3, 0.3, 0.3], "shininess": 64 } } },
+  "objects": [ { "mesh": "sphere", "segments": )" << segments << R"(, "rings": )" << segments / 2 << R"(, "material": "m" },
+               { "mesh": "plane", "size": 6, "material": "m", "transform": { "translate": [0, -1, 0] } } ] })";
+    return s.str();
+}
+
+// blinn_phong by hand: kd/pi + ks (n+8)/(8 pi) max(N.H, 0)^n, summed over the lights with max(N.L, 0).
+// It uses the same light definition and the same semantics functions, so the pixels agree.
+void blinn_phong_cpp(const Scene& scene, const ShadingGlobals& g, float* const rgb[3]) {
+    const glm::vec3 kd(0.6f), ks(0.3f);
+    const float n = 64.0f, pi = 3.14159265f;
+    const float norm = (n + 8.0f) / (8.0f * pi);
+    static thread_local std::vector<LightDesc> lights;
+    if (lights.empty())
+        for (const Light& l : scene.lights) lights.push_back(l.desc());
+    for (int i = 0; i < g.count; ++i) {
+        float N[3] = {g.N[0][i], g.N[1][i], g.N[2][i]}, V[3] = {g.V[0][i], g.V[1][i], g.V[2][i]};
+        float c[3] = {0, 0, 0};
+        for (const LightDesc& l : lights) {
+            LightSample s = sample_light(l, g.P[0][i], g.P[1][i], g.P[2][i]);
+            float L[3] = {s.L.x, s.L.y, s.L.z}, h[3] = {L[0] + V[0], L[1] + V[1], L[2] + V[2]}, H[3];
+            sem::normalize(h, H, 3);
+            float lobe = norm * sem::pow(sem::max(sem::dot(N, H, 3), 0.0f), n);
+            float ndl = sem::max(sem::dot(N, L, 3), 0.0f);
+            for (int k = 0; k < 3; ++k) c[k] += s.color[k] * (kd[k] / pi + ks[k] * lobe) * ndl;
+        }
+        for (int k = 0; k < 3; ++k) rgb[k][i] = c[k];
+    }
+}
+
+double median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    int runs = 7, threads = 0, width = 1920, height = 1080, segments = 140;
+    for (int i = 1; i + 1 < argc; i += 2) {
+        std::string a = argv[i];
+        int v = std::atoi(argv[i + 1]);
+        if (a == "--runs") runs = v;
+        else if (a == "--threads") threads = v;
+        else if (a == "--width") width = v;
+        else if (a == "--height") height = v;
+        else if (a == "--segments") segments = v;
+    }
+    Scene scene = parse_scene(scene_json(width, height, segments), LOBE_SOURCE_DIR, "bench.json");
+    RenderOptions opts;
+    opts.threads = threads;
+    std::ostringstream diag;
+    NativeShader native = [&](const ShadingGlobals& g, float* const rgb[3]) { blinn_phong_cpp(scene, g, rgb); };
+
+    // warm-up (page faults, first allocations), then interleaved runs
+    RenderResult a = render_scene(scene, "bench.json", opts, diag);
+    RenderResult b = render_scene(scene, "bench.json", opts, diag, &native);
+    double max_diff = 0;
+    for (size_t k = 0; k < a.image.rgb.size(); ++k) max_diff = std::max<double>(max_diff, std::fabs(a.image.rgb[k] - b.image.rgb[k]));
+    std::vector<double> t_interp, t_cpp, s_interp, s_cpp;
+    for (int r = 0; r < runs; ++r) {
+        RenderResult ri = render_scene(scene, "bench.json", opts, diag);
+        RenderResult rc = render_scene(scene, "bench.json", opts, diag, &native);
+        t_interp.push_back(ri.stats.frame.total_ms);
+        t_cpp.push_back(rc.stats.frame.total_ms);
+        s_interp.push_back(ri.stats.frame.shade_ms);
+        s_cpp.push_back(rc.stats.frame.shade_ms);
+    }
+    std::printf("scene: %dx%d, %zu triangles, 3 point lights, blinn_phong; %llu samples shaded; %d threads; %d runs\n", width,
+                height, a.stats.triangles, static_cast<unsigned long long>(a.stats.frame.samples_shaded), a.stats.frame.threads,
+                runs);
+    std::printf("max |interpreted - C++| over the image: %g\n", max_diff);
+    std::printf("frame (raster + shade + resolve), median: interpreted %.1f ms, C++ %.1f ms, ratio %.3f\n", median(t_interp),
+                median(t_cpp), median(t_interp) / median(t_cpp));
+    std::printf("shading only (summed over threads), median: interpreted %.1f ms, C++ %.1f ms, ratio %.3f\n", median(s_interp),
+                median(s_cpp), median(s_interp) / median(s_cpp));
+    return 0;
+}
