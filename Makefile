@@ -11,6 +11,7 @@ BUILD_TYPE ?= Release
 JOBS       ?= $(shell nproc 2>/dev/null || echo 2)
 LOBE       := $(BUILD)/lobe
 DEMO       ?= examples/materials/plastic.lobe
+DEMO_SCENE ?= examples/scenes/three_lights.json
 
 .PHONY: all deps configure build demo test bench format clean
 
@@ -38,14 +39,15 @@ build: configure
 demo: build
 	@mkdir -p out
 	$(LOBE) check stdlib/*.lobe examples/materials/*.lobe
+	$(LOBE) render $(DEMO_SCENE) -o out/demo.png
 	$(LOBE) ir $(DEMO) -O2 -o out/demo.ir
-	@echo "lobe: wrote out/demo.ir"; cat out/demo.ir
+	@echo "lobe: wrote out/demo.png and out/demo.ir"
 
 test: build
 	@cd $(BUILD) && MESA_SHADER_CACHE_DISABLE=true ctest --output-on-failure -j $(JOBS)
 
 bench: build
-	@echo "no benchmarks yet"
+	@MESA_SHADER_CACHE_DISABLE=true $(BUILD)/bench/bench_interp_vs_cpp --runs 7
 
 format:
 	@clang-format -i $$(git ls-files '*.cpp' '*.h')

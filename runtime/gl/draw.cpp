@@ -118,51 +118,63 @@ void set_state(const DrawOptions& options, int width, int height) {
 
 DrawResult draw(const Program& program, std::span<const Mesh> meshes, std::span<const Uniform> uniforms,
                 const DrawOptions& options, std::span<const UniformBuffer> buffers) {
+    const Pass pass{&program, meshes, uniforms, buffers};
+    return draw(std::span<const Pass>(&pass, 1), options);
+}
+
+DrawResult draw(std::span<const Pass> passes, const DrawOptions& options) {
     DrawResult result;
     const Clock::time_point start = Clock::now();
     Clock::time_point mark = start;
     if (!Context::get(&result.error)) return result;
-    if (!program.ok()) {
-        result.error = "program did not compile: " + program.log();
-        return result;
-    }
+    for (const Pass& p : passes)
+        if (!p.program || !p.program->ok()) {
+            result.error = "program did not compile: " + (p.program ? p.program->log() : std::string("(none)"));
+            return result;
+        }
     const int k = options.samples_per_axis;
     if (options.width < 1 || options.height < 1 || k < 1) {
         result.error = "width, height and samples_per_axis must be positive";
         return result;
     }
-    for (size_t i = 0; i < meshes.size(); ++i) {
-        result.error = check_mesh(meshes[i], i);
-        if (!result.error.empty()) return result;
-    }
+    for (const Pass& p : passes)
+        for (size_t i = 0; i < p.meshes.size(); ++i) {
+            result.error = check_mesh(p.meshes[i], i);
+            if (!result.error.empty()) return result;
+        }
     while (glGetError() != GL_NO_ERROR) {
     } // errors left by earlier callers are not ours
 
     const int width = options.width * k, height = options.height * k;
     if (!detail::shared_render_target().bind(width, height, result.error)) return result;
-    std::vector<GpuMesh> gpu;
-    gpu.reserve(meshes.size());
-    for (const Mesh& mesh : meshes) gpu.push_back(upload(mesh));
-    detail::BoundUniforms bound;
-    if (!detail::bind_uniforms(program.id(), uniforms, buffers, bound, result.error)) return result;
-    result.inactive_uniforms = std::move(bound.inactive);
+    std::vector<std::vector<GpuMesh>> gpu(passes.size());
+    for (size_t p = 0; p < passes.size(); ++p)
+        for (const Mesh& mesh : passes[p].meshes) gpu[p].push_back(upload(mesh));
     result.times.upload_ms = ms_since(mark);
 
     set_state(options, width, height);
-    glUseProgram(program.id());
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    for (const GpuMesh& m : gpu) {
-        glBindVertexArray(m.vao.get());
-        if (m.indexed)
-            glDrawElements(GL_TRIANGLES, m.count, GL_UNSIGNED_INT, nullptr);
-        else
-            glDrawArrays(GL_TRIANGLES, 0, m.count);
+    bool first = false;
+    for (size_t p = 0; p < passes.size(); ++p) {
+        const Program& program = *passes[p].program;
+        glUseProgram(program.id());
+        detail::BoundUniforms bound;
+        if (!detail::bind_uniforms(program.id(), passes[p].uniforms, passes[p].buffers, bound, result.error)) return result;
+        for (auto& name : bound.inactive) result.inactive_uniforms.push_back(std::move(name));
+        for (const GpuMesh& m : gpu[p]) {
+            glBindVertexArray(m.vao.get());
+            if (m.indexed)
+                glDrawElements(GL_TRIANGLES, m.count, GL_UNSIGNED_INT, nullptr);
+            else
+                glDrawArrays(GL_TRIANGLES, 0, m.count);
+        }
+        first = first || program.draw_count() == 0;
+        program.count_draw();
     }
     glBindVertexArray(0);
     glUseProgram(0);
     glFinish();
-    result.times.first_draw = program.draw_count() == 0;
-    program.count_draw();
+    result.times.first_draw = first;
     result.times.render_ms = ms_since(mark);
 
     // Reused between calls: allocating and faulting in 33 MB per 1080p frame would cost more than the copy.

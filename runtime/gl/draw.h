@@ -62,4 +62,14 @@ struct DrawResult {
 DrawResult draw(const Program& program, std::span<const Mesh> meshes, std::span<const Uniform> uniforms,
                 const DrawOptions& options, std::span<const UniformBuffer> buffers = {});
 
+// Several programs into one frame (one clear, one depth buffer): a scene whose objects have
+// different materials. Passes are drawn in order, as one draw() would draw its meshes.
+struct Pass {
+    const Program* program = nullptr;
+    std::span<const Mesh> meshes;
+    std::span<const Uniform> uniforms;
+    std::span<const UniformBuffer> buffers;
+};
+DrawResult draw(std::span<const Pass> passes, const DrawOptions& options);
+
 } // namespace lobe::gl
