@@ -11,7 +11,7 @@ BUILD_TYPE ?= Release
 JOBS       ?= $(shell nproc 2>/dev/null || echo 2)
 LOBE       := $(BUILD)/lobe
 DEMO       ?= examples/materials/plastic.lobe
-DEMO_SCENE ?= examples/scenes/three_lights.json
+DEMO_SCENE ?= examples/scenes/materials.json
 
 .PHONY: all deps configure build demo test bench format clean
 
@@ -48,6 +48,7 @@ test: build
 
 bench: build
 	@MESA_SHADER_CACHE_DISABLE=true $(BUILD)/bench/bench_interp_vs_cpp --runs 7
+	@$(BUILD)/bench/bench_specialize --runs 7
 
 format:
 	@clang-format -i $$(git ls-files '*.cpp' '*.h')

@@ -6,3 +6,8 @@ if(LOBE_NATIVE)
   target_compile_options(bench_interp_vs_cpp PRIVATE -march=native)
 endif()
 target_compile_definitions(bench_interp_vs_cpp PRIVATE LOBE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(bench_specialize specialize_speedup.cpp)
+target_link_libraries(bench_specialize PRIVATE lobe_render)
+target_compile_options(bench_specialize PRIVATE -O3)
+target_compile_definitions(bench_specialize PRIVATE LOBE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -75,6 +75,8 @@ int main(int argc, char** argv) {
     Scene scene = parse_scene(scene_json(width, height, segments), LOBE_SOURCE_DIR, "bench.json");
     RenderOptions opts;
     opts.threads = threads;
+    raster::Rasterizer rasterizer;  // reused: frames after the first pay no allocation
+    opts.rasterizer = &rasterizer;
     std::ostringstream diag;
     NativeShader native = [&](const ShadingGlobals& g, float* const rgb[3]) { blinn_phong_cpp(scene, g, rgb); };
 

@@ -12,6 +12,7 @@ namespace lobe {
 class Builder {
   public:
     explicit Builder(Function& f) : f_(f), cur_(&f.body) {}
+    Builder(Function& f, Region& r) : f_(f), cur_(&r) {}
 
     ValueId konst(const Constant& c) {
         Inst i = make(Op::Const, c.type, {});

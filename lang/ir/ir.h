@@ -5,6 +5,7 @@
 // there (structured dominance). docs/ir.md describes the text form printed by ir/print.h.
 #pragma once
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -90,6 +91,14 @@ template <class F> void for_each_inst(const Region& r, F&& f) {
         for (const auto& sub : inst.regions) for_each_inst(sub, f);
     }
 }
+
+// Copies `src` into `dst` as code of `into`: every result gets a new value of `into`, operands are
+// mapped through `vmap` (indexed by the source's value ids; filled as results are copied) and
+// variables are shifted by `var_base`. `hook` may take over an instruction (return true: it has
+// set vmap for the result itself and nothing is copied).
+using CloneHook = std::function<bool(const Inst&, Region& dst, std::vector<ValueId>& vmap)>;
+void clone_region(Function& into, const Region& src, Region& dst, std::vector<ValueId>& vmap, int var_base = 0,
+                  const CloneHook& hook = {});
 
 // Counts the uses of every value of `fn`.
 std::vector<uint32_t> count_uses(const Function& fn);

@@ -12,28 +12,6 @@ struct Inliner {
     std::vector<ValueId> replace;  // call result -> returned value
     bool changed = false;
 
-    // Copies `src` (from callee) into `dst`, mapping values and variables.
-    void clone_region(const Region& src, Region& dst, std::vector<ValueId>& vmap, int var_base, ValueId* ret_value) {
-        for (const Inst& in : src.insts) {
-            if (in.op == Op::Ret && ret_value) {
-                *ret_value = in.args.empty() ? 0 : vmap[in.args[0]];
-                continue;
-            }
-            Inst out = in;
-            for (ValueId& a : out.args) a = vmap[a];
-            if (in.result) {
-                out.result = caller.new_value(in.type);
-                vmap[in.result] = out.result;
-            }
-            if (in.op == Op::Load || in.op == Op::Store) out.imm = in.imm + var_base;
-            for (size_t r = 0; r < in.regions.size(); ++r) {
-                out.regions[r].insts.clear();
-                clone_region(in.regions[r], out.regions[r], vmap, var_base, nullptr);
-            }
-            dst.insts.push_back(std::move(out));
-        }
-    }
-
     void region(Region& r) {
         std::vector<Inst> out;
         out.reserve(r.insts.size());
@@ -50,8 +28,10 @@ struct Inliner {
             std::vector<ValueId> vmap(callee.values.size(), 0);
             for (size_t k = 0; k < callee.arg_count(); ++k) vmap[k + 1] = in.args[k];
             Region body;
-            ValueId ret = 0;
-            clone_region(callee.body, body, vmap, var_base, &ret);
+            clone_region(caller, callee.body, body, vmap, var_base);
+            // the callee ends in its only `ret` (lowering guarantees it): its operand is the call's value
+            ValueId ret = !body.insts.empty() && !body.insts.back().args.empty() ? body.insts.back().args[0] : 0;
+            body.insts.pop_back();
             for (auto& bi : body.insts) out.push_back(std::move(bi));
             if (in.result) {
                 replace.resize(caller.values.size(), 0);

@@ -15,6 +15,7 @@ bool promote_variables(Module& m);                // promote: forward stores to 
 bool fold_constants(Module& m);                   // fold: evaluate constant ops, exact identities, constant ifs
 bool eliminate_dead_code(Module& m);              // dce: unused pure values, dead variables, empty regions
 bool eliminate_common_subexpressions(Module& m);  // cse: reuse equal pure values in dominating scope
+bool remove_zero_terms(Module& m);                // zero: x*0, x+0, max(x,0) where proven exact
 
 // Shared by promote and dce: drops variables that are never loaded (and their stores).
 bool remove_dead_variables(Function& f);

@@ -10,6 +10,7 @@ const std::vector<PassInfo>& pass_registry() {
         {"fold", "evaluate ops on constants through the shared semantics; exact identities only", fold_constants},
         {"cse", "replace a pure op by an equal one that dominates it", eliminate_common_subexpressions},
         {"dce", "remove unused pure values, dead variables and empty control flow", eliminate_dead_code},
+        {"zero", "drop terms with a constant zero factor where value facts prove it exact", remove_zero_terms},
         {"fixpoint", "repeat promote, fold, cse, dce until nothing changes", nullptr},
     };
     return passes;

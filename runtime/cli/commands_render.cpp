@@ -15,7 +15,7 @@ void add_render_command(CLI::App& app, const CommonOptions& common, int& exit_co
     auto* cmd = app.add_subcommand("render", "Render a scene (JSON) with the CPU renderer and write an image");
     static std::string scene_path, out_path, shading;
     static int samples = 0, threads = 0, width = 0, height = 0, env_samples = 64;
-    static bool cull_back = false, quiet = false;
+    static bool cull_back = false, quiet = false, explain = false, no_specialize = false;
     cmd->add_option("scene", scene_path, "scene file (docs/scene.md)")->required()->check(CLI::ExistingFile);
     cmd->add_option("-o,--output", out_path, "output image: .png .jpg .tif (sRGB 8-bit), .exr .hdr (linear float)")->required();
     cmd->add_option("--shading", shading, "override every object's shading rate")->check(CLI::IsMember({"flat", "gouraud", "phong"}));
@@ -26,6 +26,8 @@ void add_render_command(CLI::App& app, const CommonOptions& common, int& exit_co
     cmd->add_option("--env-samples", env_samples, "directions for an environment light's integral")->check(CLI::Range(1, 4096));
     cmd->add_flag("--cull-back", cull_back, "do not draw back faces");
     cmd->add_flag("-q,--quiet", quiet, "no summary line");
+    cmd->add_flag("--explain", explain, "print, per material, the effects simulated and removed, op counts and globals needed");
+    cmd->add_flag("--no-specialize", no_specialize, "render with the generic shaders (same pixels; for tests and benchmarks)");
     cmd->callback([&] {
         try {
             Scene scene = load_scene(scene_path);
@@ -39,6 +41,7 @@ void add_render_command(CLI::App& app, const CommonOptions& common, int& exit_co
             opts.threads = threads;
             opts.env_samples = env_samples;
             opts.cull_back = cull_back;
+            opts.specialize = !no_specialize;
             // a progress bar on stderr when it is a terminal (quiet otherwise)
             std::atomic<int> shown{-1};
             if (isatty(2) && !quiet)
@@ -53,6 +56,8 @@ void add_render_command(CLI::App& app, const CommonOptions& common, int& exit_co
                 };
             RenderResult r = render_scene(scene, scene_path, opts, std::cerr);
             write_image(out_path, r.image.width, r.image.height, r.image.rgb.data());
+            if (explain)
+                for (const auto& line : r.stats.explain) std::cout << line << "\n";
             if (!quiet) {
                 const RenderStats& s = r.stats;
                 std::fprintf(stderr,

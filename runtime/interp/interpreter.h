@@ -6,7 +6,7 @@
 #include <span>
 #include <vector>
 
-#include "runtime/scene/light_sample.h"
+#include "lang/light_model.h"
 #include "runtime/interp/program.h"
 
 namespace lobe::interp {

@@ -14,8 +14,9 @@
 namespace lobe {
 
 struct MaterialOptions {
-    int env_samples = 64;  // directions for the environment integral (brdf form)
+    int env_samples = 64;   // directions for the environment integral (brdf form)
     int opt_level = 2;
+    bool specialize = true; // compile against the scene (lang/passes/specialize.h)
 };
 
 struct CompiledMaterial {
@@ -24,8 +25,18 @@ struct CompiledMaterial {
     Module module;             // after wrapping and optimization (what both back ends run)
     std::vector<Constant> params;
     interp::Program program;
-    int ops_before = 0, ops_after = 0;
+    int ops_before = 0, ops_after = 0;    // generic (inlined) and final instruction counts
+    std::vector<std::string> explain;    // what was kept and removed, for --explain
 };
+
+struct PreparedModule {
+    Module module;
+    int ops_before = 0, ops_after = 0;
+    std::vector<std::string> explain;
+};
+// Wraps a brdf-form module in the reflection equation for the scene's light kinds, inlines,
+// specializes it to the scene (unless opts.specialize is off) and optimizes it.
+PreparedModule prepare_for_scene(Module m, const Scene& scene, const std::vector<Constant>& params, const MaterialOptions& opts);
 
 // Throws SceneError (bad parameter values, unknown material) with a message naming the JSON path;
 // lobe compile errors are rendered to `diag` and reported as a SceneError too.

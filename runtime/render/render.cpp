@@ -194,6 +194,7 @@ RenderResult render_scene(const Scene& scene, const std::string& scene_name, con
     std::map<std::string, CompiledMaterial> mats;
     MaterialOptions mo;
     mo.env_samples = opts.env_samples;
+    mo.specialize = opts.specialize;
     for (const auto& obj : scene.objects) {
         if (mats.count(obj.material)) continue;
         try {
@@ -202,8 +203,12 @@ RenderResult render_scene(const Scene& scene, const std::string& scene_name, con
             throw SceneError(scene_name + ": " + e.what());
         }
     }
-    for (const auto& [k, m] : mats)
+    for (const auto& [k, m] : mats) {
         st.materials.push_back(k + " (" + m.shader + "): " + std::to_string(m.ops_before) + " -> " + std::to_string(m.ops_after) + " ops");
+        st.explain.push_back("material '" + k + "' (" + m.shader + "): " + std::to_string(m.ops_before) + " ops generic, " +
+                             std::to_string(m.ops_after) + " specialized");
+        for (const auto& e : m.explain) st.explain.push_back("  " + e);
+    }
     st.compile_ms = ms_since(t0);
 
     const FrameConsts fc = frame_consts(scene);
@@ -347,7 +352,7 @@ RenderResult render_scene(const Scene& scene, const std::string& scene_name, con
     ro.threads = threads;
     ro.background = scene.image.background;
     ro.progress = opts.progress;
-    st.frame = raster::render(res.image, calls, ro);
+    st.frame = opts.rasterizer ? opts.rasterizer->render(res.image, calls, ro) : raster::render(res.image, calls, ro);
     st.total_ms = ms_since(t0);
     return res;
 }

@@ -20,6 +20,8 @@ struct RenderOptions {
     int threads = 0;                  // 0: all cores
     int env_samples = 64;             // directions for an environment light
     bool cull_back = false;
+    bool specialize = true;           // compile each material against the scene (--no-specialize)
+    raster::Rasterizer* rasterizer = nullptr;  // reuse one across frames (benchmarks); null: a fresh one
     std::function<void(int done, int total)> progress;  // tiles done (called from worker threads)
 };
 
@@ -30,6 +32,7 @@ struct RenderStats {
     size_t faces_shaded = 0;      // flat
     double compile_ms = 0, mesh_ms = 0, vertex_ms = 0, total_ms = 0;
     std::vector<std::string> materials;  // "key (shader): ops before -> after"
+    std::vector<std::string> explain;    // per material: what was simulated and what was not
 };
 
 struct RenderResult {

@@ -4,7 +4,7 @@
 
 #include <glm/glm.hpp>
 
-#include "runtime/scene/light_sample.h"
+#include "lang/light_model.h"
 
 namespace lobe {
 
@@ -29,7 +29,7 @@ struct Light {
     };
 
     glm::vec3 radiance() const { return color * intensity; }
-    // The shading description of a directional, point or spot light (light_sample.h).
+    // The shading description of a directional, point or spot light (lang/light_model.h).
     LightDesc desc() const;
     // Directional, point and spot lights only (ambient/environment have no direction).
     Sample illuminate(const glm::vec3& p) const;

@@ -1,0 +1,58 @@
+// Generic vs scene-specialized shaders (issue 5): the full phong_classic (ambient, a light loop over
+// every kind of light, specular) drawn in a scene that uses about half of it — ks = 0 and one
+// directional light — once with --no-specialize and once specialized. Same pixels; prints the
+// median frame and shading times and the speedup.
+#include <algorithm>
+#include <cstdio>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "runtime/render/render.h"
+
+using namespace lobe;
+
+static double median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+}
+
+int main(int argc, char** argv) {
+    int runs = 7, threads = 0;
+    for (int i = 1; i + 1 < argc; i += 2) {
+        std::string a = argv[i];
+        if (a == "--runs") runs = std::atoi(argv[i + 1]);
+        if (a == "--threads") threads = std::atoi(argv[i + 1]);
+    }
+    const std::string json = R"({ "image": { "width": 1920, "height": 1080 },
+  "camera": { "eye": [0, 0.6, 3.2], "target": [0, 0, 0], "fov": 45 },
+  "lights": [ { "type": "directional", "direction": [-1, -1, -1], "intensity": 2 } ],
+  "materials": { "m": { "shader": "phong_classic", "params": { "ks": [0, 0, 0] } } },
+  "objects": [ { "mesh": "sphere", "segments": 140, "rings": 70, "material": "m" },
+               { "mesh": "plane", "size": 6, "material": "m", "transform": { "translate": [0, -1, 0] } } ] })";
+    Scene scene = parse_scene(json, LOBE_SOURCE_DIR, "bench.json");
+    std::ostringstream diag;
+    RenderOptions spec, gen;
+    spec.threads = gen.threads = threads;
+    raster::Rasterizer rs, rg;  // one each, reused: frames after the first pay no allocation
+    spec.rasterizer = &rs;
+    gen.rasterizer = &rg;
+    gen.specialize = false;
+    RenderResult a = render_scene(scene, "bench.json", spec, diag);
+    RenderResult b = render_scene(scene, "bench.json", gen, diag);
+    bool same = a.image.rgb == b.image.rgb;
+    std::vector<double> ts, tg, ss, sg;
+    for (int r = 0; r < runs; ++r) {
+        RenderResult x = render_scene(scene, "bench.json", spec, diag);
+        RenderResult y = render_scene(scene, "bench.json", gen, diag);
+        ts.push_back(x.stats.frame.total_ms), tg.push_back(y.stats.frame.total_ms);
+        ss.push_back(x.stats.frame.shade_ms), sg.push_back(y.stats.frame.shade_ms);
+    }
+    std::printf("phong_classic, ks = 0, one directional light, 1920x1080, %llu samples, %d threads, %d runs\n",
+                static_cast<unsigned long long>(a.stats.frame.samples_shaded), a.stats.frame.threads, runs);
+    for (const auto& line : a.stats.explain) std::printf("  %s\n", line.c_str());
+    std::printf("pixels identical: %s\n", same ? "yes" : "NO");
+    std::printf("frame, median: generic %.1f ms, specialized %.1f ms, speedup %.2fx\n", median(tg), median(ts), median(tg) / median(ts));
+    std::printf("shading, median: generic %.1f ms, specialized %.1f ms, speedup %.2fx\n", median(sg), median(ss), median(sg) / median(ss));
+    return same ? 0 : 1;
+}
