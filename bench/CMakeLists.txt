@@ -11,3 +11,7 @@ add_executable(bench_specialize specialize_speedup.cpp)
 target_link_libraries(bench_specialize PRIVATE lobe_render)
 target_compile_options(bench_specialize PRIVATE -O3)
 target_compile_definitions(bench_specialize PRIVATE LOBE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(bench_cpu_vs_gl cpu_vs_gl.cpp)
+target_link_libraries(bench_cpu_vs_gl PRIVATE lobe_render_gl)
+target_compile_definitions(bench_cpu_vs_gl PRIVATE LOBE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -111,7 +111,8 @@ class Emitter {
             for (ValueId a : i.args)
                 if (inline_[a]) deps.insert(deps_[a].begin(), deps_[a].end());
             bool clobbered = false;
-            for (size_t j = k + 1; j < use_[v].index && !clobbered; ++j) clobbered = stores_to(r.insts[j], deps);
+            for (size_t j = k + 1; j < use_[v].index && !clobbered; ++j)
+                clobbered = stores_to(r.insts[j], deps);
             if (clobbered) continue;
             inline_[v] = true;
             deps_[v] = std::move(deps);
@@ -159,7 +160,8 @@ class Emitter {
             return {operand(i.args[0]) + " * " + float_literal(static_cast<float>(g.factor)), false};
         case OpForm::Call: {
             std::string_view name = t0 == Type::Int ? g.int_text : g.text;
-            if (name.empty()) throw EmitError("op " + std::string(op_name(i.op)) + " on " + std::string(type_name(t0)));
+            if (name.empty())
+                throw EmitError("op " + std::string(op_name(i.op)) + " on " + std::string(type_name(t0)));
             env_.helpers->use(name, t0 == Type::Int ? 1 : width(t0));
             std::string s = std::string(name) + "(";
             for (size_t k = 0; k < i.args.size(); ++k) s += (k ? ", " : "") + arg(i.args[k]);
@@ -196,7 +198,8 @@ class Emitter {
                 env_.helpers->use("lobe_to_int");
                 return {"lobe_to_int(" + arg(i.args[0]) + ")", true};
             }
-            if (to == Type::Bool) return {operand(i.args[0]) + (from == Type::Float ? " != 0.0" : " != 0"), false};
+            if (to == Type::Bool)
+                return {operand(i.args[0]) + (from == Type::Float ? " != 0.0" : " != 0"), false};
             return {std::string(glsl_type(to)) + "(" + arg(i.args[0]) + ")", true};
         }
         case Op::Splat: return {std::string(glsl_type(i.type)) + "(" + arg(i.args[0]) + ")", true};
@@ -213,13 +216,15 @@ class Emitter {
             std::vector<std::string> c(static_cast<size_t>(n));
             for (int j = 0; j < n; ++j) c[j] = operand(i.args[0]) + "." + "xyzw"[j];
             for (int j = 0; j < k; ++j)
-                c[swizzle_comp(i.imm, j)] = vector_value ? operand(i.args[1]) + "." + "xyzw"[j] : arg(i.args[1]);
+                c[swizzle_comp(i.imm, j)] =
+                    vector_value ? operand(i.args[1]) + "." + "xyzw"[j] : arg(i.args[1]);
             std::string s = std::string(glsl_type(i.type)) + "(";
             for (int j = 0; j < n; ++j) s += (j ? ", " : "") + c[j];
             return {s + ")", true};
         }
         case Op::ExtractDyn:
-            return {operand(i.args[0]) + "[clamp(" + arg(i.args[1]) + ", 0, " + std::to_string(width(t0) - 1) + ")]",
+            return {operand(i.args[0]) + "[clamp(" + arg(i.args[1]) + ", 0, " +
+                        std::to_string(width(t0) - 1) + ")]",
                     true};
         default: throw EmitError("cannot write op " + std::string(op_name(i.op)) + " as an expression");
         }
@@ -231,8 +236,8 @@ class Emitter {
             // v with v[clamp(i)] = x: a copy, then an indexed store
             const std::string t = names_.unique("t" + std::to_string(++temps_));
             line(std::string(glsl_type(i.type)) + " " + t + " = " + arg(i.args[0]) + ";", i.loc);
-            line(t + "[clamp(" + arg(i.args[1]) + ", 0, " + std::to_string(width(i.type) - 1) + ")] = " +
-                     arg(i.args[2]) + ";",
+            line(t + "[clamp(" + arg(i.args[1]) + ", 0, " + std::to_string(width(i.type) - 1) +
+                     ")] = " + arg(i.args[2]) + ";",
                  i.loc);
             expr_[v] = {t, true};
             return;
@@ -259,7 +264,9 @@ class Emitter {
 
     void statement(const Inst& i) {
         switch (i.op) {
-        case Op::Store: line(vars_.at(static_cast<size_t>(i.imm)) + " = " + arg(i.args[0]) + ";", i.loc); return;
+        case Op::Store:
+            line(vars_.at(static_cast<size_t>(i.imm)) + " = " + arg(i.args[0]) + ";", i.loc);
+            return;
         case Op::Call: throw EmitError("a call is left in the IR (run the inline pass first)");
         case Op::If: {
             const bool then_empty = i.regions[0].insts.empty(), else_empty = i.regions[1].insts.empty();
@@ -281,10 +288,14 @@ class Emitter {
         case Op::Loop: {
             // The body completes at most imm times; its entry imm + 1 leaves through `break`.
             const std::string trip = names_.unique("trip" + std::to_string(++trips_));
-            line("for (int " + trip + " = 0; " + trip + " <= " + std::to_string(i.imm) + "; ++" + trip + ") {", i.loc);
+            line("for (int " + trip + " = 0; " + trip + " <= " + std::to_string(i.imm) + "; ++" + trip +
+                     ") {",
+                 i.loc);
             loops_.push_back({false, &i.regions[1], false});
-            nested(i.regions[0]);
+            ++depth_;
+            region(i.regions[0]);
             if (!ends_with_terminator(i.regions[0])) latch();
+            --depth_;
             loops_.pop_back();
             line("}", {});
             return;
@@ -308,9 +319,7 @@ class Emitter {
             if (!loops_.empty() && !loops_.back().light && !loops_.back().in_latch) latch();
             line("continue;", i.loc);
             return;
-        case Op::Ret:
-            line(i.args.empty() ? "return;" : "return " + arg(i.args[0]) + ";", i.loc);
-            return;
+        case Op::Ret: line(i.args.empty() ? "return;" : "return " + arg(i.args[0]) + ";", i.loc); return;
         default: value(i); return;
         }
     }

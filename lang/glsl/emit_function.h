@@ -31,7 +31,7 @@ struct FunctionEnv {
     std::string light_point;                       // where lights are sampled (P); "" = no light loops
     const NameTable* names = nullptr;              // names taken at file scope
     HelperSet* helpers = nullptr;
-    std::function<std::string(Span)> locate;       // "file:line" for comments; may be empty
+    std::function<std::string(Span)> locate; // "file:line" for comments; may be empty
 };
 
 // `signature` followed by the body in braces, indented by 4 spaces per level.

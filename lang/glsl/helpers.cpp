@@ -1,5 +1,5 @@
 // The GLSL side of every IR op, next to the helper functions that define lobe's hard cases. Each helper
-// is a transcription of the function of the same name in lang/ir/semantics.h (or runtime/interp/lights.h
+// is a transcription of the function of the same name in lang/ir/semantics.h (or lang/light_model.h
 // and runtime/interp/onb.h), with two kinds of changes, both commented where they occur:
 //  - an undefined GLSL case is never reached: the guard that lobe's definition implies is tested before the
 //    operation (b == 0 before a / b), not after it;
@@ -53,7 +53,7 @@ constexpr OpGlsl kOps[] = {
     {Op::Insert, OpForm::Special, "", ""},
     {Op::ExtractDyn, OpForm::Special, "", ""}, // v[clamp(i, 0, n - 1)]
     {Op::InsertDyn, OpForm::Special, "", ""},
-    // exact built-ins: abs, floor, ceil; exp, exp2, sin, cos, tan, atan are defined for every input (their
+    // exact built-ins: abs, floor, ceil; exp, exp2, sin, cos, tan are defined for every input (their
     // accuracy on llvmpipe is in docs/glsl.md)
     {Op::Abs, OpForm::Call, "abs", ""},
     {Op::Sign, OpForm::Call, "lobe_sign", ""},
@@ -71,7 +71,7 @@ constexpr OpGlsl kOps[] = {
     {Op::Tan, OpForm::Call, "tan", ""},
     {Op::Asin, OpForm::Call, "lobe_asin", ""},
     {Op::Acos, OpForm::Call, "lobe_acos", ""},
-    {Op::Atan, OpForm::Call, "atan", ""},
+    {Op::Atan, OpForm::Call, "lobe_atan", ""},
     {Op::Atan2, OpForm::Call, "lobe_atan2", ""},
     {Op::Radians, OpForm::Scale, "", "", 0.017453292519943295769}, // sem::radians: x * T(pi / 180)
     {Op::Degrees, OpForm::Scale, "", "", 57.295779513082320877},
@@ -142,123 +142,233 @@ std::string gen_dot(int n) {
     for (int k = 0; k < n; ++k) s += (k ? " + " : "") + comp("a", n, k) + " * " + comp("b", n, k);
     return "float lobe_dot(" + t + " a, " + t + " b) {\n    return " + s + ";\n}\n";
 }
+// `text` with every "$T" replaced by the GLSL type of width n.
+std::string with_type(std::string_view text, int n) {
+    const std::string t = type_of_width(n);
+    std::string out;
+    for (size_t k = 0; k < text.size(); ++k) {
+        if (text.compare(k, 2, "$T") == 0) {
+            out += t;
+            ++k;
+        } else {
+            out += text[k];
+        }
+    }
+    return out;
+}
+
 // sem::length: sqrt(dot(a, a)); dot(a, a) is never negative, so GLSL's sqrt is defined
 std::string gen_length(int n) {
-    return "float lobe_length(" + type_of_width(n) + " a) {\n    return sqrt(lobe_dot(a, a));\n}\n";
+    return with_type("float lobe_length($T a) {\n    return sqrt(lobe_dot(a, a));\n}\n", n);
 }
 std::string gen_distance(int n) {
-    std::string t = type_of_width(n);
-    return "float lobe_distance(" + t + " a, " + t + " b) {\n    return lobe_length(a - b);\n}\n";
+    return with_type("float lobe_distance($T a, $T b) {\n    return lobe_length(a - b);\n}\n", n);
 }
 std::string gen_normalize(int n) {
-    std::string t = type_of_width(n);
-    return t + " lobe_normalize(" + t + " a) {\n"
-               "    // lobe: 0 when dot(a, a) is 0 or not finite\n"
-               "    float l2 = lobe_dot(a, a);\n"
-               "    if (!(l2 > 0.0 && l2 <= 3.40282347e38)) return " + t + "(0.0);\n"
-               "    return a / sqrt(l2);\n}\n";
+    return with_type(R"($T lobe_normalize($T a) {
+    // lobe: 0 when dot(a, a) is 0 or not finite
+    float l2 = lobe_dot(a, a);
+    if (!(l2 > 0.0 && l2 <= 3.40282347e38)) return $T(0.0);
+    return a / sqrt(l2);
+}
+)",
+                     n);
 }
 std::string gen_reflect(int n) {
-    std::string t = type_of_width(n);
-    return t + " lobe_reflect(" + t + " i, " + t + " n) {\n    float d = 2.0 * lobe_dot(n, i);\n"
-               "    return i - d * n;\n}\n";
+    return with_type(R"($T lobe_reflect($T i, $T n) {
+    float d = 2.0 * lobe_dot(n, i);
+    return i - d * n;
+}
+)",
+                     n);
 }
 std::string gen_refract(int n) {
-    std::string t = type_of_width(n);
-    return t + " lobe_refract(" + t + " i, " + t + " n, float eta) {\n"
-               "    float d = lobe_dot(n, i);\n"
-               "    float k = 1.0 - eta * eta * (1.0 - d * d);\n"
-               "    if (k < 0.0) return " + t + "(0.0);\n"
-               "    float s = eta * d + sqrt(k);\n"
-               "    return eta * i - s * n;\n}\n";
+    return with_type(R"($T lobe_refract($T i, $T n, float eta) {
+    float d = lobe_dot(n, i);
+    float k = 1.0 - eta * eta * (1.0 - d * d);
+    if (k < 0.0) return $T(0.0);
+    float s = eta * d + sqrt(k);
+    return eta * i - s * n;
+}
+)",
+                     n);
 }
 std::string gen_faceforward(int n) {
-    std::string t = type_of_width(n);
-    return t + " lobe_faceforward(" + t + " n, " + t + " i, " + t + " nref) {\n"
-               "    return lobe_dot(nref, i) < 0.0 ? n : -n;\n}\n";
+    return with_type(R"($T lobe_faceforward($T n, $T i, $T nref) {
+    return lobe_dot(nref, i) < 0.0 ? n : -n;
+}
+)",
+                     n);
 }
 std::string gen_cross(int) {
-    return "vec3 lobe_cross(vec3 a, vec3 b) {\n"
-           "    return vec3(a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x);\n}\n";
+    return R"(vec3 lobe_cross(vec3 a, vec3 b) {
+    return vec3(a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x);
+}
+)";
 }
 
 const std::vector<HelperDef>& helper_table() {
     static const std::vector<HelperDef> table = {
-        {"lobe_div", Shape::Componentwise, 2, R"(float lobe_div(float a, float b) {
+        {"lobe_div",
+         Shape::Componentwise,
+         2,
+         R"(float lobe_div(float a, float b) {
     // lobe: 0 whenever the quotient is not finite (x/0, 0/0, overflow)
     if (b == 0.0) return 0.0;
     float q = a / b;
     return abs(q) <= 3.40282347e38 ? q : 0.0;
 }
-)", nullptr, {}},
-        {"lobe_idiv", Shape::Fixed, 2, R"(int lobe_idiv(int a, int b) {
+)",
+         nullptr,
+         {}},
+        {"lobe_idiv",
+         Shape::Fixed,
+         2,
+         R"(int lobe_idiv(int a, int b) {
     // lobe: x / 0 = 0, INT_MIN / -1 = INT_MIN, truncation toward zero. GLSL leaves / on negative ints
     // loosely specified, so divide the magnitudes as uints (uint(-INT_MIN) = 2147483648u).
     if (b == 0) return 0;
     uint q = uint(a < 0 ? -a : a) / uint(b < 0 ? -b : b);
     return (a < 0) != (b < 0) ? -int(q) : int(q);
 }
-)", nullptr, {}},
-        {"lobe_irem", Shape::Fixed, 2, R"(int lobe_irem(int a, int b) {
+)",
+         nullptr,
+         {}},
+        {"lobe_irem",
+         Shape::Fixed,
+         2,
+         R"(int lobe_irem(int a, int b) {
     // lobe: x % 0 = 0, the sign of the dividend (C++); GLSL's % is undefined for negative operands
     if (b == 0) return 0;
     uint r = uint(a < 0 ? -a : a) % uint(b < 0 ? -b : b);
     return a < 0 ? -int(r) : int(r);
 }
-)", nullptr, {}},
-        {"lobe_to_int", Shape::Fixed, 1, R"(int lobe_to_int(float x) {
+)",
+         nullptr,
+         {}},
+        {"lobe_to_int",
+         Shape::Fixed,
+         1,
+         R"(int lobe_to_int(float x) {
     // lobe: truncation, NaN -> 0, saturating (GLSL's int() is undefined out of range)
     if (x != x) return 0;
     if (x >= 2147483648.0) return 2147483647;
     if (x <= -2147483648.0) return -2147483647 - 1;
     return int(x);
 }
-)", nullptr, {}},
-        {"lobe_sign", Shape::Componentwise, 1, R"(float lobe_sign(float x) {
-    // lobe: sign(NaN) = 0 (glslang folds it to 1)
-    return x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : 0.0);
+)",
+         nullptr,
+         {}},
+        {"lobe_sign",
+         Shape::Componentwise,
+         1,
+         R"(float lobe_sign(float x) {
+    // lobe: sign(NaN) = 0 (glslang folds it to 1), sign(-0) = +0. Not as nested ?: which Mesa turns
+    // into its fsign (-0 for -0).
+    return float(x > 0.0) - float(x < 0.0);
 }
-)", nullptr, {}},
-        {"lobe_fract", Shape::Componentwise, 1, R"(float lobe_fract(float x) {
+)",
+         nullptr,
+         {}},
+        {"lobe_fract",
+         Shape::Componentwise,
+         1,
+         R"(float lobe_fract(float x) {
     // lobe: at most the largest float below 1 (x - floor(x) rounds to 1 for tiny negative x)
     float f = x - floor(x);
     return f < 0.99999994 ? f : (f == f ? 0.99999994 : f);
 }
-)", nullptr, {}},
-        {"lobe_sqrt", Shape::Componentwise, 1, R"(float lobe_sqrt(float x) {
+)",
+         nullptr,
+         {}},
+        {"lobe_sqrt",
+         Shape::Componentwise,
+         1,
+         R"(float lobe_sqrt(float x) {
     // lobe: 0 for x < 0 (and NaN)
     return x > 0.0 ? sqrt(x) : 0.0;
 }
-)", nullptr, {}},
-        {"lobe_inversesqrt", Shape::Componentwise, 1, R"(float lobe_inversesqrt(float x) {
+)",
+         nullptr,
+         {}},
+        {"lobe_inversesqrt",
+         Shape::Componentwise,
+         1,
+         R"(float lobe_inversesqrt(float x) {
     // lobe: 0 for x <= 0; 1 / sqrt(x) as lobe computes it (inversesqrt() is an approximation)
     return x > 0.0 ? 1.0 / sqrt(x) : 0.0;
 }
-)", nullptr, {}},
-        {"lobe_log", Shape::Componentwise, 1, R"(float lobe_log(float x) {
+)",
+         nullptr,
+         {}},
+        {"lobe_log",
+         Shape::Componentwise,
+         1,
+         R"(float lobe_log(float x) {
     // lobe: log of the smallest normal float for x <= 0 (and NaN)
     return log(x > 0.0 ? x : 1.17549435e-38);
 }
-)", nullptr, {}},
-        {"lobe_log2", Shape::Componentwise, 1, R"(float lobe_log2(float x) {
+)",
+         nullptr,
+         {}},
+        {"lobe_log2",
+         Shape::Componentwise,
+         1,
+         R"(float lobe_log2(float x) {
     return log2(x > 0.0 ? x : 1.17549435e-38);
 }
-)", nullptr, {}},
-        {"lobe_asin", Shape::Componentwise, 1, R"(float lobe_asin(float x) {
-    // lobe: the argument clamped to [-1, 1] (not with clamp(): NaN stays NaN)
-    return asin(x < -1.0 ? -1.0 : (x > 1.0 ? 1.0 : x));
+)",
+         nullptr,
+         {}},
+        {"lobe_asin",
+         Shape::Componentwise,
+         1,
+         R"(float lobe_asin(float x) {
+    // lobe: the argument clamped to [-1, 1] (not with clamp(): NaN stays NaN). Through atan(y, x):
+    // llvmpipe's asin and acos are off by up to 2e-4. asin(x) rounds to x for |x| < 2^-12.
+    float c = x < -1.0 ? -1.0 : (x > 1.0 ? 1.0 : x);
+    if (!(abs(c) >= 0.000244140625)) return c;
+    return atan(c, sqrt((1.0 - c) * (1.0 + c)));
 }
-)", nullptr, {}},
-        {"lobe_acos", Shape::Componentwise, 1, R"(float lobe_acos(float x) {
-    return acos(x < -1.0 ? -1.0 : (x > 1.0 ? 1.0 : x));
+)",
+         nullptr,
+         {}},
+        {"lobe_acos",
+         Shape::Componentwise,
+         1,
+         R"(float lobe_acos(float x) {
+    float c = x < -1.0 ? -1.0 : (x > 1.0 ? 1.0 : x);
+    if (c != c) return c;
+    return atan(sqrt((1.0 - c) * (1.0 + c)), c);
 }
-)", nullptr, {}},
-        {"lobe_atan2", Shape::Componentwise, 2, R"(float lobe_atan2(float y, float x) {
-    // lobe: 0 when both are zero (llvmpipe gives 3pi/4)
-    return (y == 0.0 && x == 0.0) ? 0.0 : atan(y, x);
+)",
+         nullptr,
+         {}},
+        {"lobe_atan",
+         Shape::Componentwise,
+         1,
+         R"(float lobe_atan(float x) {
+    // atan(x) rounds to x for |x| < 2^-12, where llvmpipe's atan is off by 2e-5 and loses the sign of -0
+    return abs(x) < 0.000244140625 ? x : atan(x);
 }
-)", nullptr, {}},
-        {"lobe_pow", Shape::Componentwise, 2, R"(float lobe_pow(float x, float y) {
+)",
+         nullptr,
+         {}},
+        {"lobe_atan2",
+         Shape::Componentwise,
+         2,
+         R"(float lobe_atan2(float y, float x) {
+    // lobe: 0 when both are zero (llvmpipe gives 3pi/4); atan(+-0, x > 0) = +-0 as in C (llvmpipe: +0)
+    if (y == 0.0 && x >= 0.0) return x == 0.0 ? 0.0 : y;
+    return atan(y, x);
+}
+)",
+         nullptr,
+         {}},
+        {"lobe_pow",
+         Shape::Componentwise,
+         2,
+         R"(float lobe_pow(float x, float y) {
     // lobe: y = 0 -> 1; x = 0 -> 0; x < 0 with a non-integer y -> 0; x < 0 with an integer y -> the signed
     // power. GLSL's pow (exp2(y * log2(x)) on llvmpipe) is only used for x > 0, and not for x = 1, which
     // it gets wrong for y = +-inf (C's pow(1, y) = 1).
@@ -271,42 +381,79 @@ const std::vector<HelperDef>& helper_table() {
     bool odd = x < 0.0 && y - 2.0 * floor(0.5 * y) == 1.0;
     return odd ? -r : r;
 }
-)", nullptr, {}},
-        {"lobe_mod", Shape::Componentwise, 2, R"(float lobe_mod(float x, float y) {
+)",
+         nullptr,
+         {}},
+        {"lobe_mod",
+         Shape::Componentwise,
+         2,
+         R"(float lobe_mod(float x, float y) {
     // lobe: 0 for y = 0; otherwise x - y * floor(x / y) as GLSL defines it, in that order
     return y == 0.0 ? 0.0 : x - y * floor(x / y);
 }
-)", nullptr, {}},
-        {"lobe_min", Shape::Componentwise, 2, R"(float lobe_min(float a, float b) {
+)",
+         nullptr,
+         {}},
+        {"lobe_min",
+         Shape::Componentwise,
+         2,
+         R"(float lobe_min(float a, float b) {
     // lobe: a NaN operand yields the other one; min(+0, -0) = +0 and min(-0, +0) = -0 (the first)
     return (b < a || a != a) ? b : a;
 }
-)", nullptr, {}},
-        {"lobe_max", Shape::Componentwise, 2, R"(float lobe_max(float a, float b) {
+)",
+         nullptr,
+         {}},
+        {"lobe_max",
+         Shape::Componentwise,
+         2,
+         R"(float lobe_max(float a, float b) {
     return (b > a || a != a) ? b : a;
 }
-)", nullptr, {}},
-        {"lobe_clamp", Shape::Componentwise, 3, R"(float lobe_clamp(float x, float lo, float hi) {
+)",
+         nullptr,
+         {}},
+        {"lobe_clamp",
+         Shape::Componentwise,
+         3,
+         R"(float lobe_clamp(float x, float lo, float hi) {
     // lobe: min(max(x, lo), hi), so clamp(NaN, lo, hi) = lo and lo > hi gives hi
     return lobe_min(lobe_max(x, lo), hi);
 }
-)", nullptr, {{"lobe_min", 1}, {"lobe_max", 1}}},
-        {"lobe_mix", Shape::Componentwise, 3, R"(float lobe_mix(float a, float b, float t) {
+)",
+         nullptr,
+         {{"lobe_min", 1}, {"lobe_max", 1}}},
+        {"lobe_mix",
+         Shape::Componentwise,
+         3,
+         R"(float lobe_mix(float a, float b, float t) {
     return a * (1.0 - t) + b * t;
 }
-)", nullptr, {}},
-        {"lobe_step", Shape::Componentwise, 2, R"(float lobe_step(float edge, float x) {
+)",
+         nullptr,
+         {}},
+        {"lobe_step",
+         Shape::Componentwise,
+         2,
+         R"(float lobe_step(float edge, float x) {
     return x < edge ? 0.0 : 1.0;
 }
-)", nullptr, {}},
-        {"lobe_smoothstep", Shape::Componentwise, 3, R"(float lobe_smoothstep(float e0, float e1, float x) {
+)",
+         nullptr,
+         {}},
+        {"lobe_smoothstep",
+         Shape::Componentwise,
+         3,
+         R"(float lobe_smoothstep(float e0, float e1, float x) {
     // lobe: e0 = e1 -> step(e0, x); e0 > e1 is the mirrored Hermite step (GLSL: undefined for e0 >= e1)
     float d = e1 - e0;
     if (d == 0.0) return lobe_step(e0, x);
     float t = lobe_clamp((x - e0) / d, 0.0, 1.0);
     return t * t * (3.0 - 2.0 * t);
 }
-)", nullptr, {{"lobe_step", 1}, {"lobe_clamp", 1}}},
+)",
+         nullptr,
+         {{"lobe_step", 1}, {"lobe_clamp", 1}}},
         {"lobe_dot", Shape::PerWidth, 2, "", gen_dot, {}},
         {"lobe_length", Shape::PerWidth, 1, "", gen_length, {{"lobe_dot", 0}}},
         {"lobe_distance", Shape::PerWidth, 2, "", gen_distance, {{"lobe_length", 0}}},
@@ -316,7 +463,10 @@ const std::vector<HelperDef>& helper_table() {
         {"lobe_refract", Shape::PerWidth, 3, "", gen_refract, {{"lobe_dot", 0}}},
         {"lobe_faceforward", Shape::PerWidth, 3, "", gen_faceforward, {{"lobe_dot", 0}}},
         // runtime/interp/onb.h: std::copysign(1.0f, n.z) is the sign bit of n.z (-0 gives -1)
-        {"lobe_orthonormal_basis", Shape::Fixed, 3, R"(void lobe_orthonormal_basis(vec3 n, out vec3 t, out vec3 b) {
+        {"lobe_orthonormal_basis",
+         Shape::Fixed,
+         3,
+         R"(void lobe_orthonormal_basis(vec3 n, out vec3 t, out vec3 b) {
     // Duff et al. 2017, "Building an Orthonormal Basis, Revisited" (runtime/interp/onb.h)
     float s = floatBitsToInt(n.z) < 0 ? -1.0 : 1.0;
     float a = -1.0 / (s + n.z);
@@ -324,10 +474,15 @@ const std::vector<HelperDef>& helper_table() {
     t = vec3(1.0 + s * n.x * n.x * a, s * c, -s * n.x);
     b = vec3(c, s + n.y * n.y * a, -n.y);
 }
-)", nullptr, {}},
+)",
+         nullptr,
+         {}},
         // The CPU renderer's T and B (runtime/render/render.cpp): Gram-Schmidt of the mesh tangent against
         // N when tangent.w != 0, B = cross(N, T) * w; else the orthonormal basis around N.
-        {"lobe_tangent_frame", Shape::Fixed, 4, R"(void lobe_tangent_frame(vec3 n, vec4 tangent, out vec3 t, out vec3 b) {
+        {"lobe_tangent_frame",
+         Shape::Fixed,
+         4,
+         R"(void lobe_tangent_frame(vec3 n, vec4 tangent, out vec3 t, out vec3 b) {
     if (tangent.w != 0.0) {
         float d = lobe_dot(n, tangent.xyz);
         t = lobe_normalize(tangent.xyz - n * d);
@@ -336,9 +491,14 @@ const std::vector<HelperDef>& helper_table() {
         lobe_orthonormal_basis(n, t, b);
     }
 }
-)", nullptr, {{"lobe_dot", 3}, {"lobe_normalize", 3}, {"lobe_cross", 3}, {"lobe_orthonormal_basis", 1}}},
-        // runtime/interp/lights.h, sample_light(): the light uniforms are declared by the shader
-        {"lobe_sample_light", Shape::Fixed, 2, R"(struct lobe_LightSample {
+)",
+         nullptr,
+         {{"lobe_dot", 3}, {"lobe_normalize", 3}, {"lobe_cross", 3}, {"lobe_orthonormal_basis", 1}}},
+        // lang/light_model.h, sample_light(): the light uniforms are declared by the shader
+        {"lobe_sample_light",
+         Shape::Fixed,
+         2,
+         R"(struct lobe_LightSample {
     vec3 L;     // unit vector to the light
     vec3 color; // radiance arriving at the point
     float dist; // distance to the light (+inf for a directional light)
@@ -356,12 +516,20 @@ lobe_LightSample lobe_sample_light(int i, vec3 P) {
     s.dist = lobe_length(d);
     s.L = lobe_normalize(d);
     float atten = u_light_inverse_square[i] != 0 ? lobe_div(1.0, s.dist * s.dist) : 1.0;
-    if (u_light_kind[i] == 2)
-        atten *= lobe_smoothstep(u_light_cos_outer[i], u_light_cos_inner[i], -lobe_dot(s.L, u_light_direction[i]));
+    if (u_light_kind[i] == 2) {
+        float cos_angle = -lobe_dot(s.L, u_light_direction[i]);
+        atten *= lobe_smoothstep(u_light_cos_outer[i], u_light_cos_inner[i], cos_angle);
+    }
     s.color = u_light_radiance[i] * atten;
     return s;
 }
-)", nullptr, {{"lobe_length", 3}, {"lobe_normalize", 3}, {"lobe_div", 1}, {"lobe_smoothstep", 1}, {"lobe_dot", 3}}},
+)",
+         nullptr,
+         {{"lobe_length", 3},
+          {"lobe_normalize", 3},
+          {"lobe_div", 1},
+          {"lobe_smoothstep", 1},
+          {"lobe_dot", 3}}},
     };
     return table;
 }
@@ -442,7 +610,9 @@ std::string HelperSet::definitions() const {
         if (h.shape == Shape::Componentwise && n > 1) visit(k, 1);
         for (const Dep& d : h.deps) {
             const int dk = helper_index(d.name);
-            if (dk < 0) throw std::logic_error("helper " + std::string(h.name) + " depends on unknown " + std::string(d.name));
+            if (dk < 0)
+                throw std::logic_error("helper " + std::string(h.name) + " depends on unknown " +
+                                       std::string(d.name));
             visit(dk, d.width == 0 ? n : d.width);
         }
         out += definition(h, n);

@@ -35,7 +35,8 @@ std::string declare(Target target, std::string_view block, int binding, const Me
     std::string out;
     const bool in_block = target == Target::Glsl450;
     if (in_block)
-        out += "layout(std140, binding = " + std::to_string(binding) + ") uniform " + std::string(block) + " {\n";
+        out += "layout(std140, binding = " + std::to_string(binding) + ") uniform " + std::string(block) +
+               " {\n";
     for (const Member& m : members) {
         std::string line = (in_block ? "    " : "uniform ") + std::string(m.type) + " " + std::string(m.name);
         if (m.per_light) line += "[" + std::to_string(kMaxLights) + "]";
@@ -63,8 +64,8 @@ const std::vector<std::string_view>& interface_names() {
         for (const Member& m : kLighting) out.push_back(m.name);
         for (const Member& m : kView) out.push_back(m.name);
         for (std::string_view n : {"LobeLighting", "LobeView", "a_position", "a_normal", "a_uv", "a_tangent",
-                                   "v_position", "v_normal", "v_uv", "v_tangent", "v_color", "o_color", "main",
-                                   "lobe_li", "lobe_light", "lobe_check_color"})
+                                   "v_position", "v_normal", "v_uv", "v_tangent", "v_color", "o_color",
+                                   "main", "lobe_li", "lobe_light", "lobe_check_color"})
             out.push_back(n);
         return out;
     }();

@@ -15,7 +15,7 @@ std::string float_literal(float x) {
         return buf;
     }
     char buf[64];
-    auto r = std::to_chars(buf, buf + sizeof buf, x);  // shortest round-trip form
+    auto r = std::to_chars(buf, buf + sizeof buf, x); // shortest round-trip form
     std::string s(buf, r.ptr);
     if (s.find_first_of(".e") == std::string::npos) s += ".0";
     return s;
@@ -31,7 +31,9 @@ std::string constant_text(const Constant& c) {
     case Type::Bool: return c.v[0] != 0 ? "true" : "false";
     case Type::Int: return int_literal(static_cast<int32_t>(c.v[0]));
     case Type::Float: return float_literal(static_cast<float>(c.v[0]));
-    case Type::Vec2: case Type::Vec3: case Type::Vec4: {
+    case Type::Vec2:
+    case Type::Vec3:
+    case Type::Vec4: {
         std::string s(type_name(c.type));
         const int n = width(c.type);
         bool splat = true;
@@ -39,7 +41,8 @@ std::string constant_text(const Constant& c) {
             splat = splat && std::bit_cast<uint32_t>(static_cast<float>(c.v[k])) ==
                                  std::bit_cast<uint32_t>(static_cast<float>(c.v[0]));
         s += "(";
-        for (int k = 0; k < (splat ? 1 : n); ++k) s += (k ? ", " : "") + float_literal(static_cast<float>(c.v[k]));
+        for (int k = 0; k < (splat ? 1 : n); ++k)
+            s += (k ? ", " : "") + float_literal(static_cast<float>(c.v[k]));
         return s + ")";
     }
     default: return "<error>";

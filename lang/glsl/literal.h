@@ -12,7 +12,7 @@
 namespace lobe::glsl {
 
 std::string float_literal(float x);
-std::string int_literal(int32_t x);  // INT_MIN as (-2147483647 - 1): 2147483648 is no int literal
-std::string constant_text(const Constant& c);  // bool, int, float or vecN
+std::string int_literal(int32_t x);           // INT_MIN as (-2147483647 - 1): 2147483648 is no int literal
+std::string constant_text(const Constant& c); // bool, int, float or vecN
 
 } // namespace lobe::glsl

@@ -8,80 +8,10 @@
 #include "lang/ir/verify.h"
 #include "lang/passes/passes.h"
 #include "runtime/cli/commands.h"
-#include "runtime/cli/file_io.h"
-#include "stdlib/stdlib_sources.h"
+#include "runtime/cli/compile_helpers.h"
 
 namespace lobe {
 namespace {
-
-bool is_stdlib_copy(const std::string& path, const std::string& stdlib_name) {
-    return path == stdlib_name || (path.size() > stdlib_name.size() && path.ends_with("/" + stdlib_name));
-}
-
-// The embedded stdlib, with every stdlib file named on the command line read from disk instead,
-// so that `lobe check stdlib/*.lobe mine.lobe` checks the files as they are now.
-std::vector<SourceInput> stdlib_for(const std::vector<std::string>& cli_files) {
-    std::vector<SourceInput> out;
-    for (const auto& s : stdlib_sources()) {
-        SourceInput in{s.name, s.text};
-        for (const auto& f : cli_files) {
-            std::string err;
-            if (is_stdlib_copy(f, s.name))
-                if (auto text = read_file(f, &err)) in.text = std::move(*text);
-        }
-        out.push_back(std::move(in));
-    }
-    return out;
-}
-
-// Reads and analyzes `files` together with the stdlib; prints diagnostics. Returns an exit code.
-int load(Compilation& comp, const std::vector<std::string>& files, const CommonOptions& common,
-         const std::vector<std::string>& cli_files = {}) {
-    std::vector<SourceInput> inputs;
-    for (const auto& f : files) {
-        std::string err;
-        auto text = read_file(f, &err);
-        if (!text) {
-            std::cerr << "lobe: error: " << err << "\n";
-            return kExitErrors;
-        }
-        inputs.push_back({f, std::move(*text)});
-    }
-    bool ok = comp.load(inputs, stdlib_for(cli_files.empty() ? files : cli_files));
-    comp.diagnostics().render(std::cerr, common.color);
-    return ok ? kExitOk : kExitErrors;
-}
-
-// The materials a command acts on: --material NAME, else every material of the user's files.
-int select_materials(const Compilation& comp, const std::string& name, std::vector<const MaterialDecl*>& out) {
-    if (!name.empty()) {
-        const MaterialDecl* m = comp.find_material(name);
-        if (!m) {
-            std::cerr << "lobe: error: no material named '" << name << "'";
-            std::string best = closest_match(name, comp.material_names());
-            if (!best.empty()) std::cerr << "; did you mean '" << best << "'?";
-            std::cerr << "\n";
-            return kExitErrors;
-        }
-        out.push_back(m);
-        return kExitOk;
-    }
-    out = comp.user_materials();
-    return kExitOk;
-}
-
-int emit(const std::string& out_path, const std::string& text) {
-    if (out_path.empty() || out_path == "-") {
-        std::cout << text;
-        return kExitOk;
-    }
-    std::string err;
-    if (!write_file_atomic(out_path, text, &err)) {
-        std::cerr << "lobe: error: " << err << "\n";
-        return kExitErrors;
-    }
-    return kExitOk;
-}
 
 // Floats as the shortest decimal that reads back to the same float (0.04, not 0.0399999991).
 double json_number(double x) { return std::stod(format_number(x, false)); }
@@ -108,7 +38,7 @@ void add_lang_commands(CLI::App& app, const CommonOptions& common, int& exit_cod
         int rc = kExitOk;
         for (const auto& f : check_files) {
             Compilation comp;
-            int r = load(comp, {f}, common, check_files);
+            int r = load_files(comp, {f}, common, check_files);
             if (r == kExitOk && werror && comp.diagnostics().warning_count() > 0) r = kExitErrors;
             rc = std::max(rc, r);
         }
@@ -130,7 +60,7 @@ void add_lang_commands(CLI::App& app, const CommonOptions& common, int& exit_cod
     ir->add_flag("--no-verify", no_verify, "skip the IR verifier between passes (debugging only)");
     ir->callback([&] {
         Compilation comp;
-        if ((exit_code = load(comp, {ir_file}, common)) != kExitOk) return;
+        if ((exit_code = load_files(comp, {ir_file}, common)) != kExitOk) return;
         std::vector<const MaterialDecl*> mats;
         if ((exit_code = select_materials(comp, ir_material, mats)) != kExitOk) return;
         if (mats.empty()) {
@@ -170,7 +100,7 @@ void add_lang_commands(CLI::App& app, const CommonOptions& common, int& exit_cod
             if (!text.empty()) text += "\n";
             text += print_module(mod);
         }
-        exit_code = emit(ir_out, text);
+        exit_code = write_output(ir_out, text);
     });
 
     // ---- params ----
@@ -180,7 +110,7 @@ void add_lang_commands(CLI::App& app, const CommonOptions& common, int& exit_cod
     params->add_option("--material,-m", params_material, "only this material");
     params->callback([&] {
         Compilation comp;
-        if ((exit_code = load(comp, {params_file}, common)) != kExitOk) return;
+        if ((exit_code = load_files(comp, {params_file}, common)) != kExitOk) return;
         std::vector<const MaterialDecl*> mats;
         if ((exit_code = select_materials(comp, params_material, mats)) != kExitOk) return;
         nlohmann::ordered_json out;
@@ -204,7 +134,7 @@ void add_lang_commands(CLI::App& app, const CommonOptions& common, int& exit_cod
             }
             out["materials"].push_back(jm);
         }
-        exit_code = emit("", out.dump(2) + "\n");
+        exit_code = write_output("", out.dump(2) + "\n");
     });
     // ---- passes ----
     auto* passes_cmd = app.add_subcommand("passes", "List the IR passes that 'lobe ir --passes' accepts");

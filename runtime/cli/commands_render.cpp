@@ -7,13 +7,14 @@
 
 #include "runtime/cli/commands.h"
 #include "runtime/image/image_io.h"
+#include "runtime/render/gl_render.h"
 #include "runtime/render/render.h"
 
 namespace lobe {
 
 void add_render_command(CLI::App& app, const CommonOptions& common, int& exit_code) {
     auto* cmd = app.add_subcommand("render", "Render a scene (JSON) with the CPU renderer and write an image");
-    static std::string scene_path, out_path, shading;
+    static std::string scene_path, out_path, shading, backend = "cpu";
     static int samples = 0, threads = 0, width = 0, height = 0, env_samples = 64;
     static bool cull_back = false, quiet = false, explain = false, no_specialize = false;
     cmd->add_option("scene", scene_path, "scene file (docs/scene.md)")->required()->check(CLI::ExistingFile);
@@ -25,6 +26,8 @@ void add_render_command(CLI::App& app, const CommonOptions& common, int& exit_co
     cmd->add_option("--height", height, "image height (overrides the scene)")->check(CLI::PositiveNumber);
     cmd->add_option("--env-samples", env_samples, "directions for an environment light's integral")->check(CLI::Range(1, 4096));
     cmd->add_flag("--cull-back", cull_back, "do not draw back faces");
+    cmd->add_option("--backend", backend, "cpu: the rasterizer + interpreter; gl: the emitted GLSL on Mesa llvmpipe")
+        ->check(CLI::IsMember({"cpu", "gl"}));
     cmd->add_flag("-q,--quiet", quiet, "no summary line");
     cmd->add_flag("--explain", explain, "print, per material, the effects simulated and removed, op counts and globals needed");
     cmd->add_flag("--no-specialize", no_specialize, "render with the generic shaders (same pixels; for tests and benchmarks)");
@@ -54,6 +57,18 @@ void add_render_command(CLI::App& app, const CommonOptions& common, int& exit_co
                         if (done == total) std::fprintf(stderr, "\r%*s\r", 40, "");
                     }
                 };
+            if (backend == "gl") {
+                GlRenderResult g = render_scene_gl(scene, scene_path, opts, std::cerr);
+                write_image(out_path, g.image.width, g.image.height, g.image.rgb.data());
+                if (explain)
+                    for (const auto& line : g.stats.explain) std::cout << line << "\n";
+                if (!quiet)
+                    std::fprintf(stderr, "lobe: %s: %dx%d on %s, %zu triangles; context %.1f ms, compile %.1f ms, draw %.1f ms (first, with JIT)\n",
+                                 out_path.c_str(), g.image.width, g.image.height, g.gl.renderer.c_str(), g.stats.triangles,
+                                 g.gl.context_ms, g.gl.compile_ms, g.gl.first_draw_ms);
+                exit_code = kExitOk;
+                return;
+            }
             RenderResult r = render_scene(scene, scene_path, opts, std::cerr);
             write_image(out_path, r.image.width, r.image.height, r.image.rgb.data());
             if (explain)
@@ -72,6 +87,9 @@ void add_render_command(CLI::App& app, const CommonOptions& common, int& exit_co
             std::cerr << e.what() << "\n";
             exit_code = kExitErrors;
         } catch (const ImageError& e) {
+            std::cerr << "lobe: error: " << e.what() << "\n";
+            exit_code = kExitErrors;
+        } catch (const std::runtime_error& e) {
             std::cerr << "lobe: error: " << e.what() << "\n";
             exit_code = kExitErrors;
         } catch (const std::invalid_argument& e) {

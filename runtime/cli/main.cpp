@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
     int exit_code = lobe::kExitOk;
     lobe::add_lang_commands(app, common, exit_code);
     lobe::add_render_command(app, common, exit_code);
+    lobe::add_compile_command(app, common, exit_code);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

@@ -12,7 +12,7 @@ namespace lobe {
 
 inline void orthonormal_basis(const float n[3], float t[3], float b[3]) {
     const float sign = std::copysign(1.0f, n[2]);
-    const float a = -1.0f / (sign + n[2]);  // |sign + n.z| >= 1 for unit-or-shorter n
+    const float a = -1.0f / (sign + n[2]); // |sign + n.z| >= 1 for unit-or-shorter n
     const float c = n[0] * n[1] * a;
     t[0] = 1.0f + sign * n[0] * n[0] * a;
     t[1] = sign * c;
@@ -38,4 +38,4 @@ inline void tangent_frame(const float n[3], const float tangent[4], float t[3], 
     for (int c = 0; c < 3; ++c) b[c] *= tangent[3];
 }
 
-}  // namespace lobe
+} // namespace lobe

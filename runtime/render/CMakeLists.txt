@@ -5,3 +5,7 @@ target_compile_options(lobe_render PRIVATE -O3)
 if(LOBE_NATIVE)
   target_compile_options(lobe_render PRIVATE -march=native)
 endif()
+
+# --backend gl: the same scenes through the emitted GLSL on llvmpipe.
+add_library(lobe_render_gl STATIC gl_render.cpp)
+target_link_libraries(lobe_render_gl PUBLIC lobe_render lobe_glsl lobe_gl)

@@ -30,3 +30,14 @@ target_link_libraries(gl_unavailable_tests PRIVATE lobe_gl GTest::gtest_main)
 add_test(NAME gl.unavailable COMMAND gl_unavailable_tests)
 set_tests_properties(gl.unavailable PROPERTIES
     ENVIRONMENT "__EGL_VENDOR_LIBRARY_FILENAMES=${CMAKE_CURRENT_BINARY_DIR}/no-such-egl-vendor.json")
+
+# The GLSL emitter (lang/glsl/emit*.cpp): validation of every material, and its semantics on llvmpipe.
+add_executable(gl_emit_tests
+    emit_validate_test.cpp
+    emit_hard_cases_test.cpp
+    emit_semantics_test.cpp
+    emit_unit_test.cpp
+)
+target_link_libraries(gl_emit_tests PRIVATE lobe_glsl lobe_gl lobe_stdlib GTest::gtest_main)
+target_compile_definitions(gl_emit_tests PRIVATE LOBE_SPIRV_VAL="${LOBE_SPIRV_VAL_EXE}" LOBE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_test(NAME gl.emit COMMAND gl_emit_tests)

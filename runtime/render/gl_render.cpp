@@ -1,0 +1,185 @@
+#include "runtime/render/gl_render.h"
+
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <ostream>
+#include <stdexcept>
+
+#include "lang/glsl/emit.h"
+#include "lang/glsl/interface.h"
+#include "runtime/gl/context.h"
+#include "runtime/gl/draw.h"
+#include "runtime/gl/program.h"
+
+namespace lobe {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
+
+gl::Uniform param_uniform(const std::string& name, const Constant& c) {
+    switch (c.type) {
+    case Type::Bool: return gl::Uniform::of(name, c.v[0] != 0);
+    case Type::Int: return gl::Uniform::of(name, static_cast<int32_t>(c.v[0]));
+    case Type::Float: return gl::Uniform::of(name, static_cast<float>(c.v[0]));
+    case Type::Vec2: return gl::Uniform::of(name, glm::vec2(c.v[0], c.v[1]));
+    case Type::Vec3: return gl::Uniform::of(name, glm::vec3(c.v[0], c.v[1], c.v[2]));
+    default: return gl::Uniform::of(name, glm::vec4(c.v[0], c.v[1], c.v[2], c.v[3]));
+    }
+}
+
+// The lighting and view uniforms of docs/glsl.md, for the scene.
+std::vector<gl::Uniform> scene_uniforms(const Scene& scene, const glm::mat4& vp) {
+    std::vector<gl::Uniform> u;
+    u.push_back(gl::Uniform::of("u_view_proj", vp));
+    u.push_back(gl::Uniform::of("u_eye", scene.camera.eye));
+    u.push_back(gl::Uniform::of("u_ortho", static_cast<int32_t>(scene.camera.type == Projection::Orthographic)));
+    u.push_back(gl::Uniform::of("u_view_dir", -scene.camera.forward()));
+    glm::vec3 ambient(0.0f), env(0.0f);
+    std::vector<int32_t> kind, inv_sq;
+    std::vector<float> cos_outer, cos_inner, pos, dir, rad;
+    for (const Light& l : scene.lights) {
+        if (l.type == LightType::Ambient) { ambient += l.radiance(); continue; }
+        if (l.type == LightType::Environment) { env += l.radiance(); continue; }
+        if (kind.size() == static_cast<size_t>(glsl::kMaxLights))
+            throw std::runtime_error("--backend gl draws at most " + std::to_string(glsl::kMaxLights) + " direct lights");
+        LightDesc d = l.desc();
+        kind.push_back(d.kind == LightDesc::Kind::Directional ? glsl::kLightDirectional
+                       : d.kind == LightDesc::Kind::Point     ? glsl::kLightPoint
+                                                              : glsl::kLightSpot);
+        inv_sq.push_back(d.inverse_square ? 1 : 0);
+        cos_outer.push_back(d.cos_outer);
+        cos_inner.push_back(d.cos_inner);
+        for (int c = 0; c < 3; ++c) pos.push_back(d.position[c]), dir.push_back(d.direction[c]), rad.push_back(d.radiance[c]);
+    }
+    u.push_back(gl::Uniform::of("u_ambient", ambient));
+    u.push_back(gl::Uniform::of("u_environment", env));
+    u.push_back(gl::Uniform::of("u_light_count", static_cast<int32_t>(kind.size())));
+    if (!kind.empty()) {
+        u.push_back(gl::Uniform::array("u_light_kind", gl::UniformType::Int, kind));
+        u.push_back(gl::Uniform::array("u_light_inverse_square", gl::UniformType::Int, inv_sq));
+        u.push_back(gl::Uniform::array("u_light_cos_outer", gl::UniformType::Float, cos_outer));
+        u.push_back(gl::Uniform::array("u_light_cos_inner", gl::UniformType::Float, cos_inner));
+        u.push_back(gl::Uniform::array("u_light_position", gl::UniformType::Vec3, pos));
+        u.push_back(gl::Uniform::array("u_light_direction", gl::UniformType::Vec3, dir));
+        u.push_back(gl::Uniform::array("u_light_radiance", gl::UniformType::Vec3, rad));
+    }
+    return u;
+}
+
+// a_position, a_normal, a_uv, a_tangent interleaved (docs/glsl.md).
+gl::Mesh gl_mesh(const Mesh& m) {
+    gl::Mesh g;
+    g.stride_floats = 12;
+    g.layout = {{glsl::kPositionLocation, 3, 0}, {glsl::kNormalLocation, 3, 3}, {glsl::kUvLocation, 2, 6}, {glsl::kTangentLocation, 4, 8}};
+    g.attributes.reserve(m.vertex_count() * 12);
+    for (size_t v = 0; v < m.vertex_count(); ++v) {
+        const glm::vec3 &p = m.positions[v], &n = m.normals[v];
+        glm::vec2 uv = m.uvs.empty() ? glm::vec2(0.0f) : m.uvs[v];
+        glm::vec4 t = m.tangents.empty() ? glm::vec4(0.0f) : m.tangents[v];
+        for (float x : {p.x, p.y, p.z, n.x, n.y, n.z, uv.x, uv.y, t.x, t.y, t.z, t.w}) g.attributes.push_back(x);
+    }
+    g.indices = m.indices;
+    return g;
+}
+
+}  // namespace
+
+GlRenderResult render_scene_gl(const Scene& scene, const std::string& scene_name, const RenderOptions& opts,
+                               std::ostream& diag, int redraws) {
+    auto t0 = Clock::now();
+    GlRenderResult res;
+    std::string err;
+    auto tc = Clock::now();
+    gl::Context* ctx = gl::Context::get(&err);
+    if (!ctx) throw std::runtime_error(err.empty() ? "OpenGL (EGL + Mesa llvmpipe) is not available" : err);
+    res.gl.context_ms = ctx->creation_ms();
+    res.gl.renderer = ctx->renderer();
+    (void)tc;
+
+    const int width = opts.width.value_or(scene.image.width);
+    const int height = opts.height.value_or(scene.image.height);
+    const int samples = opts.samples.value_or(scene.image.samples);
+    const int k = static_cast<int>(std::lround(std::sqrt(static_cast<double>(samples))));
+    if (k * k != samples) throw SceneError(scene_name + ": error: /image/samples: " + std::to_string(samples) + " is not a perfect square");
+
+    MaterialOptions mo;
+    mo.env_samples = opts.env_samples;
+    mo.specialize = opts.specialize;
+    std::map<std::string, CompiledMaterial> mats;
+    for (const auto& obj : scene.objects) {
+        if (mats.count(obj.material)) continue;
+        try {
+            mats.emplace(obj.material, compile_material(scene, obj.material, scene.materials.at(obj.material), mo, diag));
+        } catch (const SceneError& e) {
+            throw SceneError(scene_name + ": " + e.what());
+        }
+    }
+    // one program per (material, rate)
+    auto tcomp = Clock::now();
+    std::map<std::pair<std::string, int>, gl::Program> programs;
+    std::map<std::pair<std::string, int>, std::vector<std::string>> param_names;
+    for (const auto& obj : scene.objects) {
+        Shading s = opts.shading.value_or(scene.shading_of(obj));
+        if (s == Shading::Flat)
+            throw std::runtime_error(scene_name + ": --backend gl draws phong and gouraud shading; an object uses flat");
+        auto key = std::make_pair(obj.material, static_cast<int>(s));
+        if (programs.count(key)) continue;
+        glsl::EmitOptions eo;
+        eo.target = glsl::Target::Glsl450;
+        glsl::ProgramShaders sh = glsl::emit_program(mats.at(obj.material).module, eo,
+                                                     s == Shading::Gouraud ? glsl::Shading::Gouraud : glsl::Shading::Phong);
+        gl::Program p = gl::Program::from_source(sh.vertex, sh.fragment);
+        if (!p.ok()) throw std::runtime_error("internal error: the emitted GLSL of material '" + obj.material + "' does not compile:\n" + p.log());
+        programs.emplace(key, std::move(p));
+        param_names[key] = sh.param_uniforms;
+    }
+    res.gl.compile_ms = ms_since(tcomp);
+
+    const float aspect = static_cast<float>(width) / static_cast<float>(height);
+    const glm::mat4 vp = scene.camera.projection(aspect) * scene.camera.view();
+    const std::vector<gl::Uniform> common = scene_uniforms(scene, vp);
+    std::vector<gl::Mesh> meshes(scene.objects.size());
+    std::vector<std::vector<gl::Uniform>> uniforms(scene.objects.size());
+    std::vector<gl::Pass> passes;
+    for (size_t o = 0; o < scene.objects.size(); ++o) {
+        const Object& obj = scene.objects[o];
+        Mesh mesh = build_mesh(obj, scene);
+        res.stats.triangles += mesh.triangle_count();
+        meshes[o] = gl_mesh(mesh);
+        auto key = std::make_pair(obj.material, static_cast<int>(opts.shading.value_or(scene.shading_of(obj))));
+        uniforms[o] = common;
+        const CompiledMaterial& cm = mats.at(obj.material);
+        const auto& names = param_names.at(key);
+        for (size_t p = 0; p < names.size() && p < cm.params.size(); ++p) uniforms[o].push_back(param_uniform(names[p], cm.params[p]));
+    }
+    for (size_t o = 0; o < scene.objects.size(); ++o) {
+        auto key = std::make_pair(scene.objects[o].material, static_cast<int>(opts.shading.value_or(scene.shading_of(scene.objects[o]))));
+        passes.push_back({&programs.at(key), std::span<const gl::Mesh>(&meshes[o], 1), uniforms[o], {}});
+    }
+    gl::DrawOptions d;
+    d.width = width;
+    d.height = height;
+    d.samples_per_axis = k;
+    d.cull_back = opts.cull_back;
+    d.background = scene.image.background;
+    gl::DrawResult r = gl::draw(passes, d);
+    if (!r.ok) throw std::runtime_error("OpenGL draw failed: " + r.error);
+    res.gl.first_draw_ms = r.times.render_ms;
+    res.gl.draw_ms = r.times.render_ms;
+    for (int i = 0; i < redraws; ++i) {
+        gl::DrawResult again = gl::draw(passes, d);
+        if (!again.ok) throw std::runtime_error("OpenGL draw failed: " + again.error);
+        res.gl.draw_ms = again.times.render_ms;
+        res.gl.redraw_ms.push_back(again.times.render_ms);
+    }
+    res.image.width = width;
+    res.image.height = height;
+    res.image.rgb = std::move(r.rgb);
+    for (const auto& [key, m] : mats) res.stats.explain.insert(res.stats.explain.end(), m.explain.begin(), m.explain.end());
+    res.stats.total_ms = ms_since(t0);
+    return res;
+}
+
+}  // namespace lobe

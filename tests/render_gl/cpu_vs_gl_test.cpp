@@ -1,0 +1,96 @@
+// Cross-back-end: every example scene, every stdlib material on a test scene, and run-time hard
+// cases, rendered by the CPU renderer and by the emitted GLSL on llvmpipe, compared with OSL's
+// thresholds (fail 0.004, hardfail 0.01, failpercent 0.02 %). Flat shading has no GL program yet:
+// scenes that use it are drawn with every object at the Phong rate on both back ends.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <sstream>
+
+#include "runtime/image/compare.h"
+#include "runtime/render/gl_render.h"
+
+namespace lobe {
+namespace {
+
+ImageData to_image(const raster::Framebuffer& f) { return {f.width, f.height, f.rgb}; }
+
+void expect_same_picture(const Scene& scene, const std::string& name, RenderOptions o) {
+    bool flat = scene.shading == Shading::Flat;
+    for (const auto& obj : scene.objects) flat = flat || scene.shading_of(obj) == Shading::Flat;
+    if (flat) o.shading = Shading::Phong;
+    std::ostringstream diag;
+    RenderResult cpu = render_scene(scene, name, o, diag);
+    GlRenderResult gl = render_scene_gl(scene, name, o, diag);
+    ASSERT_EQ(diag.str(), "");
+    CompareResult c = compare_images(to_image(cpu.image), to_image(gl.image));
+    EXPECT_TRUE(c.pass) << name << ": " << c.summary();
+    for (float v : gl.image.rgb) ASSERT_TRUE(std::isfinite(v)) << name << ": GL produced a non-finite value";
+    // the comparison must see something: a black-on-black pass proves nothing
+    double sum = 0;
+    for (float v : cpu.image.rgb) sum += v;
+    EXPECT_GT(sum, 1.0) << name;
+}
+
+TEST(CpuVsGl, EveryExampleScene) {
+    int n = 0;
+    for (const auto& e : std::filesystem::directory_iterator(std::filesystem::path(LOBE_SOURCE_DIR) / "examples" / "scenes")) {
+        if (e.path().extension() != ".json") continue;
+        SCOPED_TRACE(e.path().filename().string());
+        Scene scene = load_scene(e.path());
+        RenderOptions o;
+        o.width = 160;
+        o.height = 120;
+        o.samples = 4;
+        expect_same_picture(scene, e.path().filename().string(), o);
+        ++n;
+    }
+    EXPECT_GE(n, 5);
+}
+
+std::string test_scene(const std::string& material, const std::string& params = "{}", const std::string& shading = "phong") {
+    return R"({ "image": { "width": 128, "height": 96, "samples": 4, "background": [0.1, 0.1, 0.1] },
+  "camera": { "eye": [0, 0.5, 3.5], "target": [0, 0, 0], "fov": 40 },
+  "shading": ")" + shading + R"(",
+  "lights": [ { "type": "directional", "direction": [-1, -0.5, -1], "intensity": 2 },
+              { "type": "point", "position": [2, 2, 2], "color": [1, 0.8, 0.6], "intensity": 15 },
+              { "type": "spot", "position": [-2, 3, 1], "direction": [1, -1.5, -0.5], "angle": 35, "intensity": 20 },
+              { "type": "ambient", "color": [0.03, 0.03, 0.03] } ],
+  "materials": { "m": { "shader": ")" + material + R"(", "params": )" + params + R"( } },
+  "objects": [ { "mesh": "sphere", "segments": 48, "rings": 24, "material": "m" },
+               { "mesh": "torus", "material": "m", "transform": { "translate": [0, -0.9, 0], "scale": 1.2 } } ] })";
+}
+
+TEST(CpuVsGl, EveryStdlibMaterialAtBothRates) {
+    for (const char* m : {"lambert", "phong", "phong_normalized", "blinn_phong", "blinn_phong_exact", "phong_classic"})
+        for (const char* rate : {"phong", "gouraud"}) {
+            SCOPED_TRACE(std::string(m) + " " + rate);
+            Scene s = parse_scene(test_scene(m, "{}", rate), LOBE_SOURCE_DIR, "t.json");
+            expect_same_picture(s, std::string(m) + "/" + rate, {});
+        }
+}
+
+TEST(CpuVsGl, GenericShadersToo) {
+    // --no-specialize: parameters as uniforms and the light loop over the uniform array
+    Scene s = parse_scene(test_scene("phong_classic", R"({ "ks": [0.3, 0.3, 0.3], "n": 20 })"), LOBE_SOURCE_DIR, "t.json");
+    RenderOptions o;
+    o.specialize = false;
+    expect_same_picture(s, "phong_classic generic", o);
+}
+
+TEST(CpuVsGl, HardCasesAtRunTime) {
+    // a light exactly at grazing (perpendicular to the view), normalize(0), pow with a zero base, x/0
+    std::string json = R"({ "image": { "width": 96, "height": 96, "samples": 4 },
+  "camera": { "type": "orthographic", "eye": [0, 0, 5], "target": [0, 0, 0], "height": 2.4 },
+  "lights": [ { "type": "directional", "direction": [-1, 0, 0], "intensity": 3 },
+              { "type": "point", "position": [0.3, 0.4, 1.6], "intensity": 2 } ],
+  "materials": { "h": { "shader": "tests/render_gl/hard_cases.lobe" },
+                 "b": { "shader": "blinn_phong", "params": { "shininess": 1 } } },
+  "objects": [ { "mesh": "sphere", "segments": 64, "rings": 32, "material": "h" },
+               { "mesh": "plane", "size": 6, "material": "b", "transform": { "rotate": [90, 0, 0], "translate": [0, 0, -2] } } ] })";
+    Scene s = parse_scene(json, LOBE_SOURCE_DIR, "hard.json");
+    expect_same_picture(s, "hard cases", {});
+}
+
+}  // namespace
+}  // namespace lobe
