@@ -41,7 +41,9 @@ demo: build
 	$(LOBE) check stdlib/*.lobe examples/materials/*.lobe
 	$(LOBE) render $(DEMO_SCENE) -o out/demo.png
 	$(LOBE) ir $(DEMO) -O2 -o out/demo.ir
-	@echo "lobe: wrote out/demo.png and out/demo.ir"
+	$(LOBE) compile $(DEMO) --target glsl450 -o out/demo.glsl
+	$(LOBE) compile $(DEMO) --target glsl450 --emit program --scene $(DEMO_SCENE) -o out/demo
+	@echo "lobe: wrote out/demo.png (CPU render), out/demo.ir, out/demo.glsl (library), out/demo.vert + out/demo.frag (program)"
 
 test: build
 	@cd $(BUILD) && MESA_SHADER_CACHE_DISABLE=true ctest --output-on-failure -j $(JOBS)

@@ -1,6 +1,7 @@
 // lobe compile: a material as GLSL (docs/glsl.md). Every shader is validated with glslang before it is
 // written; a rejection is an internal compiler error (exit 3) that prints glslang's log and the shader.
 #include <CLI/CLI.hpp>
+#include <filesystem>
 #include <iostream>
 
 #include "lang/glsl/check.h"
@@ -11,6 +12,7 @@
 #include "runtime/cli/commands.h"
 #include "runtime/cli/compile_helpers.h"
 #include "runtime/cli/file_io.h"
+#include "runtime/render/material_setup.h"
 
 namespace lobe {
 namespace {
@@ -19,6 +21,8 @@ struct CompileArgs {
     std::string file, target = "glsl450", material, form = "library", out, spirv, shading = "phong";
     int env_samples = 64; // as the CPU renderer's default (runtime/render/render.h)
     bool no_validate = false;
+    std::string scene;    // specialize the program to this scene (as `lobe render` does)
+    bool explain = false, no_specialize = false;
 };
 
 struct Output {
@@ -85,9 +89,25 @@ int run_compile(const CompileArgs& a, const CommonOptions& common) {
     try {
         std::string err;
         if (program) {
-            // Hook for --scene (issue 5): specialize `lowered` for the scene's lights here, before -O2.
-            Module m = glsl::program_module(lowered, {true, true, a.env_samples}, &err);
-            if (!err.empty()) throw glsl::EmitError(err);
+            Module m;
+            if (!a.scene.empty()) {
+                // the very module `lobe render` runs for this material in that scene (specialized)
+                Scene scene = load_scene(a.scene);
+                std::vector<Constant> params = scene_params_for(scene, a.scene, mats[0]->name, a.file, lowered.params);
+                MaterialOptions mo;
+                mo.env_samples = a.env_samples;
+                mo.specialize = !a.no_specialize;
+                PreparedModule prep = prepare_for_scene(lowered, scene, params, mo);
+                if (a.explain) {
+                    std::cerr << "material '" << mats[0]->name << "': " << prep.ops_before << " ops generic, " << prep.ops_after
+                              << (a.no_specialize ? " (not specialized)\n" : " specialized\n");
+                    for (const auto& line : prep.explain) std::cerr << "  " << line << "\n";
+                }
+                m = std::move(prep.module);
+            } else {
+                m = glsl::program_module(lowered, {true, true, a.env_samples}, &err);
+                if (!err.empty()) throw glsl::EmitError(err);
+            }
             glsl::ProgramShaders p = glsl::emit_program(
                 m, opts, a.shading == "gouraud" ? glsl::Shading::Gouraud : glsl::Shading::Phong);
             const bool to_stdout = a.out.empty() || a.out == "-";
@@ -112,6 +132,9 @@ int run_compile(const CompileArgs& a, const CommonOptions& common) {
                 }
             }
         }
+    } catch (const SceneError& e) {
+        std::cerr << e.what() << "\n";
+        return kExitErrors;
     } catch (const glsl::EmitError& e) {
         std::cerr << "lobe: internal compiler error: cannot emit GLSL for material '" << mats[0]->name
                   << "': " << e.what() << "\n";
@@ -187,6 +210,10 @@ void add_compile_command(CLI::App& app, const CommonOptions& common, int& exit_c
                     "program form, brdf materials: directions for the environment light (0: none)")
         ->check(CLI::Range(0, 65536));
     cmd->add_flag("--no-validate", a.no_validate, "write the GLSL without validating it (debugging only)");
+    cmd->add_option("--scene", a.scene, "program form: specialize to this scene (lights, parameters), as lobe render does")
+        ->check(CLI::ExistingFile);
+    cmd->add_flag("--explain", a.explain, "with --scene: print what was simulated and removed (on stderr)");
+    cmd->add_flag("--no-specialize", a.no_specialize, "with --scene: keep the generic shader (same pixels)");
     cmd->callback([&] { exit_code = run_compile(a, common); });
 }
 

@@ -8,6 +8,7 @@
 #include "lang/ir/verify.h"
 #include "lang/passes/passes.h"
 #include "runtime/cli/commands.h"
+#include "runtime/render/material_setup.h"
 #include "runtime/cli/compile_helpers.h"
 
 namespace lobe {
@@ -47,7 +48,8 @@ void add_lang_commands(CLI::App& app, const CommonOptions& common, int& exit_cod
 
     // ---- ir ----
     auto* ir = app.add_subcommand("ir", "Print the IR of a material, optionally after optimization passes");
-    static std::string ir_file, ir_material, ir_passes, ir_out;
+    static std::string ir_file, ir_material, ir_passes, ir_out, ir_scene;
+    static bool ir_no_specialize = false;
     static int opt_level = 0;
     static bool no_verify = false;
     ir->add_option("file", ir_file, "lobe source file")->required()->check(CLI::ExistingFile);
@@ -57,6 +59,9 @@ void add_lang_commands(CLI::App& app, const CommonOptions& common, int& exit_cod
         ->check(CLI::Range(0, 2))
         ->excludes(passes_opt);
     ir->add_option("-o,--output", ir_out, "write to this file instead of stdout");
+    ir->add_option("--scene", ir_scene, "the IR `lobe render` runs for this scene: reflection equation, specialization, -O2")
+        ->check(CLI::ExistingFile);
+    ir->add_flag("--no-specialize", ir_no_specialize, "with --scene: the generic shader");
     ir->add_flag("--no-verify", no_verify, "skip the IR verifier between passes (debugging only)");
     ir->callback([&] {
         Compilation comp;
@@ -92,12 +97,29 @@ void add_lang_commands(CLI::App& app, const CommonOptions& common, int& exit_cod
                 exit_code = kExitInternal;
                 return;
             }
+            if (!ir_scene.empty()) {  // what the renderer runs; the explanation as comments
+                try {
+                    Scene scene = load_scene(ir_scene);
+                    MaterialOptions mo;
+                    mo.specialize = !ir_no_specialize;
+                    PreparedModule prep = prepare_for_scene(
+                        mod, scene, scene_params_for(scene, ir_scene, m->name, ir_file, mod.params), mo);
+                    mod = std::move(prep.module);
+                    text += "; " + std::to_string(prep.ops_before) + " ops generic, " + std::to_string(prep.ops_after) + " after\n";
+                    for (const auto& line : prep.explain) text += "; " + line + "\n";
+                } catch (const SceneError& e) {
+                    std::cerr << e.what() << "\n";
+                    exit_code = kExitErrors;
+                    return;
+                }
+                passes.clear();
+            }
             if (auto err = run_passes(mod, passes, !no_verify); !err.empty()) {
                 std::cerr << "lobe: internal error: " << err << "\n" << print_module(mod);
                 exit_code = kExitInternal;
                 return;
             }
-            if (!text.empty()) text += "\n";
+            if (!text.empty() && ir_scene.empty()) text += "\n";
             text += print_module(mod);
         }
         exit_code = write_output(ir_out, text);

@@ -109,6 +109,26 @@ PreparedModule prepare_for_scene(Module m, const Scene& scene, const std::vector
     return out;
 }
 
+std::vector<Constant> scene_params_for(const Scene& scene, const std::string& scene_name, const std::string& name,
+                                       const std::filesystem::path& file, const std::vector<IrParam>& params) {
+    std::vector<Constant> out;
+    for (const auto& p : params) out.push_back(p.def);
+    std::error_code ec;
+    for (const auto& [key, ref] : scene.materials) {
+        bool same = ref.is_stdlib() ? ref.stdlib == name
+                                    : std::filesystem::weakly_canonical(ref.file, ec) == std::filesystem::weakly_canonical(file, ec);
+        if (!same) continue;
+        for (const auto& [pname, value] : ref.params.items())
+            for (size_t k = 0; k < params.size(); ++k)
+                if (params[k].name == pname) {
+                    std::string err = bind_param(params[k], value, out[k]);
+                    if (!err.empty()) throw SceneError(scene_name + ": error: /materials/" + key + "/params/" + pname + ": " + err);
+                }
+        break;
+    }
+    return out;
+}
+
 CompiledMaterial compile_material(const Scene& scene, const std::string& key, const MaterialRef& ref,
                                   const MaterialOptions& opts, std::ostream& diag) {
     const std::string where = "/materials/" + key;

@@ -38,6 +38,11 @@ struct PreparedModule {
 // specializes it to the scene (unless opts.specialize is off) and optimizes it.
 PreparedModule prepare_for_scene(Module m, const Scene& scene, const std::vector<Constant>& params, const MaterialOptions& opts);
 
+// The parameter values `scene` gives the material `name` declared in `file` (the first scene material
+// whose shader is that stdlib name or that file), else the defaults. Throws SceneError for bad values.
+std::vector<Constant> scene_params_for(const Scene& scene, const std::string& scene_name, const std::string& name,
+                                       const std::filesystem::path& file, const std::vector<IrParam>& params);
+
 // Throws SceneError (bad parameter values, unknown material) with a message naming the JSON path;
 // lobe compile errors are rendered to `diag` and reported as a SceneError too.
 CompiledMaterial compile_material(const Scene& scene, const std::string& key, const MaterialRef& ref,

@@ -76,17 +76,10 @@ void shade_lanes(interp::Frame& f, const FrameConsts& fc, const Lanes& in, float
     if (f.global(GlobalId::T, 0) || f.global(GlobalId::B, 0)) {
         for (int i = 0; i < n; ++i) {
             float nn[3] = {in.N[0][i], in.N[1][i], in.N[2][i]}, t[3], b[3];
-            if (in.tangent[0] && in.tangent[3][i] != 0.0f) {
-                // Gram-Schmidt against the shading normal; B = w * cross(N, T)
-                float t0[3] = {in.tangent[0][i], in.tangent[1][i], in.tangent[2][i]};
-                float d = sem::dot(nn, t0, 3), tt[3];
-                for (int c = 0; c < 3; ++c) tt[c] = t0[c] - nn[c] * d;
-                sem::normalize(tt, t, 3);
-                sem::cross(nn, t, b);
-                for (int c = 0; c < 3; ++c) b[c] *= in.tangent[3][i];
-            } else {
-                orthonormal_basis(nn, t, b);
-            }
+            float tan[4] = {0, 0, 0, 0};  // w = 0: no mesh tangent, the basis around N
+            if (in.tangent[0])
+                for (int c = 0; c < 4; ++c) tan[c] = in.tangent[c][i];
+            tangent_frame(nn, tan, t, b);
             for (int c = 0; c < 3; ++c) T[c][i] = t[c], B[c][i] = b[c];
         }
     }
