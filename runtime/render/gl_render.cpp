@@ -107,15 +107,7 @@ GlRenderResult render_scene_gl(const Scene& scene, const std::string& scene_name
     MaterialOptions mo;
     mo.env_samples = opts.env_samples;
     mo.specialize = opts.specialize;
-    std::map<std::string, CompiledMaterial> mats;
-    for (const auto& obj : scene.objects) {
-        if (mats.count(obj.material)) continue;
-        try {
-            mats.emplace(obj.material, compile_material(scene, obj.material, scene.materials.at(obj.material), mo, diag));
-        } catch (const SceneError& e) {
-            throw SceneError(scene_name + ": " + e.what());
-        }
-    }
+    std::map<std::string, CompiledMaterial> mats = compile_scene_materials(scene, scene_name, mo, diag);
     // one program per (material, rate)
     auto tcomp = Clock::now();
     std::map<std::pair<std::string, int>, gl::Program> programs;

@@ -199,4 +199,18 @@ CompiledMaterial compile_material(const Scene& scene, const std::string& key, co
     return out;
 }
 
+std::map<std::string, CompiledMaterial> compile_scene_materials(const Scene& scene, const std::string& scene_name,
+                                                                const MaterialOptions& opts, std::ostream& diag) {
+    std::map<std::string, CompiledMaterial> mats;
+    for (const auto& obj : scene.objects) {
+        if (mats.count(obj.material)) continue;
+        try {
+            mats.emplace(obj.material, compile_material(scene, obj.material, scene.materials.at(obj.material), opts, diag));
+        } catch (const SceneError& e) {
+            throw SceneError(scene_name + ": " + e.what());
+        }
+    }
+    return mats;
+}
+
 }  // namespace lobe

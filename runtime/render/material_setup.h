@@ -3,6 +3,7 @@
 // material in the reflection equation, optimize, and compile to the batched interpreter.
 #pragma once
 #include <iosfwd>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -47,6 +48,11 @@ std::vector<Constant> scene_params_for(const Scene& scene, const std::string& sc
 // lobe compile errors are rendered to `diag` and reported as a SceneError too.
 CompiledMaterial compile_material(const Scene& scene, const std::string& key, const MaterialRef& ref,
                                   const MaterialOptions& opts, std::ostream& diag);
+
+// Every material the scene's objects use, compiled once each (keyed by the scene's material name).
+// SceneErrors are prefixed with `scene_name`.
+std::map<std::string, CompiledMaterial> compile_scene_materials(const Scene& scene, const std::string& scene_name,
+                                                                const MaterialOptions& opts, std::ostream& diag);
 
 // Converts a scene JSON value to a constant of the parameter's type, checking the range.
 // Returns an error message (empty when fine).

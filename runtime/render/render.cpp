@@ -183,19 +183,10 @@ RenderResult render_scene(const Scene& scene, const std::string& scene_name, con
     const int samples = opts.samples.value_or(scene.image.samples);
     const int threads = opts.threads > 0 ? opts.threads : std::max(1u, std::thread::hardware_concurrency());
 
-    // materials, compiled once each
-    std::map<std::string, CompiledMaterial> mats;
     MaterialOptions mo;
     mo.env_samples = opts.env_samples;
     mo.specialize = opts.specialize;
-    for (const auto& obj : scene.objects) {
-        if (mats.count(obj.material)) continue;
-        try {
-            mats.emplace(obj.material, compile_material(scene, obj.material, scene.materials.at(obj.material), mo, diag));
-        } catch (const SceneError& e) {
-            throw SceneError(scene_name + ": " + e.what());
-        }
-    }
+    std::map<std::string, CompiledMaterial> mats = compile_scene_materials(scene, scene_name, mo, diag);
     for (const auto& [k, m] : mats) {
         st.materials.push_back(k + " (" + m.shader + "): " + std::to_string(m.ops_before) + " -> " + std::to_string(m.ops_after) + " ops");
         st.explain.push_back("material '" + k + "' (" + m.shader + "): " + std::to_string(m.ops_before) + " ops generic, " +

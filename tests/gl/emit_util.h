@@ -8,6 +8,7 @@
 #include "lang/ir/verify.h"
 #include "runtime/gl/draw.h"
 #include "stdlib/stdlib_sources.h"
+#include "tests/lang/test_util.h"
 
 #include <glm/glm.hpp>
 
@@ -22,11 +23,6 @@
 
 namespace lobe::test {
 
-inline std::vector<SourceInput> stdlib_inputs() {
-    std::vector<SourceInput> out;
-    for (const auto& s : stdlib_sources()) out.push_back({s.name, s.text});
-    return out;
-}
 
 // The lowered (not yet optimized) module of material `name` in `source`; sets *error on failure.
 inline Module lower_material(const std::string& source, const std::string& name, std::string* error) {
