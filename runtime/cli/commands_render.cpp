@@ -33,6 +33,7 @@ void add_render_command(CLI::App& app, const CommonOptions& common, int& exit_co
     cmd->add_flag("--no-specialize", no_specialize, "render with the generic shaders (same pixels; for tests and benchmarks)");
     cmd->callback([&] {
         try {
+            check_output_path(out_path);  // refuse before rendering, not after
             Scene scene = load_scene(scene_path);
             RenderOptions opts;
             if (shading == "flat") opts.shading = Shading::Flat;
@@ -77,7 +78,7 @@ void add_render_command(CLI::App& app, const CommonOptions& common, int& exit_co
                 const RenderStats& s = r.stats;
                 std::fprintf(stderr,
                              "lobe: %s: %dx%d, %zu triangles, %llu samples shaded, %d threads; compile %.1f ms, meshes %.1f ms, "
-                             "raster %.1f ms, shade %.1f ms, total %.1f ms\n",
+                             "raster %.1f ms, shade %.1f ms (both summed over threads), total %.1f ms\n",
                              out_path.c_str(), r.image.width, r.image.height, s.triangles,
                              static_cast<unsigned long long>(s.frame.samples_shaded), s.frame.threads, s.compile_ms, s.mesh_ms,
                              s.frame.raster_ms, s.frame.shade_ms, s.total_ms);

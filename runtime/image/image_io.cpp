@@ -69,6 +69,13 @@ void write_with_oiio(const fs::path& file, const fs::path& shown, int width, int
 
 } // namespace
 
+void check_output_path(const fs::path& path) {
+    encoding_for(path);
+    fs::path dir = path.has_parent_path() ? path.parent_path() : fs::path(".");
+    std::error_code ec;
+    if (!fs::is_directory(dir, ec)) throw ImageError(path.string() + ": cannot write: no folder '" + dir.string() + "'");
+}
+
 void write_image(const fs::path& path, int width, int height, const float* rgb_linear) {
     Encoding enc = encoding_for(path);
     if (width <= 0 || height <= 0 || !rgb_linear)

@@ -26,6 +26,10 @@ struct ImageData {
 void write_image(const std::filesystem::path& path, int width, int height, const float* rgb_linear);
 void write_image(const std::filesystem::path& path, const ImageData& image);
 
+// Throws the ImageError write_image would for an unknown extension or a missing folder, so a caller
+// can refuse before spending time on a render.
+void check_output_path(const std::filesystem::path& path);
+
 // Reads any format OIIO reads: integer pixel formats are taken as sRGB-encoded and decoded to linear, float
 // formats as linear. Grey images are expanded to RGB; channels past the third (alpha) are dropped.
 ImageData read_image(const std::filesystem::path& path);
