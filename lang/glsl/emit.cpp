@@ -248,15 +248,20 @@ std::string varyings(Target target, const char* dir, std::span<const Varying> v)
     return s;
 }
 
-std::string attributes() {
-    return "layout(location = 0) in vec3 a_position; // world space\n"
-           "layout(location = 1) in vec3 a_normal;   // world space\n"
-           "layout(location = 2) in vec2 a_uv;       // 0 when the mesh has none\n"
-           "layout(location = 3) in vec4 a_tangent;  // xyz + handedness w; w = 0 when the mesh has none\n";
+std::string attributes(bool flat) {
+    std::string s = "layout(location = 0) in vec3 a_position; // world space\n"
+                    "layout(location = 1) in vec3 a_normal;   // world space\n"
+                    "layout(location = 2) in vec2 a_uv;       // 0 when the mesh has none\n"
+                    "layout(location = 3) in vec4 a_tangent;  // xyz + handedness w; w = 0 when the mesh has none\n";
+    if (flat)
+        s += "layout(location = 4) in vec3 a_shade_position; // flat shading: the face's centroid\n"
+             "layout(location = 5) in vec3 a_shade_normal;   // flat shading: the face's unit normal\n";
+    return s;
 }
 
-// Statements that set the shading globals `sf` reads, at a vertex (Gouraud) or a fragment (Phong).
-std::string shading_globals(const SurfaceFunction& sf, HelperSet& helpers, bool per_vertex) {
+// Statements that set the shading globals `sf` reads, at a vertex (Gouraud), a face (flat) or a
+// fragment (Phong).
+std::string shading_globals(const SurfaceFunction& sf, HelperSet& helpers, bool per_vertex, bool flat) {
     auto reads = [&](GlobalId g) {
         return std::find(sf.inputs.begin(), sf.inputs.end(), static_cast<int>(g)) != sf.inputs.end();
     };
@@ -264,11 +269,13 @@ std::string shading_globals(const SurfaceFunction& sf, HelperSet& helpers, bool 
     std::string s;
     helpers.use("lobe_normalize", 3);
     if (per_vertex) {
-        // runtime/render/render.cpp, Gouraud: N turned toward the viewer at the vertex, Ng = N
+        // runtime/render/render.cpp, Gouraud: N turned toward the viewer at the vertex, Ng = N;
+        // flat: the same at the face's centroid with the face normal
         helpers.use("lobe_dot", 3);
-        s += "    vec3 P = a_position;\n"
+        const std::string p = flat ? "a_shade_position" : "a_position", n = flat ? "a_shade_normal" : "a_normal";
+        s += "    vec3 P = " + p + ";\n"
              "    vec3 V = u_ortho != 0 ? u_view_dir : lobe_normalize(u_eye - P);\n"
-             "    vec3 N = lobe_dot(a_normal, V) < 0.0 ? -a_normal : a_normal;\n";
+             "    vec3 N = lobe_dot(" + n + ", V) < 0.0 ? -" + n + " : " + n + ";\n";
         if (reads(GlobalId::Ng)) s += "    vec3 Ng = N;\n";
         if (reads(GlobalId::UV)) s += "    vec2 uv = a_uv;\n";
     } else {
@@ -371,12 +378,14 @@ ProgramShaders emit_program(const Module& m, const EmitOptions& options, Shading
     const std::string entry = u.names.unique(u.prefix + "_surface");
     u.name_params(m);
     SurfaceFunction sf = surface_function(m, u, entry);
-    const bool gouraud = shading == Shading::Gouraud;
-    const std::string main_globals = shading_globals(sf, u.helpers, gouraud);
+    const bool flat = shading == Shading::Flat;
+    const bool gouraud = shading == Shading::Gouraud || flat;  // per vertex (or per face, on every vertex)
+    const std::string main_globals = shading_globals(sf, u.helpers, gouraud, flat);
     const std::string helpers = u.helpers.definitions();
     const Target t = options.target;
-    const std::string rate =
-        gouraud ? "Gouraud shading (the material per vertex)" : "Phong shading (the material per fragment)";
+    const std::string rate = flat      ? "flat shading (the material per face)"
+                             : gouraud ? "Gouraud shading (the material per vertex)"
+                                       : "Phong shading (the material per fragment)";
 
     std::string material_part;
     if (!m.params.empty()) material_part += u.params_declaration(m) + "\n";
@@ -387,10 +396,10 @@ ProgramShaders emit_program(const Module& m, const EmitOptions& options, Shading
     std::string& vs = out.vertex;
     vs = preamble(t) + banner(m, t, "vertex shader, " + rate);
     vs += "// The program interface (attributes, uniforms) is described in docs/glsl.md.\n\n";
-    vs += attributes() + "\n";
+    vs += attributes(flat) + "\n";
     if (gouraud) vs += u.params_doc(m) + material_part;
     vs += view_uniforms(t) + "\n";
-    vs += gouraud ? varyings(t, "out", kGouraudVaryings) : varyings(t, "out", kPhongVaryings);
+    vs += gouraud ? varyings(t, flat ? "flat out" : "out", kGouraudVaryings) : varyings(t, "out", kPhongVaryings);
     if (gouraud) {
         vs += "\n";
         if (!helpers.empty()) vs += helpers + "\n";
@@ -407,7 +416,7 @@ ProgramShaders emit_program(const Module& m, const EmitOptions& options, Shading
     std::string& fs = out.fragment;
     fs = preamble(t) + banner(m, t, "fragment shader, " + rate);
     if (gouraud) {
-        fs += "\n" + varyings(t, "in", kGouraudVaryings);
+        fs += "\n" + varyings(t, flat ? "flat in" : "in", kGouraudVaryings);
         fs += "layout(location = 0) out vec4 o_color; // linear RGB, alpha 1\n\n";
         fs += "void main() {\n    o_color = vec4(v_color, 1.0);\n}\n";
         return out;

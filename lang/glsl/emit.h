@@ -38,6 +38,8 @@ LibraryShader emit_library(const Module& m, const EmitOptions& options);
 enum class Shading {
     Phong,   // the material per fragment, normals interpolated (the default)
     Gouraud, // the material per vertex in the vertex shader, colours interpolated
+    Flat,    // the material per face in the vertex shader, from a_shade_position/a_shade_normal (the face's
+             // centroid and normal, repeated on its 3 vertices of an un-indexed mesh); a `flat` colour
 };
 
 struct ProgramShaders {

@@ -109,7 +109,7 @@ int run_compile(const CompileArgs& a, const CommonOptions& common) {
                 if (!err.empty()) throw glsl::EmitError(err);
             }
             glsl::ProgramShaders p = glsl::emit_program(
-                m, opts, a.shading == "gouraud" ? glsl::Shading::Gouraud : glsl::Shading::Phong);
+                m, opts, a.shading == "gouraud" ? glsl::Shading::Gouraud : a.shading == "flat" ? glsl::Shading::Flat : glsl::Shading::Phong);
             const bool to_stdout = a.out.empty() || a.out == "-";
             outputs.push_back({to_stdout ? "" : a.out + ".vert", std::move(p.vertex), glsl::Stage::Vertex});
             outputs.push_back(
@@ -204,8 +204,8 @@ void add_compile_command(CLI::App& app, const CommonOptions& common, int& exit_c
                     "output file (library) or base name (program: OUT.vert, OUT.frag); default stdout");
     cmd->add_option("--spirv", a.spirv,
                     "also write SPIR-V (program form, glsl450): BASE.vert.spv, BASE.frag.spv");
-    cmd->add_option("--shading", a.shading, "program form: phong (per fragment) or gouraud (per vertex)")
-        ->check(CLI::IsMember({"phong", "gouraud"}));
+    cmd->add_option("--shading", a.shading, "program form: phong (per fragment), gouraud (per vertex) or flat (per face; un-indexed meshes)")
+        ->check(CLI::IsMember({"phong", "gouraud", "flat"}));
     cmd->add_option("--env-samples", a.env_samples,
                     "program form, brdf materials: directions for the environment light (0: none)")
         ->check(CLI::Range(0, 65536));

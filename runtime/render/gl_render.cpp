@@ -11,6 +11,7 @@
 #include "runtime/gl/context.h"
 #include "runtime/gl/draw.h"
 #include "runtime/gl/program.h"
+#include "runtime/render/face.h"
 
 namespace lobe {
 namespace {
@@ -68,6 +69,28 @@ std::vector<gl::Uniform> scene_uniforms(const Scene& scene, const glm::mat4& vp)
     return u;
 }
 
+// Flat shading: an un-indexed mesh whose three vertices of a face all carry the face's shading
+// inputs (centroid, normal, centroid uv, first vertex's tangent: as runtime/render/render.cpp).
+gl::Mesh gl_flat_mesh(const Mesh& m) {
+    gl::Mesh g;
+    g.stride_floats = 18;
+    g.layout = {{glsl::kPositionLocation, 3, 0}, {glsl::kNormalLocation, 3, 3}, {glsl::kUvLocation, 2, 6},
+                {glsl::kTangentLocation, 4, 8}, {glsl::kShadePositionLocation, 3, 12}, {glsl::kShadeNormalLocation, 3, 15}};
+    for (size_t t = 0; t < m.triangle_count(); ++t) {
+        uint32_t i0 = m.indices[3 * t], i1 = m.indices[3 * t + 1], i2 = m.indices[3 * t + 2];
+        glm::vec3 c = centroid(m.positions[i0], m.positions[i1], m.positions[i2]);
+        glm::vec3 fn = face_normal(m.positions[i0], m.positions[i1], m.positions[i2]);
+        glm::vec2 uv = m.uvs.empty() ? glm::vec2(0.0f) : (m.uvs[i0] + m.uvs[i1] + m.uvs[i2]) / 3.0f;
+        glm::vec4 tan = m.tangents.empty() ? glm::vec4(0.0f) : m.tangents[i0];
+        for (uint32_t i : {i0, i1, i2}) {
+            const glm::vec3 &p = m.positions[i], &n = m.normals[i];
+            for (float x : {p.x, p.y, p.z, n.x, n.y, n.z, uv.x, uv.y, tan.x, tan.y, tan.z, tan.w, c.x, c.y, c.z, fn.x, fn.y, fn.z})
+                g.attributes.push_back(x);
+        }
+    }
+    return g;  // no indices: drawn in order
+}
+
 // a_position, a_normal, a_uv, a_tangent interleaved (docs/glsl.md).
 gl::Mesh gl_mesh(const Mesh& m) {
     gl::Mesh g;
@@ -114,14 +137,14 @@ GlRenderResult render_scene_gl(const Scene& scene, const std::string& scene_name
     std::map<std::pair<std::string, int>, std::vector<std::string>> param_names;
     for (const auto& obj : scene.objects) {
         Shading s = opts.shading.value_or(scene.shading_of(obj));
-        if (s == Shading::Flat)
-            throw std::runtime_error(scene_name + ": --backend gl draws phong and gouraud shading; an object uses flat");
         auto key = std::make_pair(obj.material, static_cast<int>(s));
         if (programs.count(key)) continue;
         glsl::EmitOptions eo;
         eo.target = glsl::Target::Glsl450;
         glsl::ProgramShaders sh = glsl::emit_program(mats.at(obj.material).module, eo,
-                                                     s == Shading::Gouraud ? glsl::Shading::Gouraud : glsl::Shading::Phong);
+                                                     s == Shading::Gouraud ? glsl::Shading::Gouraud
+                                                     : s == Shading::Flat  ? glsl::Shading::Flat
+                                                                           : glsl::Shading::Phong);
         gl::Program p = gl::Program::from_source(sh.vertex, sh.fragment);
         if (!p.ok()) throw std::runtime_error("internal error: the emitted GLSL of material '" + obj.material + "' does not compile:\n" + p.log());
         programs.emplace(key, std::move(p));
@@ -139,7 +162,7 @@ GlRenderResult render_scene_gl(const Scene& scene, const std::string& scene_name
         const Object& obj = scene.objects[o];
         Mesh mesh = build_mesh(obj, scene);
         res.stats.triangles += mesh.triangle_count();
-        meshes[o] = gl_mesh(mesh);
+        meshes[o] = opts.shading.value_or(scene.shading_of(obj)) == Shading::Flat ? gl_flat_mesh(mesh) : gl_mesh(mesh);
         auto key = std::make_pair(obj.material, static_cast<int>(opts.shading.value_or(scene.shading_of(obj))));
         uniforms[o] = common;
         const CompiledMaterial& cm = mats.at(obj.material);

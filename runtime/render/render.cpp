@@ -10,6 +10,7 @@
 #include "lang/ir/semantics.h"
 #include "runtime/interp/interpreter.h"
 #include "runtime/interp/onb.h"
+#include "runtime/render/face.h"
 
 namespace lobe {
 namespace {
@@ -133,12 +134,6 @@ struct Draw {
     std::vector<glm::vec3> face_color;   // flat shading: per triangle
 };
 
-glm::vec3 unit_or_zero(glm::vec3 v) {
-    float a[3] = {v.x, v.y, v.z}, r[3];
-    sem::normalize(a, r, 3);
-    return {r[0], r[1], r[2]};
-}
-
 // Shades points given as arrays of structures (vertices or face centroids) in batches.
 void shade_points(const CompiledMaterial& mat, const FrameConsts& fc, const std::vector<glm::vec3>& P,
                   const std::vector<glm::vec3>& N, const std::vector<glm::vec3>& Ng, const std::vector<glm::vec2>* uv,
@@ -214,7 +209,7 @@ RenderResult render_scene(const Scene& scene, const std::string& scene_name, con
             const glm::vec3& a = mesh.positions[mesh.indices[3 * t]];
             const glm::vec3& b = mesh.positions[mesh.indices[3 * t + 1]];
             const glm::vec3& c = mesh.positions[mesh.indices[3 * t + 2]];
-            d.face_normal[t] = unit_or_zero(glm::cross(b - a, c - a));
+            d.face_normal[t] = face_normal(a, b, c);
         }
         const interp::Program& prog = d.mat->program;
         auto needs = [&](GlobalId g) { return prog.globals_needed[static_cast<int>(g)]; };
@@ -262,10 +257,10 @@ RenderResult render_scene(const Scene& scene, const std::string& scene_name, con
             std::vector<glm::vec4> tan(has_tan ? nt : 0);
             for (size_t t = 0; t < nt; ++t) {
                 uint32_t i0 = mesh.indices[3 * t], i1 = mesh.indices[3 * t + 1], i2 = mesh.indices[3 * t + 2];
-                P[t] = (mesh.positions[i0] + mesh.positions[i1] + mesh.positions[i2]) / 3.0f;
+                P[t] = centroid(mesh.positions[i0], mesh.positions[i1], mesh.positions[i2]);
                 glm::vec3 view = fc.ortho ? fc.view_dir : unit_or_zero(fc.eye - P[t]);
                 N[t] = glm::dot(d.face_normal[t], view) < 0.0f ? -d.face_normal[t] : d.face_normal[t];
-                if (has_uv) uv[t] = (mesh.uvs[i0] + mesh.uvs[i1] + mesh.uvs[i2]) / 3.0f;
+                if (has_uv) uv[t] = (mesh.uvs[i0] + mesh.uvs[i1] + mesh.uvs[i2]) / 3.0f;  // as centroid()
                 if (has_tan) tan[t] = mesh.tangents[i0];
             }
             shade_points(*d.mat, fc, P, N, N, has_uv ? &uv : nullptr, has_tan ? &tan : nullptr, d.face_color, native);

@@ -1,7 +1,6 @@
 // Cross-back-end: every example scene, every stdlib material on a test scene, and run-time hard
 // cases, rendered by the CPU renderer and by the emitted GLSL on llvmpipe, compared with OSL's
-// thresholds (fail 0.004, hardfail 0.01, failpercent 0.02 %). Flat shading has no GL program yet:
-// scenes that use it are drawn with every object at the Phong rate on both back ends.
+// thresholds (fail 0.004, hardfail 0.01, failpercent 0.02 %), at every shading rate.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -16,9 +15,6 @@ namespace {
 ImageData to_image(const raster::Framebuffer& f) { return {f.width, f.height, f.rgb}; }
 
 void expect_same_picture(const Scene& scene, const std::string& name, RenderOptions o) {
-    bool flat = scene.shading == Shading::Flat;
-    for (const auto& obj : scene.objects) flat = flat || scene.shading_of(obj) == Shading::Flat;
-    if (flat) o.shading = Shading::Phong;
     std::ostringstream diag;
     RenderResult cpu = render_scene(scene, name, o, diag);
     GlRenderResult gl = render_scene_gl(scene, name, o, diag);
@@ -61,9 +57,9 @@ std::string test_scene(const std::string& material, const std::string& params = 
                { "mesh": "torus", "material": "m", "transform": { "translate": [0, -0.9, 0], "scale": 1.2 } } ] })";
 }
 
-TEST(CpuVsGl, EveryStdlibMaterialAtBothRates) {
+TEST(CpuVsGl, EveryStdlibMaterialAtEveryRate) {
     for (const char* m : {"lambert", "phong", "phong_normalized", "blinn_phong", "blinn_phong_exact", "phong_classic"})
-        for (const char* rate : {"phong", "gouraud"}) {
+        for (const char* rate : {"phong", "gouraud", "flat"}) {
             SCOPED_TRACE(std::string(m) + " " + rate);
             Scene s = parse_scene(test_scene(m, "{}", rate), LOBE_SOURCE_DIR, "t.json");
             expect_same_picture(s, std::string(m) + "/" + rate, {});
