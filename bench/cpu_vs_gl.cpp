@@ -26,7 +26,7 @@ int main(int argc, char** argv) {
         if (a == "--runs") runs = std::atoi(argv[i + 1]);
         if (a == "--threads") threads = std::atoi(argv[i + 1]);
     }
-    setenv("LP_NUM_THREADS", std::to_string(threads).c_str(), 1);  // before the context exists
+    setenv("LP_NUM_THREADS", std::to_string(threads).c_str(), 1); // before the context exists
     setenv("MESA_SHADER_CACHE_DISABLE", "true", 1);
     const std::string json = R"({ "image": { "width": 1920, "height": 1080 },
   "camera": { "eye": [0, 0.6, 3.2], "target": [0, 0, 0], "fov": 45 },
@@ -42,16 +42,18 @@ int main(int argc, char** argv) {
     opts.threads = threads;
     raster::Rasterizer rasterizer;
     opts.rasterizer = &rasterizer;
-    GlRenderResult gl = render_scene_gl(scene, "bench.json", opts, diag, runs);  // first draw + `runs` redraws
+    GlRenderResult gl = render_scene_gl(scene, "bench.json", opts, diag, runs); // first draw + `runs` redraws
     std::vector<double> cpu;
-    render_scene(scene, "bench.json", opts, diag);  // warm-up
-    for (int r = 0; r < runs; ++r) cpu.push_back(render_scene(scene, "bench.json", opts, diag).stats.frame.total_ms);
+    render_scene(scene, "bench.json", opts, diag); // warm-up
+    for (int r = 0; r < runs; ++r)
+        cpu.push_back(render_scene(scene, "bench.json", opts, diag).stats.frame.total_ms);
     const std::vector<double>& gl_frames = gl.gl.redraw_ms;
-    std::printf("scene: 1920x1080, %zu triangles, 3 lights, blinn_phong; %d threads (LP_NUM_THREADS=%d); %d runs\n",
-                gl.stats.triangles, threads, threads, runs);
-    std::printf("llvmpipe: %s; context %.1f ms, compile+link %.1f ms, first draw (JIT) %.1f ms\n", gl.gl.renderer.c_str(),
-                gl.gl.context_ms, gl.gl.compile_ms, gl.gl.first_draw_ms);
-    std::printf("frame, median: CPU %.1f ms, llvmpipe %.1f ms, ratio CPU/GL %.2f\n", median(cpu), median(gl_frames),
-                median(cpu) / median(gl_frames));
+    std::printf(
+        "scene: 1920x1080, %zu triangles, 3 lights, blinn_phong; %d threads (LP_NUM_THREADS=%d); %d runs\n",
+        gl.stats.triangles, threads, threads, runs);
+    std::printf("llvmpipe: %s; context %.1f ms, compile+link %.1f ms, first draw (JIT) %.1f ms\n",
+                gl.gl.renderer.c_str(), gl.gl.context_ms, gl.gl.compile_ms, gl.gl.first_draw_ms);
+    std::printf("frame, median: CPU %.1f ms, llvmpipe %.1f ms, ratio CPU/GL %.2f\n", median(cpu),
+                median(gl_frames), median(cpu) / median(gl_frames));
     return 0;
 }

@@ -25,7 +25,8 @@ std::string scene_json(int width, int height, int segments) {
               { "type": "point", "position": [-3, 2, 3], "color": [0.4, 1, 0.4], "intensity": 20 },
               { "type": "point", "position": [0, 4, -2], "color": [0.4, 0.4, 1], "intensity": 20 } ],
   "materials": { "m": { "shader": "blinn_phong", "params": { "kd": [0.6, 0.6, 0.6], "ks": [0.3, 0.3, 0.3], "shininess": 64 } } },
-  "objects": [ { "mesh": "sphere", "segments": )" << segments << R"(, "rings": )" << segments / 2 << R"(, "material": "m" },
+  "objects": [ { "mesh": "sphere", "segments": )"
+      << segments << R"(, "rings": )" << segments / 2 << R"(, "material": "m" },
                { "mesh": "plane", "size": 6, "material": "m", "transform": { "translate": [0, -1, 0] } } ] })";
     return s.str();
 }
@@ -59,32 +60,40 @@ double median(std::vector<double> v) {
     return v[v.size() / 2];
 }
 
-}  // namespace
+} // namespace
 
 int main(int argc, char** argv) {
     int runs = 7, threads = 0, width = 1920, height = 1080, segments = 140;
     for (int i = 1; i + 1 < argc; i += 2) {
         std::string a = argv[i];
         int v = std::atoi(argv[i + 1]);
-        if (a == "--runs") runs = v;
-        else if (a == "--threads") threads = v;
-        else if (a == "--width") width = v;
-        else if (a == "--height") height = v;
-        else if (a == "--segments") segments = v;
+        if (a == "--runs")
+            runs = v;
+        else if (a == "--threads")
+            threads = v;
+        else if (a == "--width")
+            width = v;
+        else if (a == "--height")
+            height = v;
+        else if (a == "--segments")
+            segments = v;
     }
     Scene scene = parse_scene(scene_json(width, height, segments), LOBE_SOURCE_DIR, "bench.json");
     RenderOptions opts;
     opts.threads = threads;
-    raster::Rasterizer rasterizer;  // reused: frames after the first pay no allocation
+    raster::Rasterizer rasterizer; // reused: frames after the first pay no allocation
     opts.rasterizer = &rasterizer;
     std::ostringstream diag;
-    NativeShader native = [&](const ShadingGlobals& g, float* const rgb[3]) { blinn_phong_cpp(scene, g, rgb); };
+    NativeShader native = [&](const ShadingGlobals& g, float* const rgb[3]) {
+        blinn_phong_cpp(scene, g, rgb);
+    };
 
     // warm-up (page faults, first allocations), then interleaved runs
     RenderResult a = render_scene(scene, "bench.json", opts, diag);
     RenderResult b = render_scene(scene, "bench.json", opts, diag, &native);
     double max_diff = 0;
-    for (size_t k = 0; k < a.image.rgb.size(); ++k) max_diff = std::max<double>(max_diff, std::fabs(a.image.rgb[k] - b.image.rgb[k]));
+    for (size_t k = 0; k < a.image.rgb.size(); ++k)
+        max_diff = std::max<double>(max_diff, std::fabs(a.image.rgb[k] - b.image.rgb[k]));
     std::vector<double> t_interp, t_cpp, s_interp, s_cpp;
     for (int r = 0; r < runs; ++r) {
         RenderResult ri = render_scene(scene, "bench.json", opts, diag);
@@ -94,13 +103,14 @@ int main(int argc, char** argv) {
         s_interp.push_back(ri.stats.frame.shade_ms);
         s_cpp.push_back(rc.stats.frame.shade_ms);
     }
-    std::printf("scene: %dx%d, %zu triangles, 3 point lights, blinn_phong; %llu samples shaded; %d threads; %d runs\n", width,
-                height, a.stats.triangles, static_cast<unsigned long long>(a.stats.frame.samples_shaded), a.stats.frame.threads,
-                runs);
+    std::printf("scene: %dx%d, %zu triangles, 3 point lights, blinn_phong; %llu samples shaded; %d threads; "
+                "%d runs\n",
+                width, height, a.stats.triangles,
+                static_cast<unsigned long long>(a.stats.frame.samples_shaded), a.stats.frame.threads, runs);
     std::printf("max |interpreted - C++| over the image: %g\n", max_diff);
-    std::printf("frame (raster + shade + resolve), median: interpreted %.1f ms, C++ %.1f ms, ratio %.3f\n", median(t_interp),
-                median(t_cpp), median(t_interp) / median(t_cpp));
-    std::printf("shading only (summed over threads), median: interpreted %.1f ms, C++ %.1f ms, ratio %.3f\n", median(s_interp),
-                median(s_cpp), median(s_interp) / median(s_cpp));
+    std::printf("frame (raster + shade + resolve), median: interpreted %.1f ms, C++ %.1f ms, ratio %.3f\n",
+                median(t_interp), median(t_cpp), median(t_interp) / median(t_cpp));
+    std::printf("shading only (summed over threads), median: interpreted %.1f ms, C++ %.1f ms, ratio %.3f\n",
+                median(s_interp), median(s_cpp), median(s_interp) / median(s_cpp));
     return 0;
 }

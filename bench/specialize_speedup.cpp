@@ -34,7 +34,7 @@ int main(int argc, char** argv) {
     std::ostringstream diag;
     RenderOptions spec, gen;
     spec.threads = gen.threads = threads;
-    raster::Rasterizer rs, rg;  // one each, reused: frames after the first pay no allocation
+    raster::Rasterizer rs, rg; // one each, reused: frames after the first pay no allocation
     spec.rasterizer = &rs;
     gen.rasterizer = &rg;
     gen.specialize = false;
@@ -48,11 +48,14 @@ int main(int argc, char** argv) {
         ts.push_back(x.stats.frame.total_ms), tg.push_back(y.stats.frame.total_ms);
         ss.push_back(x.stats.frame.shade_ms), sg.push_back(y.stats.frame.shade_ms);
     }
-    std::printf("phong_classic, ks = 0, one directional light, 1920x1080, %llu samples, %d threads, %d runs\n",
-                static_cast<unsigned long long>(a.stats.frame.samples_shaded), a.stats.frame.threads, runs);
+    std::printf(
+        "phong_classic, ks = 0, one directional light, 1920x1080, %llu samples, %d threads, %d runs\n",
+        static_cast<unsigned long long>(a.stats.frame.samples_shaded), a.stats.frame.threads, runs);
     for (const auto& line : a.stats.explain) std::printf("  %s\n", line.c_str());
     std::printf("pixels identical: %s\n", same ? "yes" : "NO");
-    std::printf("frame, median: generic %.1f ms, specialized %.1f ms, speedup %.2fx\n", median(tg), median(ts), median(tg) / median(ts));
-    std::printf("shading, median: generic %.1f ms, specialized %.1f ms, speedup %.2fx\n", median(sg), median(ss), median(sg) / median(ss));
+    std::printf("frame, median: generic %.1f ms, specialized %.1f ms, speedup %.2fx\n", median(tg),
+                median(ts), median(tg) / median(ts));
+    std::printf("shading, median: generic %.1f ms, specialized %.1f ms, speedup %.2fx\n", median(sg),
+                median(ss), median(sg) / median(ss));
     return same ? 0 : 1;
 }

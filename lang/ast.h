@@ -18,40 +18,55 @@ struct ParamDecl;
 struct ConstDecl;
 
 enum class ExprKind {
-    IntLit, FloatLit, BoolLit,
-    Name,       // identifier
-    Unary,      // op args[0]
-    Binary,     // args[0] op args[1]
-    Ternary,    // args[0] ? args[1] : args[2]
-    Call,       // name(args...) — functions, builtins and constructors
-    Member,     // args[0].name — swizzles and light fields
-    Index,      // args[0][args[1]]
-    Convert,    // inserted by sema: args[0] converted to `type` (int->float, scalar->vector splat)
+    IntLit,
+    FloatLit,
+    BoolLit,
+    Name,    // identifier
+    Unary,   // op args[0]
+    Binary,  // args[0] op args[1]
+    Ternary, // args[0] ? args[1] : args[2]
+    Call,    // name(args...) — functions, builtins and constructors
+    Member,  // args[0].name — swizzles and light fields
+    Index,   // args[0][args[1]]
+    Convert, // inserted by sema: args[0] converted to `type` (int->float, scalar->vector splat)
 };
 
 // What a Name / Call / Member resolved to (filled in by sema).
-enum class RefKind { None, Local, Arg, MaterialParam, Const, Global, BuiltinConst, LightField, Builtin, UserFunc, Constructor, Swizzle };
+enum class RefKind {
+    None,
+    Local,
+    Arg,
+    MaterialParam,
+    Const,
+    Global,
+    BuiltinConst,
+    LightField,
+    Builtin,
+    UserFunc,
+    Constructor,
+    Swizzle
+};
 
 struct Expr {
     ExprKind kind;
     Span span;
-    Tok op = Tok::Eof;                 // Unary / Binary operator
-    std::string name;                  // Name, Call callee, Member field
-    Span name_span;                    // the identifier's own range (Call callee, Member field)
-    double fval = 0;                   // FloatLit
-    long long ival = 0;                // IntLit
-    bool bval = false;                 // BoolLit
+    Tok op = Tok::Eof;  // Unary / Binary operator
+    std::string name;   // Name, Call callee, Member field
+    Span name_span;     // the identifier's own range (Call callee, Member field)
+    double fval = 0;    // FloatLit
+    long long ival = 0; // IntLit
+    bool bval = false;  // BoolLit
     std::vector<std::unique_ptr<Expr>> args;
 
     // ---- sema results ----
     Type type = Type::Error;
     RefKind ref = RefKind::None;
-    const VarDecl* local = nullptr;    // Local
-    const ParamDecl* param = nullptr;  // MaterialParam
-    const ConstDecl* konst = nullptr;  // Const
-    const FuncDecl* func = nullptr;    // UserFunc, or Arg's function
-    int index = 0;                     // Arg index, Global id, BuiltinConst id, LightField id, builtin overload,
-                                       // swizzle code
+    const VarDecl* local = nullptr;   // Local
+    const ParamDecl* param = nullptr; // MaterialParam
+    const ConstDecl* konst = nullptr; // Const
+    const FuncDecl* func = nullptr;   // UserFunc, or Arg's function
+    int index = 0; // Arg index, Global id, BuiltinConst id, LightField id, builtin overload,
+                   // swizzle code
 };
 using ExprPtr = std::unique_ptr<Expr>;
 
@@ -63,12 +78,26 @@ struct VarDecl {
     Span type_span;
     std::string name;
     Span name_span;
-    ExprPtr init;                  // may be null: locals start at zero
+    ExprPtr init; // may be null: locals start at zero
     bool is_const = false;
-    bool is_loop_counter = false;  // set by sema for a bounded for-loop's counter
+    bool is_loop_counter = false; // set by sema for a bounded for-loop's counter
 };
 
-enum class StmtKind { Block, Var, Assign, IncDec, Expr, If, For, ForLights, While, Break, Continue, Return, Empty };
+enum class StmtKind {
+    Block,
+    Var,
+    Assign,
+    IncDec,
+    Expr,
+    If,
+    For,
+    ForLights,
+    While,
+    Break,
+    Continue,
+    Return,
+    Empty
+};
 
 struct Stmt {
     StmtKind kind;
@@ -79,10 +108,10 @@ struct Stmt {
     Tok op = Tok::Eof;                          // Assign: = += -= *= /= %= ; IncDec: ++ --
     ExprPtr value;                              // Assign value, Expr, Return value, If/For/While condition
     StmtPtr then_s, else_s;                     // If
-    StmtPtr init, step, loop_body;              // For (init/step may be null), ForLights/While body = loop_body
-    std::string light_var;                      // ForLights: `light` in `for light in lights`
+    StmtPtr init, step, loop_body; // For (init/step may be null), ForLights/While body = loop_body
+    std::string light_var;         // ForLights: `light` in `for light in lights`
     Span light_var_span;
-    bool is_do_while = false;                   // While
+    bool is_do_while = false; // While
     // sema: a bounded For's trip count
     long long trip_count = 0;
 };
@@ -91,7 +120,7 @@ struct FuncArg {
     Type type = Type::Error;
     std::string name;
     Span span;
-    bool assigned = false;  // sema: the body assigns to it (lowering gives it a variable)
+    bool assigned = false; // sema: the body assigns to it (lowering gives it a variable)
 };
 
 struct MaterialDecl;
@@ -103,11 +132,11 @@ struct FuncDecl {
     Span name_span;
     std::vector<FuncArg> args;
     StmtPtr body;
-    MaterialDecl* material = nullptr;  // owning material, or null at file scope
+    MaterialDecl* material = nullptr; // owning material, or null at file scope
     uint32_t file = 0;
     bool is_stdlib = false;
     // sema results
-    bool uses_surface_only = false;  // reads `ambient` or loops over lights (directly)
+    bool uses_surface_only = false; // reads `ambient` or loops over lights (directly)
     Span surface_only_span;
     std::vector<const FuncDecl*> callees;
 };
@@ -118,21 +147,21 @@ struct ParamDecl {
     std::string name;
     Span name_span;
     ExprPtr default_value;
-    ExprPtr range_lo, range_hi;  // optional `in [lo, hi]`
-    std::string doc;             // explicit string or the trailing `//` comment on its line
+    ExprPtr range_lo, range_hi; // optional `in [lo, hi]`
+    std::string doc;            // explicit string or the trailing `//` comment on its line
     Span span;
-    bool is_color = false;       // spelled `color`
+    bool is_color = false; // spelled `color`
     // sema: folded values
     Constant def;
     std::optional<Constant> lo, hi;
 };
 
 struct ConstDecl {
-    VarDecl var;  // is_const = true
+    VarDecl var; // is_const = true
     Span span;
     // sema: the folded value (filled once checked)
     bool evaluated = false;
-    bool evaluating = false;  // cycle detection
+    bool evaluating = false; // cycle detection
     Constant value;
 };
 
@@ -155,4 +184,4 @@ struct Unit {
     std::vector<std::unique_ptr<MaterialDecl>> materials;
 };
 
-}  // namespace lobe
+} // namespace lobe

@@ -13,7 +13,8 @@ struct Table {
 };
 
 // Expands one signature string ("G(G,f)|...") into concrete overloads.
-void expand(std::string_view name, Op op, std::string_view sigs, std::string_view doc, std::vector<BuiltinOverload>& out) {
+void expand(std::string_view name, Op op, std::string_view sigs, std::string_view doc,
+            std::vector<BuiltinOverload>& out) {
     auto type_of = [](std::string_view t, Type g) {
         if (t == "G") return g;
         if (t == "f") return Type::Float;
@@ -59,7 +60,7 @@ const Table& table() {
     return t;
 }
 
-}  // namespace
+} // namespace
 
 const std::vector<const BuiltinOverload*>& builtin_overloads(std::string_view name) {
     static const std::vector<const BuiltinOverload*> none;
@@ -67,9 +68,15 @@ const std::vector<const BuiltinOverload*>& builtin_overloads(std::string_view na
     return it == table().by_name.end() ? none : it->second;
 }
 
-const BuiltinOverload& builtin(int index) { return table().all[index]; }
-int builtin_index(const BuiltinOverload* b) { return static_cast<int>(b - table().all.data()); }
-const std::vector<std::string>& builtin_names() { return table().names; }
+const BuiltinOverload& builtin(int index) {
+    return table().all[index];
+}
+int builtin_index(const BuiltinOverload* b) {
+    return static_cast<int>(b - table().all.data());
+}
+const std::vector<std::string>& builtin_names() {
+    return table().names;
+}
 
 std::string signature_text(std::string_view name, Type ret, const std::vector<Type>& args) {
     std::string s = std::string(type_name(ret)) + " " + std::string(name) + "(";
@@ -77,4 +84,4 @@ std::string signature_text(std::string_view name, Type ret, const std::vector<Ty
     return s + ")";
 }
 
-}  // namespace lobe
+} // namespace lobe

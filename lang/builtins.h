@@ -24,4 +24,4 @@ int builtin_index(const BuiltinOverload* b);
 const std::vector<std::string>& builtin_names();
 std::string signature_text(std::string_view name, Type ret, const std::vector<Type>& args);
 
-}  // namespace lobe
+} // namespace lobe

@@ -6,7 +6,9 @@
 
 namespace lobe {
 
-static bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+static bool same_bits(double a, double b) {
+    return std::memcmp(&a, &b, sizeof a) == 0;
+}
 
 bool Constant::operator==(const Constant& o) const {
     if (type != o.type) return false;
@@ -41,7 +43,9 @@ std::string Constant::to_string() const {
     case Type::Bool: return v[0] != 0 ? "true" : "false";
     case Type::Int: return format_number(v[0], false);
     case Type::Float: return format_number(v[0], true);
-    case Type::Vec2: case Type::Vec3: case Type::Vec4: {
+    case Type::Vec2:
+    case Type::Vec3:
+    case Type::Vec4: {
         std::string s(type_name(type));
         s += "(";
         for (int k = 0; k < width(type); ++k) {
@@ -54,4 +58,4 @@ std::string Constant::to_string() const {
     }
 }
 
-}  // namespace lobe
+} // namespace lobe

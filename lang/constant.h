@@ -11,7 +11,7 @@ namespace lobe {
 
 struct Constant {
     Type type = Type::Error;
-    std::array<double, 4> v{};  // bool: 0/1, int: exact integer value, float/vecN: components
+    std::array<double, 4> v{}; // bool: 0/1, int: exact integer value, float/vecN: components
 
     static Constant f(double x) { return {Type::Float, {x, 0, 0, 0}}; }
     static Constant i(long long x) { return {Type::Int, {static_cast<double>(x), 0, 0, 0}}; }
@@ -22,12 +22,12 @@ struct Constant {
         return c;
     }
     static Constant zero(Type t) { return splat(t, 0.0); }
-    bool operator==(const Constant& o) const;  // bitwise on the used components (so -0 != +0, NaN == NaN)
-    bool is_splat_of(double x) const;          // every component == x (bitwise)
-    std::string to_string() const;             // `1.5`, `vec3(0.5, 0.5, 0.5)`, `true`, `3`
+    bool operator==(const Constant& o) const; // bitwise on the used components (so -0 != +0, NaN == NaN)
+    bool is_splat_of(double x) const;         // every component == x (bitwise)
+    std::string to_string() const;            // `1.5`, `vec3(0.5, 0.5, 0.5)`, `true`, `3`
 };
 
 // Shortest text that reads back to the same float (or double when not representable as float).
 std::string format_number(double x, bool as_float_type);
 
-}  // namespace lobe
+} // namespace lobe

@@ -38,7 +38,7 @@ static const char* severity_name(Severity s) {
 void Diagnostics::render_one(std::ostream& out, const Diagnostic& d, bool color) const {
     const char* bold = color ? "\033[1m" : "";
     const char* reset = color ? "\033[0m" : "";
-    const char* sev_color = !color                           ? ""
+    const char* sev_color = !color                            ? ""
                             : d.severity == Severity::Error   ? "\033[1;31m"
                             : d.severity == Severity::Warning ? "\033[1;35m"
                                                               : "\033[1;36m";
@@ -91,7 +91,8 @@ static size_t edit_distance(std::string_view a, std::string_view b) {
     for (size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
     for (size_t i = 1; i <= a.size(); ++i)
         for (size_t j = 1; j <= b.size(); ++j) {
-            d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
+            d[i][j] = std::min(
+                {d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
             if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
                 d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
         }
@@ -110,7 +111,7 @@ std::string closest_match(std::string_view word, const std::vector<std::string>&
     size_t best_d = limit + 1;
     for (const auto& c : candidates) {
         if (c == word) continue;
-        if (lower(c) == lower(word)) return c;  // a case slip ('n' for 'N') beats any typo
+        if (lower(c) == lower(word)) return c; // a case slip ('n' for 'N') beats any typo
         size_t d = edit_distance(word, c);
         // a candidate sharing no character position with the word is no suggestion ('k' -> 'B')
         if (d >= word.size() || d >= c.size()) continue;
@@ -119,4 +120,4 @@ std::string closest_match(std::string_view word, const std::vector<std::string>&
     return best;
 }
 
-}  // namespace lobe
+} // namespace lobe

@@ -44,11 +44,11 @@ class Diagnostics {
     void render_one(std::ostream& out, const Diagnostic& d, bool color) const;
     const SourceManager& sm_;
     std::vector<Diagnostic> diags_;
-    Diagnostic sink_;  // receives diagnostics past the cap
+    Diagnostic sink_; // receives diagnostics past the cap
     int errors_ = 0, warnings_ = 0;
 };
 
 // "did you mean" support: the closest candidate within a small edit distance, or "".
 std::string closest_match(std::string_view word, const std::vector<std::string>& candidates);
 
-}  // namespace lobe
+} // namespace lobe

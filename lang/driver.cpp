@@ -17,7 +17,8 @@ bool Compilation::load(const std::vector<SourceInput>& user, const std::vector<S
         bool replaced = false;
         for (size_t k = 0; k < user.size(); ++k)
             if (ends_with(user[k].name, s.name) &&
-                (user[k].name.size() == s.name.size() || user[k].name[user[k].name.size() - s.name.size() - 1] == '/')) {
+                (user[k].name.size() == s.name.size() ||
+                 user[k].name[user[k].name.size() - s.name.size() - 1] == '/')) {
                 user_is_stdlib[k] = true;
                 replaced = true;
             }
@@ -51,6 +52,8 @@ std::vector<std::string> Compilation::material_names() const {
     return out;
 }
 
-Module Compilation::lower(const MaterialDecl& m) const { return lower_material(m); }
+Module Compilation::lower(const MaterialDecl& m) const {
+    return lower_material(m);
+}
 
-}  // namespace lobe
+} // namespace lobe

@@ -13,7 +13,7 @@
 namespace lobe {
 
 struct SourceInput {
-    std::string name;  // shown in diagnostics
+    std::string name; // shown in diagnostics
     std::string text;
 };
 
@@ -45,4 +45,4 @@ class Compilation {
     std::vector<uint32_t> user_files_;
 };
 
-}  // namespace lobe
+} // namespace lobe

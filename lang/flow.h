@@ -27,7 +27,9 @@ inline bool contains_return(const Stmt& s) {
             if (contains_return(*b)) return true;
         return false;
     case StmtKind::If: return contains_return(*s.then_s) || (s.else_s && contains_return(*s.else_s));
-    case StmtKind::For: case StmtKind::ForLights: case StmtKind::While: return contains_return(*s.loop_body);
+    case StmtKind::For:
+    case StmtKind::ForLights:
+    case StmtKind::While: return contains_return(*s.loop_body);
     default: return false;
     }
 }
@@ -39,10 +41,13 @@ inline bool returns_from_inner_loop(const Stmt& s) {
         for (const auto& b : s.body)
             if (returns_from_inner_loop(*b)) return true;
         return false;
-    case StmtKind::If: return returns_from_inner_loop(*s.then_s) || (s.else_s && returns_from_inner_loop(*s.else_s));
-    case StmtKind::For: case StmtKind::ForLights: case StmtKind::While: return contains_return(*s.loop_body);
+    case StmtKind::If:
+        return returns_from_inner_loop(*s.then_s) || (s.else_s && returns_from_inner_loop(*s.else_s));
+    case StmtKind::For:
+    case StmtKind::ForLights:
+    case StmtKind::While: return contains_return(*s.loop_body);
     default: return false;
     }
 }
 
-}  // namespace lobe
+} // namespace lobe

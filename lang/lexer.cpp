@@ -19,8 +19,14 @@ std::string_view tok_spelling(Tok t) {
 
 bool is_type_keyword(Tok t) {
     switch (t) {
-    case Tok::KwVoid: case Tok::KwBool: case Tok::KwInt: case Tok::KwFloat: case Tok::KwVec2:
-    case Tok::KwVec3: case Tok::KwVec4: case Tok::KwColor: return true;
+    case Tok::KwVoid:
+    case Tok::KwBool:
+    case Tok::KwInt:
+    case Tok::KwFloat:
+    case Tok::KwVec2:
+    case Tok::KwVec3:
+    case Tok::KwVec4:
+    case Tok::KwColor: return true;
     default: return false;
     }
 }
@@ -127,17 +133,20 @@ struct Lexer {
     }
 
     bool punct() {
-        struct P { const char* s; Tok t; };
+        struct P {
+            const char* s;
+            Tok t;
+        };
         static constexpr P table[] = {
-            {"&&", Tok::AmpAmp},  {"||", Tok::PipePipe},    {"^^", Tok::CaretCaret}, {"==", Tok::EqEq},
-            {"!=", Tok::BangEq},  {"<=", Tok::LessEq},      {">=", Tok::GreaterEq},  {"+=", Tok::PlusEq},
-            {"-=", Tok::MinusEq}, {"*=", Tok::StarEq},      {"/=", Tok::SlashEq},    {"%=", Tok::PercentEq},
+            {"&&", Tok::AmpAmp},   {"||", Tok::PipePipe},   {"^^", Tok::CaretCaret}, {"==", Tok::EqEq},
+            {"!=", Tok::BangEq},   {"<=", Tok::LessEq},     {">=", Tok::GreaterEq},  {"+=", Tok::PlusEq},
+            {"-=", Tok::MinusEq},  {"*=", Tok::StarEq},     {"/=", Tok::SlashEq},    {"%=", Tok::PercentEq},
             {"++", Tok::PlusPlus}, {"--", Tok::MinusMinus}, {"(", Tok::LParen},      {")", Tok::RParen},
-            {"{", Tok::LBrace},   {"}", Tok::RBrace},       {"[", Tok::LBracket},    {"]", Tok::RBracket},
-            {",", Tok::Comma},    {";", Tok::Semi},         {".", Tok::Dot},         {"?", Tok::Question},
-            {":", Tok::Colon},    {"+", Tok::Plus},         {"-", Tok::Minus},       {"*", Tok::Star},
-            {"/", Tok::Slash},    {"%", Tok::Percent},      {"!", Tok::Bang},        {"=", Tok::Eq},
-            {"<", Tok::Less},     {">", Tok::Greater},
+            {"{", Tok::LBrace},    {"}", Tok::RBrace},      {"[", Tok::LBracket},    {"]", Tok::RBracket},
+            {",", Tok::Comma},     {";", Tok::Semi},        {".", Tok::Dot},         {"?", Tok::Question},
+            {":", Tok::Colon},     {"+", Tok::Plus},        {"-", Tok::Minus},       {"*", Tok::Star},
+            {"/", Tok::Slash},     {"%", Tok::Percent},     {"!", Tok::Bang},        {"=", Tok::Eq},
+            {"<", Tok::Less},      {">", Tok::Greater},
         };
         for (const auto& p : table) {
             std::string_view s(p.s);
@@ -173,9 +182,11 @@ struct Lexer {
                 ++i;
                 unsigned char u = static_cast<unsigned char>(c);
                 std::string what;
-                if (u >= 0xc2 && u <= 0xf4) {  // a UTF-8 sequence (`N·L`, `π`) is one character
-                    while (i < src.size() && (static_cast<unsigned char>(src[i]) & 0xc0) == 0x80 && i - b < 4) ++i;
-                    what = "'" + src.substr(b, i - b) + "' (lobe source is ASCII outside comments and strings)";
+                if (u >= 0xc2 && u <= 0xf4) { // a UTF-8 sequence (`N·L`, `π`) is one character
+                    while (i < src.size() && (static_cast<unsigned char>(src[i]) & 0xc0) == 0x80 && i - b < 4)
+                        ++i;
+                    what =
+                        "'" + src.substr(b, i - b) + "' (lobe source is ASCII outside comments and strings)";
                 } else if (std::isprint(u)) {
                     what = std::string("'") + c + "'";
                 } else {
@@ -184,13 +195,13 @@ struct Lexer {
                     what = std::string("byte ") + hex;
                 }
                 diags.error({file, b, i}, "unexpected character " + what);
-                push(Tok::Error, b);  // the parser stops the statement here without a second error
+                push(Tok::Error, b); // the parser stops the statement here without a second error
             }
         }
         out.tokens.push_back({Tok::Eof, {file, i, i}});
     }
 };
-}  // namespace
+} // namespace
 
 LexResult lex(const SourceManager& sm, uint32_t file, Diagnostics& diags) {
     Lexer lx{sm.file(file).text, file, diags, {}};
@@ -198,4 +209,4 @@ LexResult lex(const SourceManager& sm, uint32_t file, Diagnostics& diags) {
     return std::move(lx.out);
 }
 
-}  // namespace lobe
+} // namespace lobe

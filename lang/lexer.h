@@ -24,15 +24,15 @@ struct Token {
 };
 
 struct LineComment {
-    uint32_t offset;   // of the `//`
-    std::string text;  // trimmed, without the slashes
+    uint32_t offset;  // of the `//`
+    std::string text; // trimmed, without the slashes
 };
 
 struct LexResult {
-    std::vector<Token> tokens;  // always ends with Eof
+    std::vector<Token> tokens; // always ends with Eof
     std::vector<LineComment> comments;
 };
 
 LexResult lex(const SourceManager& sm, uint32_t file, Diagnostics& diags);
 
-}  // namespace lobe
+} // namespace lobe

@@ -14,15 +14,15 @@ struct LightDesc {
     enum class Kind : uint8_t { Directional, Point, Spot };
     Kind kind = Kind::Directional;
     glm::vec3 position{0.0f};
-    glm::vec3 direction{0.0f, -1.0f, 0.0f};  // unit; the direction light travels
-    glm::vec3 radiance{1.0f};                // colour x intensity
-    bool inverse_square = true;              // point/spot attenuation 1/d^2
-    float cos_outer = -1.0f, cos_inner = -1.0f;  // spot cone: full beyond inner, zero beyond outer
+    glm::vec3 direction{0.0f, -1.0f, 0.0f};     // unit; the direction light travels
+    glm::vec3 radiance{1.0f};                   // colour x intensity
+    bool inverse_square = true;                 // point/spot attenuation 1/d^2
+    float cos_outer = -1.0f, cos_inner = -1.0f; // spot cone: full beyond inner, zero beyond outer
 };
 
 struct LightSample {
-    glm::vec3 L;      // unit vector to the light
-    glm::vec3 color;  // radiance arriving at P
+    glm::vec3 L;     // unit vector to the light
+    glm::vec3 color; // radiance arriving at P
     float distance;
 };
 
@@ -47,8 +47,8 @@ inline LightSample sample_light(const LightDesc& l, float px, float py, float pz
 // sample_light for `n` points at once (SoA), with the light's kind decided once, not per point.
 // Lane by lane it performs exactly the operations of sample_light, so the results are identical.
 // Any output pointer may be null.
-inline void sample_light_batch(const LightDesc& l, int n, const float* px, const float* py, const float* pz, float* const L[3],
-                               float* const color[3], float* dist) {
+inline void sample_light_batch(const LightDesc& l, int n, const float* px, const float* py, const float* pz,
+                               float* const L[3], float* const color[3], float* dist) {
     if (l.kind == LightDesc::Kind::Directional) {
         for (int c = 0; c < 3; ++c) {
             if (L[c])
@@ -67,7 +67,8 @@ inline void sample_light_batch(const LightDesc& l, int n, const float* px, const
         float u[3];
         sem::normalize(d, u, 3);
         float atten = l.inverse_square ? sem::div(1.0f, len * len) : 1.0f;
-        if (spot) atten *= spot_falloff(l, -(u[0] * l.direction.x + u[1] * l.direction.y + u[2] * l.direction.z));
+        if (spot)
+            atten *= spot_falloff(l, -(u[0] * l.direction.x + u[1] * l.direction.y + u[2] * l.direction.z));
         for (int c = 0; c < 3; ++c) {
             if (L[c]) L[c][i] = u[c];
             if (color[c]) color[c][i] = l.radiance[c] * atten;
@@ -76,4 +77,4 @@ inline void sample_light_batch(const LightDesc& l, int n, const float* px, const
     }
 }
 
-}  // namespace lobe
+} // namespace lobe

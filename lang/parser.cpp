@@ -12,10 +12,17 @@ int binary_precedence(Tok t) {
     case Tok::PipePipe: return 2;
     case Tok::CaretCaret: return 3;
     case Tok::AmpAmp: return 4;
-    case Tok::EqEq: case Tok::BangEq: return 5;
-    case Tok::Less: case Tok::LessEq: case Tok::Greater: case Tok::GreaterEq: return 6;
-    case Tok::Plus: case Tok::Minus: return 7;
-    case Tok::Star: case Tok::Slash: case Tok::Percent: return 8;
+    case Tok::EqEq:
+    case Tok::BangEq: return 5;
+    case Tok::Less:
+    case Tok::LessEq:
+    case Tok::Greater:
+    case Tok::GreaterEq: return 6;
+    case Tok::Plus:
+    case Tok::Minus: return 7;
+    case Tok::Star:
+    case Tok::Slash:
+    case Tok::Percent: return 8;
     default: return 0;
     }
 }
@@ -23,13 +30,17 @@ constexpr int kTernaryPrecedence = 1;
 
 bool is_assign_op(Tok t) {
     switch (t) {
-    case Tok::Eq: case Tok::PlusEq: case Tok::MinusEq: case Tok::StarEq: case Tok::SlashEq: case Tok::PercentEq:
-        return true;
+    case Tok::Eq:
+    case Tok::PlusEq:
+    case Tok::MinusEq:
+    case Tok::StarEq:
+    case Tok::SlashEq:
+    case Tok::PercentEq: return true;
     default: return false;
     }
 }
 
-struct ParseError {};  // thrown to unwind to the nearest synchronization point
+struct ParseError {}; // thrown to unwind to the nearest synchronization point
 
 class Parser {
   public:
@@ -87,7 +98,8 @@ class Parser {
         switch (t.kind) {
         case Tok::Eof: return "end of file";
         case Tok::Ident: return "identifier '" + std::string(text(t)) + "'";
-        case Tok::IntLit: case Tok::FloatLit: return "number '" + std::string(text(t)) + "'";
+        case Tok::IntLit:
+        case Tok::FloatLit: return "number '" + std::string(text(t)) + "'";
         case Tok::StringLit: return "string literal";
         default: return "'" + std::string(text(t)) + "'";
         }
@@ -98,7 +110,7 @@ class Parser {
         std::string msg = "expected '" + std::string(tok_spelling(t)) + "' " + std::string(context);
         if (!after || at(Tok::Eof)) msg += ", found " + describe(cur());
         if (at(Tok::Eof)) after = true;  // point at the end of the text, not at a line past it
-        if (at(Tok::Eq) && t != Tok::Eq)  // `if (x = 1.0)`: an assignment where a value belongs
+        if (at(Tok::Eq) && t != Tok::Eq) // `if (x = 1.0)`: an assignment where a value belongs
             fail(cur().span, "'=' assigns, and an assignment is a statement in lobe; did you mean '=='?");
         // `x = 1` <newline> `y = 2;`: the ';' was forgotten at the end of the line. Report it and go
         // on as if it were there, so the next line is not swallowed by recovery.
@@ -120,17 +132,19 @@ class Parser {
     void cur_as_ident() { toks_[pos_].kind = Tok::Ident; }
     // A token that can begin an operand (where a ',' is missing between two of them).
     static bool starts_operand(Tok t) {
-        return t == Tok::Ident || t == Tok::IntLit || t == Tok::FloatLit || t == Tok::KwTrue || t == Tok::KwFalse ||
-               t == Tok::LParen || is_type_keyword(t);
+        return t == Tok::Ident || t == Tok::IntLit || t == Tok::FloatLit || t == Tok::KwTrue ||
+               t == Tok::KwFalse || t == Tok::LParen || is_type_keyword(t);
     }
 
     // `vec5 v` / `flaot x`: the current identifier is used as a type name.
     void report_unknown_type() {
         std::string name(text(cur()));
         Diagnostic& d = diags_.error(cur().span, "unknown type '" + name + "'");
-        std::string best = closest_match(name, {"bool", "int", "float", "vec2", "vec3", "vec4", "color", "void"});
+        std::string best =
+            closest_match(name, {"bool", "int", "float", "vec2", "vec3", "vec4", "color", "void"});
         if (name.rfind("vec", 0) == 0)
-            Diagnostics::note(d, cur().span, "lobe's vectors are vec2, vec3 and vec4 (and color, an alias of vec3)");
+            Diagnostics::note(d, cur().span,
+                              "lobe's vectors are vec2, vec3 and vec4 (and color, an alias of vec3)");
         else if (!best.empty())
             Diagnostics::note(d, cur().span, "did you mean '" + best + "'?");
         else
@@ -163,7 +177,8 @@ class Parser {
     void sync_statement() {
         int depth = 0;
         while (!at(Tok::Eof)) {
-            if (at(Tok::LBrace)) ++depth;
+            if (at(Tok::LBrace))
+                ++depth;
             else if (at(Tok::RBrace)) {
                 if (depth == 0) return;
                 if (--depth == 0) {
@@ -205,7 +220,8 @@ class Parser {
         } else if (at(Tok::KwParam)) {
             fail(cur().span, "'param' is only allowed inside a material");
         } else {
-            fail(cur().span, "expected a material, a function or a const declaration, found " + describe(cur()));
+            fail(cur().span,
+                 "expected a material, a function or a const declaration, found " + describe(cur()));
         }
     }
 
@@ -221,26 +237,32 @@ class Parser {
         unit_.materials.push_back(std::move(m));
         while (!at(Tok::RBrace) && !at(Tok::Eof) && !at(Tok::KwMaterial) && !diags_.too_many()) {
             try {
-                if (at(Tok::KwParam)) mp->params.push_back(param());
-                else if (at(Tok::KwConst)) mp->consts.push_back(const_decl());
-                else if (at_type()) mp->funcs.push_back(function(mp));
-                else if (at_unknown_type_decl()) fail_unknown_type();
-                else fail(cur().span, "expected 'param', 'const' or a function in material '" + mp->name +
-                                          "', found " + describe(cur()));
+                if (at(Tok::KwParam))
+                    mp->params.push_back(param());
+                else if (at(Tok::KwConst))
+                    mp->consts.push_back(const_decl());
+                else if (at_type())
+                    mp->funcs.push_back(function(mp));
+                else if (at_unknown_type_decl())
+                    fail_unknown_type();
+                else
+                    fail(cur().span, "expected 'param', 'const' or a function in material '" + mp->name +
+                                         "', found " + describe(cur()));
             } catch (ParseError&) {
                 sync_statement();
             }
         }
-        if (at(Tok::KwMaterial)) {  // the next material starts: this one was never closed
+        if (at(Tok::KwMaterial)) { // the next material starts: this one was never closed
             if (unclosed_reported_at_ != pos_) {
-                Diagnostic& d = diags_.error(after_prev(), "expected '}' to close material '" + mp->name + "' before the next material");
+                Diagnostic& d = diags_.error(after_prev(), "expected '}' to close material '" + mp->name +
+                                                               "' before the next material");
                 Diagnostics::note(d, mp->name_span, "material '" + mp->name + "' starts here");
             }
             mp->span = Span::join(kw, toks_[pos_ - 1].span);
             return;
         }
         Span end = cur().span;
-        if (at(Tok::Eof) && eof_reported_) return;  // an unclosed block inside was reported
+        if (at(Tok::Eof) && eof_reported_) return; // an unclosed block inside was reported
         expect(Tok::RBrace, "to close material '" + mp->name + "'");
         mp->span = Span::join(kw, end);
     }
@@ -344,8 +366,11 @@ class Parser {
         if (!at(Tok::RParen)) {
             do {
                 if (at(Tok::KwIn) || (at(Tok::Ident) && (text(cur()) == "out" || text(cur()) == "inout"))) {
-                    if (at(Tok::KwIn)) advance();
-                    else fail(cur().span, "'" + std::string(text(cur())) + "' parameters are not supported; return a value instead");
+                    if (at(Tok::KwIn))
+                        advance();
+                    else
+                        fail(cur().span, "'" + std::string(text(cur())) +
+                                             "' parameters are not supported; return a value instead");
                 }
                 if (!at_type()) {
                     if (at_unknown_type_decl()) fail_unknown_type();
@@ -363,9 +388,11 @@ class Parser {
         }
         if (at_type()) fail(after_prev(), "expected ',' between the parameters of '" + f->name + "'");
         expect(Tok::RParen, "to close the parameter list");
-        if (at(Tok::Semi)) fail(cur().span, "function declarations without a body are not needed in lobe; define '" +
-                                                f->name + "' here");
-        if (!at(Tok::LBrace)) fail(cur().span, "expected '{' to open the body of '" + f->name + "', found " + describe(cur()));
+        if (at(Tok::Semi))
+            fail(cur().span, "function declarations without a body are not needed in lobe; define '" +
+                                 f->name + "' here");
+        if (!at(Tok::LBrace))
+            fail(cur().span, "expected '{' to open the body of '" + f->name + "', found " + describe(cur()));
         f->body = block();
         return f;
     }
@@ -387,8 +414,9 @@ class Parser {
                 // Report once (every enclosing block stops here too) and let the caller go on.
                 if (unclosed_reported_at_ != pos_) {
                     unclosed_reported_at_ = pos_;
-                    Diagnostic& d = diags_.error(after_prev(), std::string("expected '}' to close the block before the next ") +
-                                                                   (at(Tok::KwMaterial) ? "material" : "function"));
+                    Diagnostic& d = diags_.error(
+                        after_prev(), std::string("expected '}' to close the block before the next ") +
+                                          (at(Tok::KwMaterial) ? "material" : "function"));
                     Diagnostics::note(d, open, "the block opened here");
                 }
                 b->span = Span::join(open, toks_[pos_ - 1].span);
@@ -419,10 +447,12 @@ class Parser {
         case Tok::KwFor: return for_stmt();
         case Tok::KwWhile: return while_stmt();
         case Tok::KwDo: return do_while_stmt();
-        case Tok::KwBreak: case Tok::KwContinue: {
+        case Tok::KwBreak:
+        case Tok::KwContinue: {
             Span s = advance().span;
             auto st = make(toks_[pos_ - 1].kind == Tok::KwBreak ? StmtKind::Break : StmtKind::Continue, s);
-            expect(Tok::Semi, std::string("after '") + (st->kind == StmtKind::Break ? "break" : "continue") + "'");
+            expect(Tok::Semi,
+                   std::string("after '") + (st->kind == StmtKind::Break ? "break" : "continue") + "'");
             return st;
         }
         case Tok::KwReturn: {
@@ -489,7 +519,8 @@ class Parser {
                     recovered_ = true;
                     return st;
                 }
-            } else if (is_const) fail(after_prev(), "constant '" + v->name + "' needs an initializer");
+            } else if (is_const)
+                fail(after_prev(), "constant '" + v->name + "' needs an initializer");
             st->vars.push_back(std::move(v));
         } while (accept(Tok::Comma));
         st->span = Span::join(begin, toks_[pos_ - 1].span);
@@ -501,7 +532,11 @@ class Parser {
         Span begin = cur().span;
         uint32_t saved_begin = stmt_begin_;
         stmt_begin_ = begin.begin;
-        struct Restore { uint32_t& r; uint32_t v; ~Restore() { r = v; } } restore{stmt_begin_, saved_begin};
+        struct Restore {
+            uint32_t& r;
+            uint32_t v;
+            ~Restore() { r = v; }
+        } restore{stmt_begin_, saved_begin};
         if (at(Tok::PlusPlus) || at(Tok::MinusMinus)) {
             Tok op = advance().kind;
             auto st = make(StmtKind::IncDec, begin);
@@ -550,8 +585,9 @@ class Parser {
             const Token& v = advance();
             st->light_var = std::string(text(v));
             st->light_var_span = v.span;
-            advance();  // in
-            if (!at(Tok::KwLights)) fail(cur().span, "expected 'lights' after 'in' (the only collection lobe loops over)");
+            advance(); // in
+            if (!at(Tok::KwLights))
+                fail(cur().span, "expected 'lights' after 'in' (the only collection lobe loops over)");
             Span l = advance().span;
             st->span = Span::join(kw, l);
             st->loop_body = statement();
@@ -561,7 +597,7 @@ class Parser {
         expect(Tok::LParen, "after 'for'");
         recovered_ = false;
         if (!at(Tok::Semi)) st->init = (at_type() || at(Tok::KwConst)) ? var_decl() : simple_statement();
-        if (recovered_) throw ParseError{};  // reported; recovery already skipped past a ';'
+        if (recovered_) throw ParseError{}; // reported; recovery already skipped past a ';'
         expect(Tok::Semi, "after the loop initializer");
         if (!at(Tok::Semi)) st->value = expression();
         expect(Tok::Semi, "after the loop condition");
@@ -612,7 +648,7 @@ class Parser {
                 auto e = make_expr(ExprKind::Ternary, lhs->span);
                 ExprPtr a = expression(0);
                 expect(Tok::Colon, "in the conditional expression");
-                ExprPtr b = expression(kTernaryPrecedence);  // right-associative
+                ExprPtr b = expression(kTernaryPrecedence); // right-associative
                 e->span = Span::join(lhs->span, b->span);
                 e->args.push_back(std::move(lhs));
                 e->args.push_back(std::move(a));
@@ -623,7 +659,7 @@ class Parser {
             int prec = binary_precedence(t);
             if (prec == 0 || prec < min_prec) break;
             Token op = advance();
-            ExprPtr rhs = expression(prec + 1);  // left-associative
+            ExprPtr rhs = expression(prec + 1); // left-associative
             auto e = make_expr(ExprKind::Binary, Span::join(lhs->span, rhs->span));
             e->op = op.kind;
             e->name_span = op.span;
@@ -674,8 +710,9 @@ class Parser {
                 // `i++;` as a whole statement (or a for step) is fine; inside an expression it is not
                 Tok next = peek().kind;
                 if (e->span.begin == stmt_begin_ && (next == Tok::Semi || next == Tok::RParen)) return e;
-                fail(cur().span, "'" + std::string(text(cur())) + "' is a statement in lobe, not an expression; write '" +
-                                     std::string(sm_.text(e->span)) + std::string(text(cur())) + ";' on its own");
+                fail(cur().span,
+                     "'" + std::string(text(cur())) + "' is a statement in lobe, not an expression; write '" +
+                         std::string(sm_.text(e->span)) + std::string(text(cur())) + ";' on its own");
             } else {
                 return e;
             }
@@ -708,7 +745,8 @@ class Parser {
             e->fval = std::strtod(s.c_str(), nullptr);
             return e;
         }
-        case Tok::KwTrue: case Tok::KwFalse: {
+        case Tok::KwTrue:
+        case Tok::KwFalse: {
             advance();
             auto e = make_expr(ExprKind::BoolLit, t.span);
             e->bval = t.kind == Tok::KwTrue;
@@ -719,7 +757,8 @@ class Parser {
             ExprPtr e = expression();
             Span close = cur().span;
             if (!accept(Tok::RParen)) {
-                Diagnostic& d = diags_.error(after_prev(), "expected ')' to close the parenthesized expression");
+                Diagnostic& d =
+                    diags_.error(after_prev(), "expected ')' to close the parenthesized expression");
                 Diagnostics::note(d, open, "to match this '('");
                 throw ParseError{};
             }
@@ -727,10 +766,9 @@ class Parser {
             return e;
         }
         case Tok::Ident: return name_or_call();
-        case Tok::KwLights:
-            fail(t.span, "'lights' can only be used as 'for light in lights'");
+        case Tok::KwLights: fail(t.span, "'lights' can only be used as 'for light in lights'");
         default:
-            if (is_type_keyword(t.kind)) return name_or_call();  // constructor: vec3(...), float(...)
+            if (is_type_keyword(t.kind)) return name_or_call(); // constructor: vec3(...), float(...)
             if (t.kind == Tok::Eof) fail(t.span, "expected an expression, found end of file");
             fail(t.span, "expected an expression, found " + describe(t));
         }
@@ -740,7 +778,8 @@ class Parser {
         const Token& t = advance();
         std::string name(text(t));
         if (!at(Tok::LParen)) {
-            if (is_type_keyword(t.kind)) fail(t.span, "type name '" + name + "' used as a value; did you mean '" + name + "(...)'?");
+            if (is_type_keyword(t.kind))
+                fail(t.span, "type name '" + name + "' used as a value; did you mean '" + name + "(...)'?");
             auto e = make_expr(ExprKind::Name, t.span);
             e->name = std::move(name);
             e->name_span = t.span;
@@ -754,7 +793,8 @@ class Parser {
             do e->args.push_back(expression());
             while (accept(Tok::Comma));
         }
-        if (starts_operand(cur().kind)) fail(after_prev(), "expected ',' between the arguments of '" + e->name + "'");
+        if (starts_operand(cur().kind))
+            fail(after_prev(), "expected ',' between the arguments of '" + e->name + "'");
         Span close = expect(Tok::RParen, "to close the argument list").span;
         e->span = Span::join(t.span, close);
         return e;
@@ -766,17 +806,18 @@ class Parser {
     std::vector<Token>& toks_;
     size_t pos_ = 0;
     Unit unit_;
-    bool eof_reported_ = false;    // a missing '}' at the end of the file was reported
-    size_t unclosed_reported_at_ = ~size_t{0};  // a missing '}' before the definition at this token was reported
-    bool recovered_ = false;       // var_decl skipped to the end of its statement after an error
-    uint32_t stmt_begin_ = ~0u;    // where the current simple statement starts (for `i++;`)
+    bool eof_reported_ = false; // a missing '}' at the end of the file was reported
+    size_t unclosed_reported_at_ =
+        ~size_t{0};             // a missing '}' before the definition at this token was reported
+    bool recovered_ = false;    // var_decl skipped to the end of its statement after an error
+    uint32_t stmt_begin_ = ~0u; // where the current simple statement starts (for `i++;`)
 };
 
-}  // namespace
+} // namespace
 
 Unit parse(const SourceManager& sm, uint32_t file, Diagnostics& diags, bool is_stdlib) {
     Parser p(sm, file, diags, is_stdlib);
     return p.run();
 }
 
-}  // namespace lobe
+} // namespace lobe

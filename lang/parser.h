@@ -7,4 +7,4 @@ namespace lobe {
 
 Unit parse(const SourceManager& sm, uint32_t file, Diagnostics& diags, bool is_stdlib = false);
 
-}  // namespace lobe
+} // namespace lobe

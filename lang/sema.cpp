@@ -39,7 +39,8 @@ static std::string func_signature(const SourceManager& sm, const FuncDecl& f) {
             uint32_t e = a.span.begin;
             while (e > 0 && std::isspace(static_cast<unsigned char>(text[e - 1]))) --e;
             uint32_t b = e;
-            while (b > 0 && (std::isalnum(static_cast<unsigned char>(text[b - 1])) || text[b - 1] == '_')) --b;
+            while (b > 0 && (std::isalnum(static_cast<unsigned char>(text[b - 1])) || text[b - 1] == '_'))
+                --b;
             ts = {a.span.file, b, e};
         }
         out += (k ? ", " : "") + spelled(sm, ts, a.type);
@@ -67,8 +68,12 @@ static const Expr* find_call(const Expr& e, const FuncDecl* to) {
 }
 static const Expr* find_call(const Stmt& s, const FuncDecl* to) {
     const Expr* r = nullptr;
-    auto ex = [&](const ExprPtr& e) { if (!r && e) r = find_call(*e, to); };
-    auto st = [&](const StmtPtr& x) { if (!r && x) r = find_call(*x, to); };
+    auto ex = [&](const ExprPtr& e) {
+        if (!r && e) r = find_call(*e, to);
+    };
+    auto st = [&](const StmtPtr& x) {
+        if (!r && x) r = find_call(*x, to);
+    };
     for (const auto& b : s.body) st(b);
     for (const auto& v : s.vars) ex(v->init);
     ex(s.target), ex(s.value), st(s.then_s), st(s.else_s), st(s.init), st(s.step), st(s.loop_body);
@@ -81,11 +86,13 @@ static Span call_site(const FuncDecl& from, const FuncDecl* to) {
 
 // The outermost light loop of `root` whose body contains `inner`.
 static const Stmt* enclosing_light_loop(const Stmt& root, const Stmt& inner) {
-    if (root.kind == StmtKind::ForLights && &root != &inner && root.loop_body && root.loop_body->span.begin <= inner.span.begin &&
-        inner.span.begin < root.loop_body->span.end)
+    if (root.kind == StmtKind::ForLights && &root != &inner && root.loop_body &&
+        root.loop_body->span.begin <= inner.span.begin && inner.span.begin < root.loop_body->span.end)
         return &root;
     const Stmt* r = nullptr;
-    auto st = [&](const StmtPtr& x) { if (!r && x) r = enclosing_light_loop(*x, inner); };
+    auto st = [&](const StmtPtr& x) {
+        if (!r && x) r = enclosing_light_loop(*x, inner);
+    };
     for (const auto& b : root.body) st(b);
     st(root.then_s), st(root.else_s), st(root.init), st(root.step), st(root.loop_body);
     return r;
@@ -111,16 +118,20 @@ static void add_func(FuncLevel& level, FuncDecl* f, Diagnostics& diags, const So
 }
 
 template <class Map, class T>
-static void add_named(Map& map, const std::string& name, T* decl, Span span, Span (*span_of)(T*), Diagnostics& diags,
-                      const char* what) {
+static void add_named(Map& map, const std::string& name, T* decl, Span span, Span (*span_of)(T*),
+                      Diagnostics& diags, const char* what) {
     auto [it, fresh] = map.emplace(name, decl);
     if (!fresh) {
         Diagnostic& d = diags.error(span, std::string("redefinition of ") + what + " '" + name + "'");
         Diagnostics::note(d, span_of(it->second), "previous definition is here");
     }
 }
-static Span const_span(ConstDecl* c) { return c->var.name_span; }
-static Span material_span(MaterialDecl* m) { return m->name_span; }
+static Span const_span(ConstDecl* c) {
+    return c->var.name_span;
+}
+static Span material_span(MaterialDecl* m) {
+    return m->name_span;
+}
 
 void Sema::collect() {
     for (auto& u : prog_.units) {
@@ -129,16 +140,19 @@ void Sema::collect() {
         for (auto& f : u.funcs) add_func(funcs, f.get(), diags_, sm_);
         for (auto& c : u.consts) {
             if (is_global_name(c->var.name))
-                diags_.error(c->var.name_span, "constant '" + c->var.name + "' would hide the shading global '" +
-                                                   c->var.name + "'");
+                diags_.error(c->var.name_span, "constant '" + c->var.name +
+                                                   "' would hide the shading global '" + c->var.name + "'");
             add_named(consts, c->var.name, c.get(), c->var.name_span, const_span, diags_, "constant");
         }
         for (auto& m : u.materials) {
-            if (u.is_stdlib) add_named(stdlib_materials_, m->name, m.get(), m->name_span, material_span, diags_, "material");
-            else add_named(prog_.materials, m->name, m.get(), m->name_span, material_span, diags_, "material");
+            if (u.is_stdlib)
+                add_named(stdlib_materials_, m->name, m.get(), m->name_span, material_span, diags_,
+                          "material");
+            else
+                add_named(prog_.materials, m->name, m.get(), m->name_span, material_span, diags_, "material");
         }
     }
-    for (auto& [name, m] : stdlib_materials_) prog_.materials.emplace(name, m);  // user materials win
+    for (auto& [name, m] : stdlib_materials_) prog_.materials.emplace(name, m); // user materials win
 }
 
 void Sema::run() {
@@ -155,22 +169,23 @@ void Sema::run() {
 }
 
 void Sema::check_material(MaterialDecl& m) {
-    const bool parse_errors = error_within(diags_, m.span);  // a member may have been dropped
+    const bool parse_errors = error_within(diags_, m.span); // a member may have been dropped
     material_ = &m;
     material_funcs_ = {};
     material_consts_.clear();
     std::map<std::string, ParamDecl*> params;
     for (auto& c : m.consts) {
         if (is_global_name(c->var.name))
-            diags_.error(c->var.name_span, "constant '" + c->var.name + "' would hide the shading global '" + c->var.name + "'");
+            diags_.error(c->var.name_span, "constant '" + c->var.name + "' would hide the shading global '" +
+                                               c->var.name + "'");
         add_named(material_consts_, c->var.name, c.get(), c->var.name_span, const_span, diags_, "constant");
     }
     for (auto& f : m.funcs) add_func(material_funcs_, f.get(), diags_, sm_);
 
     for (auto& p : m.params) {
         if (is_global_name(p->name)) {
-            Diagnostic& d = diags_.error(p->name_span, "parameter '" + p->name + "' would hide the shading global '" +
-                                                           p->name + "'");
+            Diagnostic& d = diags_.error(
+                p->name_span, "parameter '" + p->name + "' would hide the shading global '" + p->name + "'");
             Diagnostics::note(d, {}, "shading globals (P, N, Ng, V, uv, T, B, ambient) cannot be redefined");
         }
         auto [it, fresh] = params.emplace(p->name, p.get());
@@ -178,18 +193,20 @@ void Sema::check_material(MaterialDecl& m) {
             Diagnostic& d = diags_.error(p->name_span, "redefinition of parameter '" + p->name + "'");
             Diagnostics::note(d, it->second->name_span, "previous definition is here");
         }
-        if (material_consts_.count(p->name)) diags_.error(p->name_span, "parameter '" + p->name + "' has the same name as a constant");
+        if (material_consts_.count(p->name))
+            diags_.error(p->name_span, "parameter '" + p->name + "' has the same name as a constant");
         // default value: a constant expression of the parameter's type
         if (check_expr(p->default_value) != Type::Error) {
             Type got = p->default_value->type;
             if (!coerce(p->default_value, p->type)) {
                 const std::string want = spelled(sm_, p->type_span, p->type);
-                Diagnostic& d = diags_.error(p->default_value->span, "default value of parameter '" + p->name + "' has type '" +
-                                                                         std::string(type_name(got)) + "', expected '" + want + "'");
+                Diagnostic& d = diags_.error(p->default_value->span,
+                                             "default value of parameter '" + p->name + "' has type '" +
+                                                 std::string(type_name(got)) + "', expected '" + want + "'");
                 if (is_vector(p->type) && is_scalar(got))
                     Diagnostics::note(d, p->default_value->span,
-                                      "write " + want + "(" +
-                                          std::string(sm_.text(p->default_value->span)) + ") to give every component that value");
+                                      "write " + want + "(" + std::string(sm_.text(p->default_value->span)) +
+                                          ") to give every component that value");
             } else if (auto v = eval_const(*p->default_value)) {
                 p->def = *v;
             }
@@ -202,8 +219,9 @@ void Sema::check_material(MaterialDecl& m) {
             }
             Type scalar = p->type == Type::Int ? Type::Int : Type::Float;
             if (!coerce(e, scalar)) {
-                diags_.error(e->span, std::string("range ") + which + " bound must be a " + std::string(type_name(scalar)) +
-                                          ", found '" + std::string(type_name(e->type)) + "'");
+                diags_.error(e->span, std::string("range ") + which + " bound must be a " +
+                                          std::string(type_name(scalar)) + ", found '" +
+                                          std::string(type_name(e->type)) + "'");
                 return;
             }
             out = eval_const(*e);
@@ -211,15 +229,17 @@ void Sema::check_material(MaterialDecl& m) {
         bound(p->range_lo, p->lo, "lower");
         bound(p->range_hi, p->hi, "upper");
         if (p->lo && p->hi && p->lo->v[0] > p->hi->v[0])
-            diags_.error(Span::join(p->range_lo->span, p->range_hi->span), "empty range: lower bound " +
-                                                                                p->lo->to_string() + " is above upper bound " +
-                                                                                p->hi->to_string());
+            diags_.error(Span::join(p->range_lo->span, p->range_hi->span),
+                         "empty range: lower bound " + p->lo->to_string() + " is above upper bound " +
+                             p->hi->to_string());
         else if (p->lo && p->hi && p->def.type == p->type)
             for (int k = 0; k < width(p->type); ++k)
                 if (p->def.v[k] < p->lo->v[0] || p->def.v[k] > p->hi->v[0]) {
-                    Diagnostic& d = diags_.error(p->default_value->span, "default value " + p->def.to_string() +
-                                                                             " of parameter '" + p->name + "' is outside its range");
-                    Diagnostics::note(d, Span::join(p->range_lo->span, p->range_hi->span), "the range is declared here");
+                    Diagnostic& d = diags_.error(p->default_value->span,
+                                                 "default value " + p->def.to_string() + " of parameter '" +
+                                                     p->name + "' is outside its range");
+                    Diagnostics::note(d, Span::join(p->range_lo->span, p->range_hi->span),
+                                      "the range is declared here");
                     break;
                 }
     }
@@ -232,14 +252,16 @@ void Sema::check_material(MaterialDecl& m) {
             bool ok = f->ret == Type::Vec3 && f->args.size() == 3;
             for (auto& a : f->args) ok = ok && a.type == Type::Vec3;
             if (!ok) {
-                Diagnostic& d = diags_.error(f->name_span, "'brdf' must have the signature 'color brdf(vec3 L, vec3 V, vec3 N)'");
+                Diagnostic& d = diags_.error(
+                    f->name_span, "'brdf' must have the signature 'color brdf(vec3 L, vec3 V, vec3 N)'");
                 Diagnostics::note(d, f->name_span, "found '" + func_signature(sm_, *f) + "'");
             } else if (!brdf) {
                 brdf = f.get();
             }
         } else if (f->name == "surface") {
             if (f->ret != Type::Vec3 || !f->args.empty()) {
-                Diagnostic& d = diags_.error(f->name_span, "'surface' must have the signature 'color surface()'");
+                Diagnostic& d =
+                    diags_.error(f->name_span, "'surface' must have the signature 'color surface()'");
                 Diagnostics::note(d, f->name_span, "found '" + func_signature(sm_, *f) + "'");
             } else if (!surface) {
                 surface = f.get();
@@ -249,13 +271,17 @@ void Sema::check_material(MaterialDecl& m) {
     bool has_brdf_name = false, has_surface_name = false;
     for (auto& f : m.funcs) has_brdf_name |= f->name == "brdf", has_surface_name |= f->name == "surface";
     if (brdf && surface) {
-        Diagnostic& d = diags_.error(surface->name_span, "material '" + m.name + "' defines both 'brdf' and 'surface'");
-        Diagnostics::note(d, brdf->name_span, "'brdf' is defined here; a material has exactly one of the two forms");
+        Diagnostic& d =
+            diags_.error(surface->name_span, "material '" + m.name + "' defines both 'brdf' and 'surface'");
+        Diagnostics::note(d, brdf->name_span,
+                          "'brdf' is defined here; a material has exactly one of the two forms");
     } else if (!has_brdf_name && !has_surface_name && !parse_errors) {
-        Diagnostic& d = diags_.error(m.name_span, "material '" + m.name + "' defines neither 'brdf' nor 'surface'");
-        Diagnostics::note(d, m.name_span,
-                          "add 'color brdf(vec3 L, vec3 V, vec3 N)' (the renderer sums the lights) or 'color surface()' "
-                          "(the material loops over the lights)");
+        Diagnostic& d =
+            diags_.error(m.name_span, "material '" + m.name + "' defines neither 'brdf' nor 'surface'");
+        Diagnostics::note(
+            d, m.name_span,
+            "add 'color brdf(vec3 L, vec3 V, vec3 N)' (the renderer sums the lights) or 'color surface()' "
+            "(the material loops over the lights)");
     }
     material_ = nullptr;
 }
@@ -270,21 +296,24 @@ void Sema::check_function(FuncDecl& f) {
     std::set<std::string> seen;
     for (auto& a : f.args)
         if (!seen.insert(a.name).second) diags_.error(a.span, "duplicate parameter name '" + a.name + "'");
-    const bool parse_errors = error_within(diags_, f.body->span);  // recovery may have dropped a return
+    const bool parse_errors = error_within(diags_, f.body->span); // recovery may have dropped a return
     check_stmt(f.body);
     if (f.ret != Type::Void && !always_returns(*f.body) && !parse_errors) {
         Span end = {f.body->span.file, f.body->span.end - 1, f.body->span.end};
         Diagnostic& d = diags_.error(end, "missing return at the end of '" + func_signature(sm_, f) + "'");
         const Stmt* last = f.body->body.empty() ? nullptr : f.body->body.back().get();
         if (last && last->kind == StmtKind::If && !last->else_s && always_returns(*last->then_s))
-            Diagnostics::note(d, last->span, "this 'if' returns, but it has no 'else': the other path falls off the end");
+            Diagnostics::note(d, last->span,
+                              "this 'if' returns, but it has no 'else': the other path falls off the end");
         else
             Diagnostics::note(d, f.name_span, "every path through a non-void function must return a value");
     }
     func_ = nullptr;
 }
 
-bool Sema::always_returns(const Stmt& s) { return lobe::always_returns(s); }
+bool Sema::always_returns(const Stmt& s) {
+    return lobe::always_returns(s);
+}
 
 void Sema::check_block_list(std::vector<StmtPtr>& list) {
     bool warned = false;
@@ -292,9 +321,11 @@ void Sema::check_block_list(std::vector<StmtPtr>& list) {
         check_stmt(list[i]);
         const Stmt& s = *list[i];
         // a break/continue outside a loop is an error already, not an exit
-        bool exits = always_returns(s) || (loop_depth_ > 0 && (s.kind == StmtKind::Break || s.kind == StmtKind::Continue));
+        bool exits = always_returns(s) ||
+                     (loop_depth_ > 0 && (s.kind == StmtKind::Break || s.kind == StmtKind::Continue));
         if (exits && i + 1 < list.size() && !warned && list[i + 1]->kind != StmtKind::Empty &&
-            !(func_ && error_within(diags_, func_->body->span))) {  // after an error the shape may be recovery's
+            !(func_ &&
+              error_within(diags_, func_->body->span))) { // after an error the shape may be recovery's
             diags_.warning(list[i + 1]->span, "unreachable code");
             warned = true;
         }
@@ -313,28 +344,33 @@ void Sema::check_stmt(StmtPtr& sp) {
     case StmtKind::Var:
         for (auto& v : s.vars) {
             // an unknown type (already reported) declares the name without checking the initializer's type
-            if (v->init && check_expr(v->init) != Type::Error && v->type != Type::Error && !coerce(v->init, v->type)) {
+            if (v->init && check_expr(v->init) != Type::Error && v->type != Type::Error &&
+                !coerce(v->init, v->type)) {
                 const std::string want = spelled(sm_, v->type_span, v->type);
                 Diagnostic& d = diags_.error(v->init->span, "cannot initialize '" + want + " " + v->name +
                                                                 "' with a value of type '" +
                                                                 std::string(type_name(v->init->type)) + "'");
                 if (is_vector(v->type) && is_scalar(v->init->type))
-                    Diagnostics::note(d, v->init->span, "write " + want + "(" + std::string(sm_.text(v->init->span)) +
-                                                            ") to give every component that value");
+                    Diagnostics::note(d, v->init->span,
+                                      "write " + want + "(" + std::string(sm_.text(v->init->span)) +
+                                          ") to give every component that value");
             }
             if (v->is_const && v->init && v->init->type != Type::Error && !eval_const(*v->init, false))
-                diags_.error(v->init->span, "the initializer of const '" + v->name + "' is not a constant expression");
+                diags_.error(v->init->span,
+                             "the initializer of const '" + v->name + "' is not a constant expression");
             auto& scope = scopes_.back();
             auto [it, fresh] = scope.emplace(v->name, v.get());
             if (!fresh) {
-                Diagnostic& d = diags_.error(v->name_span, "redefinition of '" + v->name + "' in the same scope");
+                Diagnostic& d =
+                    diags_.error(v->name_span, "redefinition of '" + v->name + "' in the same scope");
                 Diagnostics::note(d, it->second->name_span, "previous definition is here");
             }
             // the function's parameters share the scope of its outermost block, as in GLSL
             if (func_ && scopes_.size() == 2)
                 for (auto& a : func_->args)
                     if (a.name == v->name) {
-                        Diagnostic& d = diags_.error(v->name_span, "redefinition of parameter '" + v->name + "'");
+                        Diagnostic& d =
+                            diags_.error(v->name_span, "redefinition of parameter '" + v->name + "'");
                         Diagnostics::note(d, a.span, "the parameter is declared here");
                         break;
                     }
@@ -344,7 +380,8 @@ void Sema::check_stmt(StmtPtr& sp) {
     case StmtKind::IncDec:
         if (check_expr(s.target) != Type::Error && check_lvalue(*s.target, "increment")) {
             if (s.target->type != Type::Int && s.target->type != Type::Float && !is_vector(s.target->type))
-                diags_.error(s.span, "'" + std::string(tok_spelling(s.op)) + "' needs a numeric operand, found '" +
+                diags_.error(s.span, "'" + std::string(tok_spelling(s.op)) +
+                                         "' needs a numeric operand, found '" +
                                          std::string(type_name(s.target->type)) + "'");
         }
         break;
@@ -353,18 +390,22 @@ void Sema::check_stmt(StmtPtr& sp) {
             if (s.value->kind == ExprKind::Binary && s.value->op == Tok::EqEq)
                 diags_.warning(s.value->span, "comparison result unused; did you mean '='?");
             else
-                diags_.warning(s.value->span, "expression result unused (lobe expressions have no side effects)");
+                diags_.warning(s.value->span,
+                               "expression result unused (lobe expressions have no side effects)");
         }
         break;
     case StmtKind::If: {
         if (check_expr(s.value) != Type::Error && s.value->type != Type::Bool) {
-            Diagnostic& d = diags_.error(s.value->span, "condition must be 'bool', found '" + std::string(type_name(s.value->type)) + "'");
+            Diagnostic& d = diags_.error(s.value->span, "condition must be 'bool', found '" +
+                                                            std::string(type_name(s.value->type)) + "'");
             if (is_numeric(s.value->type) && is_scalar(s.value->type)) {
                 std::string text(sm_.text(s.value->span));
                 ExprKind k = s.value->kind;
-                if (k == ExprKind::Binary || k == ExprKind::Ternary || k == ExprKind::Unary) text = "(" + text + ")";
-                Diagnostics::note(d, s.value->span, "lobe has no implicit truth values; compare explicitly: '" + text +
-                                                        (s.value->type == Type::Int ? " != 0'" : " != 0.0'"));
+                if (k == ExprKind::Binary || k == ExprKind::Ternary || k == ExprKind::Unary)
+                    text = "(" + text + ")";
+                Diagnostics::note(d, s.value->span,
+                                  "lobe has no implicit truth values; compare explicitly: '" + text +
+                                      (s.value->type == Type::Int ? " != 0'" : " != 0.0'"));
             }
         }
         scopes_.emplace_back();
@@ -382,10 +423,13 @@ void Sema::check_stmt(StmtPtr& sp) {
         const int errors_before = diags_.error_count();
         if (s.init) check_stmt(s.init);
         if (s.value && check_expr(s.value) != Type::Error && s.value->type != Type::Bool)
-            diags_.error(s.value->span, "loop condition must be 'bool', found '" + std::string(type_name(s.value->type)) + "'");
+            diags_.error(s.value->span, "loop condition must be 'bool', found '" +
+                                            std::string(type_name(s.value->type)) + "'");
         if (s.step) check_stmt(s.step);
-        if (diags_.error_count() == errors_before) check_for_bounds(s);  // a broken header says enough
-        const VarDecl* counter = s.init && s.init->kind == StmtKind::Var && s.init->vars.size() == 1 ? s.init->vars[0].get() : nullptr;
+        if (diags_.error_count() == errors_before) check_for_bounds(s); // a broken header says enough
+        const VarDecl* counter = s.init && s.init->kind == StmtKind::Var && s.init->vars.size() == 1
+                                     ? s.init->vars[0].get()
+                                     : nullptr;
         if (counter) loop_counters_.push_back(counter);
         ++loop_depth_;
         check_stmt(s.loop_body);
@@ -398,7 +442,8 @@ void Sema::check_stmt(StmtPtr& sp) {
         if (!light_vars_.empty()) {
             Diagnostic& d = diags_.error(s.span, "light loops cannot be nested");
             if (const Stmt* outer = enclosing_light_loop(*func_->body, s))
-                Diagnostics::note(d, outer->span, "inside this light loop; each light is visited once per shading point");
+                Diagnostics::note(d, outer->span,
+                                  "inside this light loop; each light is visited once per shading point");
         }
         if (!func_->uses_surface_only) func_->uses_surface_only = true, func_->surface_only_span = s.span;
         light_vars_.push_back(s.light_var);
@@ -411,9 +456,10 @@ void Sema::check_stmt(StmtPtr& sp) {
         break;
     }
     case StmtKind::While: {
-        Diagnostic& d = diags_.error(s.span, std::string("unbounded loop: lobe has no '") + (s.is_do_while ? "do-while" : "while") +
-                                                 "' loops");
-        Diagnostics::note(d, s.span, "shaders must terminate: write 'for (int i = 0; i < N; i++)' with a constant N");
+        Diagnostic& d = diags_.error(s.span, std::string("unbounded loop: lobe has no '") +
+                                                 (s.is_do_while ? "do-while" : "while") + "' loops");
+        Diagnostics::note(d, s.span,
+                          "shaders must terminate: write 'for (int i = 0; i < N; i++)' with a constant N");
         if (s.value) check_expr(s.value);
         ++loop_depth_;
         scopes_.emplace_back();
@@ -422,23 +468,28 @@ void Sema::check_stmt(StmtPtr& sp) {
         --loop_depth_;
         break;
     }
-    case StmtKind::Break: case StmtKind::Continue:
+    case StmtKind::Break:
+    case StmtKind::Continue:
         if (loop_depth_ == 0)
-            diags_.error(s.span, std::string("'") + (s.kind == StmtKind::Break ? "break" : "continue") + "' outside of a loop");
+            diags_.error(s.span, std::string("'") + (s.kind == StmtKind::Break ? "break" : "continue") +
+                                     "' outside of a loop");
         break;
     case StmtKind::Return: {
         Type want = func_->ret;
         if (!s.value) {
             if (want != Type::Void)
-                diags_.error(s.span, "'" + func_->name + "' must return a value of type '" + spelled(sm_, func_->ret_span, want) + "'");
+                diags_.error(s.span, "'" + func_->name + "' must return a value of type '" +
+                                         spelled(sm_, func_->ret_span, want) + "'");
             break;
         }
         if (check_expr(s.value) == Type::Error) break;
         if (want == Type::Void) {
             diags_.error(s.value->span, "void function '" + func_->name + "' cannot return a value");
         } else if (!coerce(s.value, want)) {
-            Diagnostic& d = diags_.error(s.value->span, "returning '" + std::string(type_name(s.value->type)) + "' from '" +
-                                                            func_->name + "', which returns '" + spelled(sm_, func_->ret_span, want) + "'");
+            Diagnostic& d =
+                diags_.error(s.value->span, "returning '" + std::string(type_name(s.value->type)) +
+                                                "' from '" + func_->name + "', which returns '" +
+                                                spelled(sm_, func_->ret_span, want) + "'");
             Diagnostics::note(d, func_->ret_span, "return type declared here");
         }
         break;
@@ -453,8 +504,9 @@ void Sema::check_assign(Stmt& s) {
     if (!check_lvalue(*s.target, "assign to")) return;
     if (s.op == Tok::Eq) {
         if (!coerce(s.value, lt))
-            diags_.error(s.value->span, "cannot assign a value of type '" + std::string(type_name(rt)) + "' to '" +
-                                            std::string(sm_.text(s.target->span)) + "' of type '" + std::string(type_name(lt)) + "'");
+            diags_.error(s.value->span, "cannot assign a value of type '" + std::string(type_name(rt)) +
+                                            "' to '" + std::string(sm_.text(s.target->span)) + "' of type '" +
+                                            std::string(type_name(lt)) + "'");
         return;
     }
     // compound: target op= value has the type of target op value, which must be the target's type
@@ -464,13 +516,16 @@ void Sema::check_assign(Stmt& s) {
         return;
     }
     if (lt == Type::Bool) {
-        diags_.error(s.span, "'" + std::string(tok_spelling(s.op)) + "' needs a numeric target, found 'bool'");
+        diags_.error(s.span,
+                     "'" + std::string(tok_spelling(s.op)) + "' needs a numeric target, found 'bool'");
         return;
     }
-    bool ok = coerce(s.value, lt) || (is_vector(lt) && (rt == Type::Float || rt == Type::Int) && coerce(s.value, Type::Float));
+    bool ok = coerce(s.value, lt) ||
+              (is_vector(lt) && (rt == Type::Float || rt == Type::Int) && coerce(s.value, Type::Float));
     if (!ok)
-        diags_.error(s.value->span, "'" + std::string(tok_spelling(s.op)) + "' cannot combine '" + std::string(type_name(lt)) +
-                                        "' with '" + std::string(type_name(rt)) + "'");
+        diags_.error(s.value->span, "'" + std::string(tok_spelling(s.op)) + "' cannot combine '" +
+                                        std::string(type_name(lt)) + "' with '" + std::string(type_name(rt)) +
+                                        "'");
 }
 
 bool Sema::check_lvalue(Expr& e, const char* what) {
@@ -481,7 +536,8 @@ bool Sema::check_lvalue(Expr& e, const char* what) {
         std::set<int> comps;
         for (int k = 0; k < swizzle_count(code); ++k)
             if (!comps.insert(swizzle_comp(code, k)).second) {
-                diags_.error(e.name_span, "cannot " + std::string(what) + " swizzle '" + e.name + "': it repeats a component");
+                diags_.error(e.name_span, "cannot " + std::string(what) + " swizzle '" + e.name +
+                                              "': it repeats a component");
                 return false;
             }
     }
@@ -499,33 +555,37 @@ bool Sema::check_lvalue(Expr& e, const char* what) {
         }
         for (const VarDecl* c : loop_counters_)
             if (c == base->local) {
-                Diagnostic& d = diags_.error(e.span, "cannot " + std::string(what) + " loop counter '" + n + "' inside the loop body");
-                Diagnostics::note(d, c->name_span, "the loop's bound is computed from this counter; changing it would make the loop unbounded");
+                Diagnostic& d = diags_.error(e.span, "cannot " + std::string(what) + " loop counter '" + n +
+                                                         "' inside the loop body");
+                Diagnostics::note(d, c->name_span,
+                                  "the loop's bound is computed from this counter; changing it would make "
+                                  "the loop unbounded");
                 return false;
             }
         return true;
-    case RefKind::Arg:
-        func_->args[base->index].assigned = true;
-        return true;
+    case RefKind::Arg: func_->args[base->index].assigned = true; return true;
     case RefKind::MaterialParam: {
-        Diagnostic& d = diags_.error(e.span, "cannot " + std::string(what) + " material parameter '" + n + "'");
-        Diagnostics::note(d, base->param->name_span, "parameters are read-only; copy it into a local variable first");
+        Diagnostic& d =
+            diags_.error(e.span, "cannot " + std::string(what) + " material parameter '" + n + "'");
+        Diagnostics::note(d, base->param->name_span,
+                          "parameters are read-only; copy it into a local variable first");
         return false;
     }
-    case RefKind::Const: case RefKind::BuiltinConst: {
+    case RefKind::Const:
+    case RefKind::BuiltinConst: {
         Diagnostic& d = diags_.error(e.span, "cannot " + std::string(what) + " constant '" + n + "'");
-        if (base->ref == RefKind::Const && base->konst) Diagnostics::note(d, base->konst->var.name_span, "declared const here");
+        if (base->ref == RefKind::Const && base->konst)
+            Diagnostics::note(d, base->konst->var.name_span, "declared const here");
         return false;
     }
     case RefKind::Global:
-        diags_.error(e.span, "cannot " + std::string(what) + " shading global '" + n + "' (globals are read-only)");
+        diags_.error(e.span,
+                     "cannot " + std::string(what) + " shading global '" + n + "' (globals are read-only)");
         return false;
     case RefKind::LightField:
         diags_.error(e.span, "cannot " + std::string(what) + " a field of the light");
         return false;
-    default:
-        diags_.error(e.span, std::string("cannot ") + what + " '" + n + "'");
-        return false;
+    default: diags_.error(e.span, std::string("cannot ") + what + " '" + n + "'"); return false;
     }
 }
 
@@ -537,8 +597,8 @@ void Sema::check_call_graph() {
         for (auto& m : u.materials)
             for (auto& f : m->funcs) all.push_back(f.get());
     }
-    std::map<const FuncDecl*, int> state;  // 0 new, 1 on stack, 2 done
-    std::vector<const FuncDecl*> path;     // the call chain being explored
+    std::map<const FuncDecl*, int> state; // 0 new, 1 on stack, 2 done
+    std::vector<const FuncDecl*> path;    // the call chain being explored
     std::function<void(const FuncDecl*)> dfs = [&](const FuncDecl* f) {
         state[f] = 1;
         path.push_back(f);
@@ -547,12 +607,14 @@ void Sema::check_call_graph() {
                 // the cycle is path[g..f] -> g; report it at the call that closes it
                 std::vector<const FuncDecl*> cycle(std::find(path.begin(), path.end(), g), path.end());
                 if (cycle.size() == 1) {
-                    diags_.error(call_site(*f, g), "'" + f->name + "' calls itself: lobe functions cannot be recursive");
+                    diags_.error(call_site(*f, g),
+                                 "'" + f->name + "' calls itself: lobe functions cannot be recursive");
                 } else {
                     std::string chain;
                     for (const FuncDecl* c : cycle) chain += "'" + c->name + "' -> ";
-                    Diagnostic& d = diags_.error(call_site(*f, g), "recursive call cycle " + chain + "'" + g->name +
-                                                                       "': lobe functions cannot be recursive");
+                    Diagnostic& d =
+                        diags_.error(call_site(*f, g), "recursive call cycle " + chain + "'" + g->name +
+                                                           "': lobe functions cannot be recursive");
                     for (size_t k = 0; k + 1 < cycle.size(); ++k)
                         Diagnostics::note(d, call_site(*cycle[k], cycle[k + 1]),
                                           "'" + cycle[k]->name + "' calls '" + cycle[k + 1]->name + "' here");
@@ -577,15 +639,18 @@ void Sema::check_call_graph() {
                 const FuncDecl* g = queue[q];
                 if (g->uses_surface_only) {
                     bool is_ambient = sm_.text(g->surface_only_span) == "ambient";
-                    Diagnostic& d = diags_.error(g->surface_only_span, std::string(is_ambient ? "'ambient' is" : "a light loop is") +
-                                                                           " only available in the surface form");
+                    Diagnostic& d = diags_.error(
+                        g->surface_only_span, std::string(is_ambient ? "'ambient' is" : "a light loop is") +
+                                                  " only available in the surface form");
                     std::vector<const FuncDecl*> chain;
                     for (const FuncDecl* c = g; c; c = caller[c]) chain.insert(chain.begin(), c);
                     for (size_t k = 0; k + 1 < chain.size(); ++k)
                         Diagnostics::note(d, call_site(*chain[k], chain[k + 1]),
                                           "'" + chain[k]->name + "' calls '" + chain[k + 1]->name + "' here");
-                    Diagnostics::note(d, f->name_span, "material '" + m->name + "' has the brdf form: the renderer sums the lights; "
-                                                       "write 'color surface()' to loop over them yourself");
+                    Diagnostics::note(d, f->name_span,
+                                      "material '" + m->name +
+                                          "' has the brdf form: the renderer sums the lights; "
+                                          "write 'color surface()' to loop over them yourself");
                     break;
                 }
                 for (const FuncDecl* h : g->callees)
@@ -599,4 +664,4 @@ void analyze(Program& prog, const SourceManager& sm, Diagnostics& diags) {
     s.run();
 }
 
-}  // namespace lobe
+} // namespace lobe

@@ -14,7 +14,7 @@ namespace lobe {
 struct Program {
     std::vector<Unit> units;
     // filled by sema
-    std::map<std::string, MaterialDecl*, std::less<>> materials;  // user materials hide stdlib ones
+    std::map<std::string, MaterialDecl*, std::less<>> materials; // user materials hide stdlib ones
 };
 
 void analyze(Program& prog, const SourceManager& sm, Diagnostics& diags);
@@ -22,4 +22,4 @@ void analyze(Program& prog, const SourceManager& sm, Diagnostics& diags);
 // Shared with lowering: the IR op of a binary / unary source operator.
 Op binary_op(Tok t);
 
-}  // namespace lobe
+} // namespace lobe

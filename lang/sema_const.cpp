@@ -12,7 +12,7 @@ const double kBuiltinConstValues[] = {
 #define BUILTIN_CONST(id, name, value) value,
 #include "lang/globals.def"
 };
-}
+} // namespace
 
 Constant Sema::const_value(ConstDecl& c) {
     if (c.evaluated) return c.value;
@@ -33,8 +33,9 @@ Constant Sema::const_value(ConstDecl& c) {
     c.value = Constant::zero(c.var.type);
     if (check_expr(c.var.init) != Type::Error) {
         if (!coerce(c.var.init, c.var.type)) {
-            diags_.error(c.var.init->span, "cannot initialize 'const " + std::string(type_name(c.var.type)) + " " + c.var.name +
-                                               "' with a value of type '" + std::string(type_name(c.var.init->type)) + "'");
+            diags_.error(c.var.init->span, "cannot initialize 'const " + std::string(type_name(c.var.type)) +
+                                               " " + c.var.name + "' with a value of type '" +
+                                               std::string(type_name(c.var.init->type)) + "'");
         } else if (auto v = eval_const(*c.var.init)) {
             c.value = *v;
         }
@@ -70,12 +71,16 @@ std::optional<Constant> Sema::eval_const(const Expr& e, bool report) {
     case ExprKind::Name:
         switch (e.ref) {
         case RefKind::Const: return const_value(*const_cast<ConstDecl*>(e.konst));
-        case RefKind::BuiltinConst: return round_to(Constant::f(kBuiltinConstValues[e.index]), Precision::Float);
+        case RefKind::BuiltinConst:
+            return round_to(Constant::f(kBuiltinConstValues[e.index]), Precision::Float);
         case RefKind::Local:
             if (e.local->is_const && e.local->init) return eval_const(*e.local->init, report);
             return fail(e, "'" + e.name + "' is not a constant");
-        case RefKind::Global: return fail(e, "'" + e.name + "' is a shading global, not a constant: it varies over the surface");
-        case RefKind::MaterialParam: return fail(e, "'" + e.name + "' is a material parameter, not a constant");
+        case RefKind::Global:
+            return fail(e,
+                        "'" + e.name + "' is a shading global, not a constant: it varies over the surface");
+        case RefKind::MaterialParam:
+            return fail(e, "'" + e.name + "' is a material parameter, not a constant");
         default: return fail(e, "'" + e.name + "' is not a constant");
         }
     case ExprKind::Convert:
@@ -141,7 +146,9 @@ void Sema::check_for_bounds(Stmt& s) {
     static constexpr long long kMaxTrips = 1 << 16;
     auto unbounded = [&](Span at, const std::string& why) {
         Diagnostic& d = diags_.error(at, "cannot prove this loop is bounded: " + why);
-        Diagnostics::note(d, s.span, "lobe accepts 'for (int i = A; i < B; i++)' (or <=, >, >=, !=, i--, i += C, i -= C) with constant A, B, C");
+        Diagnostics::note(d, s.span,
+                          "lobe accepts 'for (int i = A; i < B; i++)' (or <=, >, >=, !=, i--, i += C, i -= "
+                          "C) with constant A, B, C");
     };
     if (!s.init || s.init->kind != StmtKind::Var || s.init->vars.size() != 1 || !s.init->vars[0]->init)
         return unbounded(s.span, "the loop must declare and initialize one counter");
@@ -153,13 +160,17 @@ void Sema::check_for_bounds(Stmt& s) {
     if (!start) return unbounded(counter.init->span, "the initial value is not a constant");
     if (!s.value) return unbounded(s.span, "the loop has no condition");
     const Expr& cond = *s.value;
-    auto is_counter = [&](const Expr& x) { return x.kind == ExprKind::Name && x.ref == RefKind::Local && x.local == &counter; };
+    auto is_counter = [&](const Expr& x) {
+        return x.kind == ExprKind::Name && x.ref == RefKind::Local && x.local == &counter;
+    };
     auto strip = [](const Expr& x) -> const Expr& { return x.kind == ExprKind::Convert ? *x.args[0] : x; };
-    if (cond.kind != ExprKind::Binary) return unbounded(cond.span, "the condition must compare the counter with a constant");
+    if (cond.kind != ExprKind::Binary)
+        return unbounded(cond.span, "the condition must compare the counter with a constant");
     Op cmp = binary_op(cond.op);
     bool counter_left = is_counter(strip(*cond.args[0]));
     bool counter_right = is_counter(strip(*cond.args[1]));
-    if (!(counter_left || counter_right) || !(cmp == Op::Lt || cmp == Op::Le || cmp == Op::Gt || cmp == Op::Ge || cmp == Op::Ne))
+    if (!(counter_left || counter_right) ||
+        !(cmp == Op::Lt || cmp == Op::Le || cmp == Op::Gt || cmp == Op::Ge || cmp == Op::Ne))
         return unbounded(cond.span, "the condition must compare the counter with a constant");
     auto bound = eval_const(*cond.args[counter_left ? 1 : 0], false);
     if (!bound) return unbounded(cond.args[counter_left ? 1 : 0]->span, "the bound is not a constant");
@@ -170,7 +181,8 @@ void Sema::check_for_bounds(Stmt& s) {
     if (st.kind == StmtKind::IncDec && is_counter(*st.target)) {
         step = counter.type == Type::Int ? Constant::i(1) : Constant::f(1);
         negate = st.op == Tok::MinusMinus;
-    } else if (st.kind == StmtKind::Assign && is_counter(*st.target) && (st.op == Tok::PlusEq || st.op == Tok::MinusEq)) {
+    } else if (st.kind == StmtKind::Assign && is_counter(*st.target) &&
+               (st.op == Tok::PlusEq || st.op == Tok::MinusEq)) {
         auto c = eval_const(*st.value, false);
         if (!c) return unbounded(st.value->span, "the step is not a constant");
         step = *c;
@@ -180,7 +192,8 @@ void Sema::check_for_bounds(Stmt& s) {
     }
     // simulate with the counter's own type and the shared semantics
     Constant i = counter.type == Type::Float && start->type == Type::Int
-                     ? eval_pure_op(Op::Convert, 0, Type::Float, std::span<const Constant>(&*start, 1)) : *start;
+                     ? eval_pure_op(Op::Convert, 0, Type::Float, std::span<const Constant>(&*start, 1))
+                     : *start;
     if (step.type != i.type) step = eval_pure_op(Op::Convert, 0, i.type, std::span<const Constant>(&step, 1));
     Constant b = *bound;
     if (b.type != i.type) b = eval_pure_op(Op::Convert, 0, i.type, std::span<const Constant>(&b, 1));
@@ -191,17 +204,24 @@ void Sema::check_for_bounds(Stmt& s) {
         if (eval_pure_op(cmp, 0, Type::Bool, pair).v[0] == 0) break;
         if (++trips > kMaxTrips) {
             // tell a step in the wrong direction (or one that jumps over a '!=' bound) from a large count
-            Constant s0 = start->type == i.type ? *start : eval_pure_op(Op::Convert, 0, i.type, std::span<const Constant>(&*start, 1));
+            Constant s0 = start->type == i.type
+                              ? *start
+                              : eval_pure_op(Op::Convert, 0, i.type, std::span<const Constant>(&*start, 1));
             Constant first[2] = {s0, step};
             double d0 = std::abs(b.v[0] - s0.v[0]);
             double d1 = std::abs(b.v[0] - eval_pure_op(advance, 0, i.type, first).v[0]);
             if (d1 >= d0 || cmp == Op::Ne) {
-                Diagnostic& d = diags_.error(s.span, "this loop never ends: the counter never reaches its bound");
-                Diagnostics::note(d, s.step->span, cmp == Op::Ne && d1 < d0 ? "the step jumps over the value that '!=' waits for"
-                                                                            : "the step moves the counter away from the bound");
+                Diagnostic& d =
+                    diags_.error(s.span, "this loop never ends: the counter never reaches its bound");
+                Diagnostics::note(d, s.step->span,
+                                  cmp == Op::Ne && d1 < d0
+                                      ? "the step jumps over the value that '!=' waits for"
+                                      : "the step moves the counter away from the bound");
             } else {
-                Diagnostic& d = diags_.error(s.span, "loop runs more than " + std::to_string(kMaxTrips) + " iterations");
-                Diagnostics::note(d, cond.span, "a loop may run at most " + std::to_string(kMaxTrips) + " times");
+                Diagnostic& d =
+                    diags_.error(s.span, "loop runs more than " + std::to_string(kMaxTrips) + " iterations");
+                Diagnostics::note(d, cond.span,
+                                  "a loop may run at most " + std::to_string(kMaxTrips) + " times");
             }
             return;
         }
@@ -211,4 +231,4 @@ void Sema::check_for_bounds(Stmt& s) {
     s.trip_count = trips;
 }
 
-}  // namespace lobe
+} // namespace lobe

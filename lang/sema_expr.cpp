@@ -6,23 +6,35 @@
 namespace lobe {
 
 namespace {
-struct GlobalInfo { const char* name; Type type; bool surface_only; };
+struct GlobalInfo {
+    const char* name;
+    Type type;
+    bool surface_only;
+};
 const GlobalInfo kGlobals[] = {
 #define GLOBAL(id, name, type, surface_only, doc) {name, Type::type, surface_only},
 #include "lang/globals.def"
 };
-struct LightFieldInfo { const char* name; Type type; };
+struct LightFieldInfo {
+    const char* name;
+    Type type;
+};
 const LightFieldInfo kLightFields[] = {
 #define LIGHT_FIELD(id, name, type, doc) {name, Type::type},
 #include "lang/globals.def"
 };
-struct BuiltinConstInfo { const char* name; double value; };
+struct BuiltinConstInfo {
+    const char* name;
+    double value;
+};
 const BuiltinConstInfo kBuiltinConsts[] = {
 #define BUILTIN_CONST(id, name, value) {name, value},
 #include "lang/globals.def"
 };
 
-std::string tname(Type t) { return std::string(type_name(t)); }
+std::string tname(Type t) {
+    return std::string(type_name(t));
+}
 
 // True when `message` was already reported inside `f`'s body: an unknown name is reported at its
 // first use in a function, not at every use.
@@ -30,8 +42,8 @@ bool reported_in(const Diagnostics& diags, const FuncDecl* f, const std::string&
     if (!f || !f->body) return false;
     Span b = f->body->span;
     for (const auto& d : diags.all())
-        if (d.severity == Severity::Error && d.message == message && d.span.file == b.file && d.span.begin >= b.begin &&
-            d.span.begin <= b.end)
+        if (d.severity == Severity::Error && d.message == message && d.span.file == b.file &&
+            d.span.begin >= b.begin && d.span.begin <= b.end)
             return true;
     return false;
 }
@@ -44,7 +56,7 @@ ExprPtr wrap_convert(ExprPtr e, Type to) {
     c->args.push_back(std::move(e));
     return c;
 }
-}  // namespace
+} // namespace
 
 Op binary_op(Tok t) {
     switch (t) {
@@ -142,7 +154,7 @@ Type Sema::check_name(Expr& e) {
     const std::string& n = e.name;
     if (!light_vars_.empty() && n == light_vars_.back()) {
         e.ref = RefKind::LightField;
-        e.index = -1;  // the light itself: only valid as the base of `.L`, `.color`, `.distance`
+        e.index = -1; // the light itself: only valid as the base of `.L`, `.color`, `.distance`
         return Type::Void;
     }
     for (auto it = scopes_.rbegin(); it != scopes_.rend(); ++it) {
@@ -175,7 +187,7 @@ Type Sema::check_name(Expr& e) {
         if (it != m->end()) {
             e.ref = RefKind::Const;
             e.konst = it->second;
-            const_value(*it->second);  // evaluate now (any declaration order) so lowering has the value
+            const_value(*it->second); // evaluate now (any declaration order) so lowering has the value
             return it->second->var.type;
         }
     }
@@ -201,9 +213,12 @@ Type Sema::check_name(Expr& e) {
     if (reported_in(diags_, func_, message)) return Type::Error;
     Diagnostic& d = diags_.error(e.span, message);
     std::string best = closest_match(n, visible_names());
-    if (!best.empty()) Diagnostics::note(d, e.span, "did you mean '" + best + "'?");
+    if (!best.empty())
+        Diagnostics::note(d, e.span, "did you mean '" + best + "'?");
     else if (n == "L" || n == "light")
-        Diagnostics::note(d, e.span, "light directions exist inside 'for light in lights { ... light.L ... }' or as brdf's arguments");
+        Diagnostics::note(
+            d, e.span,
+            "light directions exist inside 'for light in lights { ... light.L ... }' or as brdf's arguments");
     return Type::Error;
 }
 
@@ -219,7 +234,8 @@ Type Sema::check_unary(ExprPtr& ep) {
         return Type::Bool;
     }
     if (!is_numeric(t)) {
-        diags_.error(e.span, "unary '" + std::string(tok_spelling(e.op)) + "' needs a numeric operand, found '" + tname(t) + "'");
+        diags_.error(e.span, "unary '" + std::string(tok_spelling(e.op)) +
+                                 "' needs a numeric operand, found '" + tname(t) + "'");
         return Type::Error;
     }
     return t;
@@ -232,23 +248,34 @@ Type Sema::check_binary(ExprPtr& ep) {
     if (a == Type::Error || b == Type::Error) return Type::Error;
     const std::string op(tok_spelling(e.op));
     auto mismatch = [&](const std::string& why) {
-        Diagnostic& d = diags_.error(e.name_span, "invalid operands to '" + op + "': '" + tname(a) + "' and '" + tname(b) + "'");
+        Diagnostic& d = diags_.error(e.name_span, "invalid operands to '" + op + "': '" + tname(a) +
+                                                      "' and '" + tname(b) + "'");
         if (!why.empty()) Diagnostics::note(d, e.span, why);
         return Type::Error;
     };
     switch (e.op) {
-    case Tok::AmpAmp: case Tok::PipePipe: case Tok::CaretCaret:
+    case Tok::AmpAmp:
+    case Tok::PipePipe:
+    case Tok::CaretCaret:
         if (a != Type::Bool || b != Type::Bool) return mismatch("logical operators need 'bool' operands");
         return Type::Bool;
     case Tok::Percent:
-        if (a != Type::Int || b != Type::Int) return mismatch(is_float_based(a) || is_float_based(b) ? "use mod(x, y) for floating-point remainders" : "");
+        if (a != Type::Int || b != Type::Int)
+            return mismatch(
+                is_float_based(a) || is_float_based(b) ? "use mod(x, y) for floating-point remainders" : "");
         return Type::Int;
-    case Tok::Less: case Tok::LessEq: case Tok::Greater: case Tok::GreaterEq:
+    case Tok::Less:
+    case Tok::LessEq:
+    case Tok::Greater:
+    case Tok::GreaterEq:
         if (!is_scalar(a) || !is_scalar(b) || a == Type::Bool || b == Type::Bool)
-            return mismatch(is_vector(a) || is_vector(b) ? "relational operators compare scalars; compare components (v.x < w.x)" : "");
+            return mismatch(is_vector(a) || is_vector(b)
+                                ? "relational operators compare scalars; compare components (v.x < w.x)"
+                                : "");
         if (a != b) coerce(e.args[0], Type::Float), coerce(e.args[1], Type::Float);
         return Type::Bool;
-    case Tok::EqEq: case Tok::BangEq:
+    case Tok::EqEq:
+    case Tok::BangEq:
         if (a != b) {
             if (!(coerce(e.args[0], b) || coerce(e.args[1], a))) return mismatch("");
         }
@@ -277,7 +304,8 @@ Type Sema::check_ternary(ExprPtr& ep) {
     }
     if (a == b) return a;
     if (coerce(e.args[1], b) || coerce(e.args[2], a)) return e.args[1]->type;
-    Diagnostic& d = diags_.error(e.span, "the branches of '?:' have different types: '" + tname(a) + "' and '" + tname(b) + "'");
+    Diagnostic& d = diags_.error(e.span, "the branches of '?:' have different types: '" + tname(a) +
+                                             "' and '" + tname(b) + "'");
     Diagnostics::note(d, e.args[2]->span, "convert one branch explicitly");
     return Type::Error;
 }
@@ -301,7 +329,8 @@ Type Sema::check_constructor(Expr& e, Type t) {
             return Type::Error;
         }
         if (is_vector(e.args[0]->type)) {
-            diags_.error(e.args[0]->span, "cannot convert '" + tname(e.args[0]->type) + "' to '" + tn + "'; take a component (v.x)");
+            diags_.error(e.args[0]->span, "cannot convert '" + tname(e.args[0]->type) + "' to '" + tn +
+                                              "'; take a component (v.x)");
             return Type::Error;
         }
         return t;
@@ -318,8 +347,8 @@ Type Sema::check_constructor(Expr& e, Type t) {
         comps += width(a->type);
     }
     if (comps != width(t)) {
-        diags_.error(e.span, "constructor '" + tn + "' needs " + std::to_string(width(t)) + " components, got " +
-                                 std::to_string(comps));
+        diags_.error(e.span, "constructor '" + tn + "' needs " + std::to_string(width(t)) +
+                                 " components, got " + std::to_string(comps));
         return Type::Error;
     }
     return t;
@@ -333,7 +362,13 @@ Type Sema::check_call(ExprPtr& ep) {
     std::vector<Type> got;
     for (auto& a : e.args) got.push_back(a->type);
 
-    struct Cand { std::vector<Type> args; Type ret; FuncDecl* user; const BuiltinOverload* builtin; Span decl; };
+    struct Cand {
+        std::vector<Type> args;
+        Type ret;
+        FuncDecl* user;
+        const BuiltinOverload* builtin;
+        Span decl;
+    };
     std::vector<Cand> cands;
     if (const auto* user = find_user_funcs(e.name)) {
         for (FuncDecl* f : *user) {
@@ -342,7 +377,8 @@ Type Sema::check_call(ExprPtr& ep) {
             cands.push_back(std::move(c));
         }
     } else {
-        for (const BuiltinOverload* b : builtin_overloads(e.name)) cands.push_back({b->args, b->ret, nullptr, b, {}});
+        for (const BuiltinOverload* b : builtin_overloads(e.name))
+            cands.push_back({b->args, b->ret, nullptr, b, {}});
     }
     if (cands.empty()) {
         const std::string message = "unknown function '" + e.name + "'";
@@ -360,18 +396,22 @@ Type Sema::check_call(ExprPtr& ep) {
         int cost = 0;
         for (size_t i = 0; i < got.size() && cost < (1 << 30); ++i)
             cost += got[i] == c.args[i] ? 0 : implicitly_converts(got[i], c.args[i]) ? 1 : (1 << 30);
-        if (cost < best_cost) best_cost = cost, best = &c, best_count = 1;
-        else if (cost == best_cost) ++best_count;
+        if (cost < best_cost)
+            best_cost = cost, best = &c, best_count = 1;
+        else if (cost == best_cost)
+            ++best_count;
     }
     std::string call = e.name + "(";
     for (size_t i = 0; i < got.size(); ++i) call += (i ? ", " : "") + tname(got[i]);
     call += ")";
     if (!best || best_cost >= (1 << 30)) {
-        bool arity_known = std::all_of(cands.begin(), cands.end(), [&](const Cand& c) { return c.args.size() == cands[0].args.size(); });
+        bool arity_known = std::all_of(cands.begin(), cands.end(),
+                                       [&](const Cand& c) { return c.args.size() == cands[0].args.size(); });
         Diagnostic* d;
         if (arity_known && cands[0].args.size() != got.size())
-            d = &diags_.error(e.span, "'" + e.name + "' expects " + std::to_string(cands[0].args.size()) + " argument" +
-                                          (cands[0].args.size() == 1 ? "" : "s") + ", got " + std::to_string(got.size()));
+            d = &diags_.error(e.span, "'" + e.name + "' expects " + std::to_string(cands[0].args.size()) +
+                                          " argument" + (cands[0].args.size() == 1 ? "" : "s") + ", got " +
+                                          std::to_string(got.size()));
         else
             d = &diags_.error(e.span, "no matching overload for '" + call + "'");
         // for a builtin with the wrong argument count the message says it all; user candidates point
@@ -381,7 +421,9 @@ Type Sema::check_call(ExprPtr& ep) {
         for (const auto& c : cands) {
             if (arity_only && !c.user) continue;
             if (shown++ == 6) break;
-            Diagnostics::note(*d, c.decl, "candidate: " + signature_text(e.name, c.ret, c.args) + (c.user ? "" : " (builtin)"));
+            Diagnostics::note(*d, c.decl,
+                              "candidate: " + signature_text(e.name, c.ret, c.args) +
+                                  (c.user ? "" : " (builtin)"));
         }
         return Type::Error;
     }
@@ -389,14 +431,17 @@ Type Sema::check_call(ExprPtr& ep) {
         Diagnostic& d = diags_.error(e.span, "call to '" + call + "' is ambiguous");
         for (const auto& c : cands)
             if (c.args.size() == got.size())
-                Diagnostics::note(d, c.decl, "candidate: " + signature_text(e.name, c.ret, c.args) + (c.user ? "" : " (builtin)"));
+                Diagnostics::note(d, c.decl,
+                                  "candidate: " + signature_text(e.name, c.ret, c.args) +
+                                      (c.user ? "" : " (builtin)"));
         return Type::Error;
     }
     for (size_t i = 0; i < e.args.size(); ++i) coerce(e.args[i], best->args[i]);
     if (best->user) {
         e.ref = RefKind::UserFunc;
         e.func = best->user;
-        if (func_ && std::find(func_->callees.begin(), func_->callees.end(), best->user) == func_->callees.end())
+        if (func_ &&
+            std::find(func_->callees.begin(), func_->callees.end(), best->user) == func_->callees.end())
             func_->callees.push_back(best->user);
     } else {
         e.ref = RefKind::Builtin;
@@ -420,16 +465,24 @@ Type Sema::check_member(Expr& e) {
         for (const auto& f : kLightFields) names.push_back(f.name);
         Diagnostic& d = diags_.error(e.name_span, "a light has no field '" + e.name + "'");
         std::string best = closest_match(e.name, names);
-        Diagnostics::note(d, e.name_span, best.empty() ? "the fields are L, color and distance" : "did you mean '" + best + "'?");
+        Diagnostics::note(d, e.name_span,
+                          best.empty() ? "the fields are L, color and distance"
+                                       : "did you mean '" + best + "'?");
         return Type::Error;
     }
     if (base.kind == ExprKind::Name && light_vars_.empty() && base.name == "light") {
-        Diagnostic& d = diags_.error(e.span, "'light." + e.name + "' is only available inside 'for light in lights { ... }'");
+        Diagnostic& d = diags_.error(e.span, "'light." + e.name +
+                                                 "' is only available inside 'for light in lights { ... }'");
         bool brdf_form = false;
         if (material_)
             for (const auto& f : material_->funcs) brdf_form |= f->name == "brdf";
-        if (brdf_form) Diagnostics::note(d, e.span, "in the brdf form the renderer owns the lights: the light direction is brdf's first argument");
-        else Diagnostics::note(d, e.span, "loop over the lights with 'for light in lights { ... light.L ... }'");
+        if (brdf_form)
+            Diagnostics::note(d, e.span,
+                              "in the brdf form the renderer owns the lights: the light direction is brdf's "
+                              "first argument");
+        else
+            Diagnostics::note(d, e.span,
+                              "loop over the lights with 'for light in lights { ... light.L ... }'");
         return Type::Error;
     }
     Type t = check_expr(e.args[0]);
@@ -462,9 +515,11 @@ Type Sema::check_member(Expr& e) {
         set = fs;
         if (found >= width(t)) {
             std::string have;
-            for (int c = 0; c < width(t); ++c) have += std::string(c ? (c + 1 == width(t) ? " and " : ", ") : "") + "'" + sets[fs][c] + "'";
-            diags_.error(e.name_span, "swizzle '" + e.name + "' reads component '" + std::string(1, e.name[k]) +
-                                          "', but a '" + tname(t) + "' has only " + have);
+            for (int c = 0; c < width(t); ++c)
+                have += std::string(c ? (c + 1 == width(t) ? " and " : ", ") : "") + "'" + sets[fs][c] + "'";
+            diags_.error(e.name_span, "swizzle '" + e.name + "' reads component '" +
+                                          std::string(1, e.name[k]) + "', but a '" + tname(t) +
+                                          "' has only " + have);
             return Type::Error;
         }
         comps[k] = found;
@@ -489,12 +544,12 @@ Type Sema::check_index(Expr& e) {
     if (auto c = eval_const(*e.args[1], false)) {
         long long i = static_cast<long long>(c->v[0]);
         if (i < 0 || i >= width(t)) {
-            diags_.error(e.args[1]->span, "index " + std::to_string(i) + " is out of range for '" + tname(t) + "' (0.." +
-                                              std::to_string(width(t) - 1) + ")");
+            diags_.error(e.args[1]->span, "index " + std::to_string(i) + " is out of range for '" + tname(t) +
+                                              "' (0.." + std::to_string(width(t) - 1) + ")");
             return Type::Error;
         }
     }
     return Type::Float;
 }
 
-}  // namespace lobe
+} // namespace lobe

@@ -9,7 +9,7 @@
 
 namespace lobe {
 
-struct FuncLevel {  // one level of function lookup (material, user file scope, stdlib)
+struct FuncLevel { // one level of function lookup (material, user file scope, stdlib)
     std::map<std::string, std::vector<FuncDecl*>, std::less<>> funcs;
 };
 
@@ -21,7 +21,9 @@ class Sema {
     // ---- expressions (sema_expr.cpp) ----
     Type check_expr(ExprPtr& e);
     bool coerce(ExprPtr& e, Type to, bool allow_splat = false);
-    bool implicitly_converts(Type from, Type to) const { return from == to || (from == Type::Int && to == Type::Float); }
+    bool implicitly_converts(Type from, Type to) const {
+        return from == to || (from == Type::Int && to == Type::Float);
+    }
 
     // ---- constants (sema_const.cpp) ----
     std::optional<Constant> eval_const(const Expr& e, bool report = true);
@@ -69,9 +71,9 @@ class Sema {
     std::map<std::string, ConstDecl*, std::less<>> material_consts_;
     FuncDecl* func_ = nullptr;
     std::vector<std::unordered_map<std::string, VarDecl*>> scopes_;
-    std::vector<std::string> light_vars_;        // innermost light-loop variable last
+    std::vector<std::string> light_vars_; // innermost light-loop variable last
     int loop_depth_ = 0;
-    std::vector<const VarDecl*> loop_counters_;  // counters of the enclosing bounded loops
+    std::vector<const VarDecl*> loop_counters_; // counters of the enclosing bounded loops
 };
 
-}  // namespace lobe
+} // namespace lobe

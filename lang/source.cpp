@@ -4,7 +4,9 @@
 
 namespace lobe {
 
-SourceManager::SourceManager() { files_.emplace_back(); }
+SourceManager::SourceManager() {
+    files_.emplace_back();
+}
 
 uint32_t SourceManager::add(std::string name, std::string text) {
     SourceFile f{std::move(name), std::move(text), {0}};
@@ -35,4 +37,4 @@ std::string_view SourceManager::text(Span s) const {
     return std::string_view(files_[s.file].text).substr(s.begin, s.end - s.begin);
 }
 
-}  // namespace lobe
+} // namespace lobe

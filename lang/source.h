@@ -9,20 +9,22 @@
 namespace lobe {
 
 struct Span {
-    uint32_t file = 0;   // index into SourceManager; 0 = no location
-    uint32_t begin = 0;  // byte offsets [begin, end)
+    uint32_t file = 0;  // index into SourceManager; 0 = no location
+    uint32_t begin = 0; // byte offsets [begin, end)
     uint32_t end = 0;
     bool valid() const { return file != 0; }
-    static Span join(Span a, Span b) { return a.valid() ? Span{a.file, a.begin, b.end > a.end ? b.end : a.end} : b; }
+    static Span join(Span a, Span b) {
+        return a.valid() ? Span{a.file, a.begin, b.end > a.end ? b.end : a.end} : b;
+    }
 };
 
 struct LineCol {
-    uint32_t line = 0;  // 1-based
-    uint32_t col = 0;   // 1-based, in bytes
+    uint32_t line = 0; // 1-based
+    uint32_t col = 0;  // 1-based, in bytes
 };
 
 struct SourceFile {
-    std::string name;  // as shown in diagnostics
+    std::string name; // as shown in diagnostics
     std::string text;
     std::vector<uint32_t> line_starts;
 };
@@ -30,15 +32,15 @@ struct SourceFile {
 class SourceManager {
   public:
     SourceManager();
-    uint32_t add(std::string name, std::string text);  // returns the file id (>= 1)
+    uint32_t add(std::string name, std::string text); // returns the file id (>= 1)
     const SourceFile& file(uint32_t id) const { return files_[id]; }
     size_t count() const { return files_.size() - 1; }
     LineCol line_col(uint32_t file, uint32_t offset) const;
-    std::string_view line_text(uint32_t file, uint32_t line) const;  // without the newline
+    std::string_view line_text(uint32_t file, uint32_t line) const; // without the newline
     std::string_view text(Span s) const;
 
   private:
-    std::vector<SourceFile> files_;  // [0] is a placeholder for "no file"
+    std::vector<SourceFile> files_; // [0] is a placeholder for "no file"
 };
 
-}  // namespace lobe
+} // namespace lobe

@@ -11,17 +11,27 @@ enum class Type : uint8_t { Void, Bool, Int, Float, Vec2, Vec3, Vec4, Error };
 
 inline int width(Type t) {
     switch (t) {
-    case Type::Bool: case Type::Int: case Type::Float: return 1;
+    case Type::Bool:
+    case Type::Int:
+    case Type::Float: return 1;
     case Type::Vec2: return 2;
     case Type::Vec3: return 3;
     case Type::Vec4: return 4;
     default: return 0;
     }
 }
-inline bool is_float_based(Type t) { return t == Type::Float || t == Type::Vec2 || t == Type::Vec3 || t == Type::Vec4; }
-inline bool is_vector(Type t) { return t == Type::Vec2 || t == Type::Vec3 || t == Type::Vec4; }
-inline bool is_scalar(Type t) { return t == Type::Bool || t == Type::Int || t == Type::Float; }
-inline bool is_numeric(Type t) { return t == Type::Int || is_float_based(t); }
+inline bool is_float_based(Type t) {
+    return t == Type::Float || t == Type::Vec2 || t == Type::Vec3 || t == Type::Vec4;
+}
+inline bool is_vector(Type t) {
+    return t == Type::Vec2 || t == Type::Vec3 || t == Type::Vec4;
+}
+inline bool is_scalar(Type t) {
+    return t == Type::Bool || t == Type::Int || t == Type::Float;
+}
+inline bool is_numeric(Type t) {
+    return t == Type::Int || is_float_based(t);
+}
 inline Type vec_type(int n) {
     switch (n) {
     case 1: return Type::Float;
@@ -56,4 +66,4 @@ inline std::optional<Type> parse_type_name(std::string_view s) {
     return std::nullopt;
 }
 
-}  // namespace lobe
+} // namespace lobe

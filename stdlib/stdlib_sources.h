@@ -5,10 +5,10 @@
 namespace lobe {
 
 struct EmbeddedSource {
-    const char* name;  // "stdlib/lambert.lobe"
+    const char* name; // "stdlib/lambert.lobe"
     const char* text;
 };
 
 const std::vector<EmbeddedSource>& stdlib_sources();
 
-}  // namespace lobe
+} // namespace lobe

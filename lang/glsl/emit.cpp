@@ -249,10 +249,11 @@ std::string varyings(Target target, const char* dir, std::span<const Varying> v)
 }
 
 std::string attributes(bool flat) {
-    std::string s = "layout(location = 0) in vec3 a_position; // world space\n"
-                    "layout(location = 1) in vec3 a_normal;   // world space\n"
-                    "layout(location = 2) in vec2 a_uv;       // 0 when the mesh has none\n"
-                    "layout(location = 3) in vec4 a_tangent;  // xyz + handedness w; w = 0 when the mesh has none\n";
+    std::string s =
+        "layout(location = 0) in vec3 a_position; // world space\n"
+        "layout(location = 1) in vec3 a_normal;   // world space\n"
+        "layout(location = 2) in vec2 a_uv;       // 0 when the mesh has none\n"
+        "layout(location = 3) in vec4 a_tangent;  // xyz + handedness w; w = 0 when the mesh has none\n";
     if (flat)
         s += "layout(location = 4) in vec3 a_shade_position; // flat shading: the face's centroid\n"
              "layout(location = 5) in vec3 a_shade_normal;   // flat shading: the face's unit normal\n";
@@ -272,10 +273,13 @@ std::string shading_globals(const SurfaceFunction& sf, HelperSet& helpers, bool 
         // runtime/render/render.cpp, Gouraud: N turned toward the viewer at the vertex, Ng = N;
         // flat: the same at the face's centroid with the face normal
         helpers.use("lobe_dot", 3);
-        const std::string p = flat ? "a_shade_position" : "a_position", n = flat ? "a_shade_normal" : "a_normal";
-        s += "    vec3 P = " + p + ";\n"
+        const std::string p = flat ? "a_shade_position" : "a_position",
+                          n = flat ? "a_shade_normal" : "a_normal";
+        s += "    vec3 P = " + p +
+             ";\n"
              "    vec3 V = u_ortho != 0 ? u_view_dir : lobe_normalize(u_eye - P);\n"
-             "    vec3 N = lobe_dot(" + n + ", V) < 0.0 ? -" + n + " : " + n + ";\n";
+             "    vec3 N = lobe_dot(" +
+             n + ", V) < 0.0 ? -" + n + " : " + n + ";\n";
         if (reads(GlobalId::Ng)) s += "    vec3 Ng = N;\n";
         if (reads(GlobalId::UV)) s += "    vec2 uv = a_uv;\n";
     } else {
@@ -379,7 +383,7 @@ ProgramShaders emit_program(const Module& m, const EmitOptions& options, Shading
     u.name_params(m);
     SurfaceFunction sf = surface_function(m, u, entry);
     const bool flat = shading == Shading::Flat;
-    const bool gouraud = shading == Shading::Gouraud || flat;  // per vertex (or per face, on every vertex)
+    const bool gouraud = shading == Shading::Gouraud || flat; // per vertex (or per face, on every vertex)
     const std::string main_globals = shading_globals(sf, u.helpers, gouraud, flat);
     const std::string helpers = u.helpers.definitions();
     const Target t = options.target;
@@ -399,7 +403,8 @@ ProgramShaders emit_program(const Module& m, const EmitOptions& options, Shading
     vs += attributes(flat) + "\n";
     if (gouraud) vs += u.params_doc(m) + material_part;
     vs += view_uniforms(t) + "\n";
-    vs += gouraud ? varyings(t, flat ? "flat out" : "out", kGouraudVaryings) : varyings(t, "out", kPhongVaryings);
+    vs += gouraud ? varyings(t, flat ? "flat out" : "out", kGouraudVaryings)
+                  : varyings(t, "out", kPhongVaryings);
     if (gouraud) {
         vs += "\n";
         if (!helpers.empty()) vs += helpers + "\n";

@@ -14,10 +14,10 @@ namespace lobe::glsl {
 inline constexpr int kMaxLights = 16; // lights beyond u_light_count (at most this many) are ignored
 
 // Vertex attributes (program form).
-inline constexpr int kPositionLocation = 0; // a_position: vec3, world space
-inline constexpr int kNormalLocation = 1;   // a_normal: vec3, world space
-inline constexpr int kUvLocation = 2;       // a_uv: vec2 (0 when the mesh has none)
-inline constexpr int kTangentLocation = 3;  // a_tangent: vec4, xyz + handedness w; w = 0: no tangent
+inline constexpr int kPositionLocation = 0;      // a_position: vec3, world space
+inline constexpr int kNormalLocation = 1;        // a_normal: vec3, world space
+inline constexpr int kUvLocation = 2;            // a_uv: vec2 (0 when the mesh has none)
+inline constexpr int kTangentLocation = 3;       // a_tangent: vec4, xyz + handedness w; w = 0: no tangent
 inline constexpr int kShadePositionLocation = 4; // a_shade_position: vec3, flat shading: the face's centroid
 inline constexpr int kShadeNormalLocation = 5;   // a_shade_normal: vec3, flat shading: the face's unit normal
 

@@ -20,16 +20,21 @@ class Builder {
         return push(std::move(i));
     }
     ValueId f(double x) { return konst(Constant::f(static_cast<float>(x))); }
-    ValueId vec3(double x, double y, double z) { return konst({Type::Vec3, {float(x), float(y), float(z), 0}}); }
+    ValueId vec3(double x, double y, double z) {
+        return konst({Type::Vec3, {float(x), float(y), float(z), 0}});
+    }
     ValueId global(GlobalId g, Type t) { return push(make(Op::Global, t, {}, static_cast<int>(g))); }
     ValueId light(LightFieldId l, Type t) { return push(make(Op::LightField, t, {}, static_cast<int>(l))); }
-    ValueId call(int func, Type ret, std::vector<ValueId> args) { return push(make(Op::Call, ret, std::move(args), func)); }
+    ValueId call(int func, Type ret, std::vector<ValueId> args) {
+        return push(make(Op::Call, ret, std::move(args), func));
+    }
     // Componentwise or unary/binary op whose result has the type of its first operand.
     ValueId op(Op o, std::vector<ValueId> args) {
         Type t = f_.type_of(args.at(0));
         const OpInfo& info = op_info(o);
         if (info.rule == TypeRule::Dot || info.rule == TypeRule::Length) t = Type::Float;
-        if (info.rule == TypeRule::Cmp || info.rule == TypeRule::Eq || info.rule == TypeRule::Logic) t = Type::Bool;
+        if (info.rule == TypeRule::Cmp || info.rule == TypeRule::Eq || info.rule == TypeRule::Logic)
+            t = Type::Bool;
         if (info.rule == TypeRule::Select) t = f_.type_of(args.at(1));
         return push(make(o, t, std::move(args)));
     }
@@ -93,4 +98,4 @@ class Builder {
     Region* cur_;
 };
 
-}  // namespace lobe
+} // namespace lobe

@@ -26,7 +26,9 @@ class Evaluator {
         if (++depth_ > 64) throw std::runtime_error("call depth exceeded (recursion?)");
         Frame fr;
         fr.values.resize(f.values.size());
-        for (size_t k = 0; k < f.arg_count(); ++k) fr.values[k + 1] = k < args.size() ? args[k] : Constant::zero(f.type_of(static_cast<ValueId>(k + 1)));
+        for (size_t k = 0; k < f.arg_count(); ++k)
+            fr.values[k + 1] =
+                k < args.size() ? args[k] : Constant::zero(f.type_of(static_cast<ValueId>(k + 1)));
         for (const auto& v : f.vars) fr.vars.push_back(Constant::zero(v.type));
         run(f.body, fr);
         --depth_;
@@ -47,11 +49,14 @@ class Evaluator {
         switch (i.op) {
         case Op::Const: fr.values[i.result] = i.konst; return Flow::Next;
         case Op::Param:
-            fr.values[i.result] = round_to(static_cast<size_t>(i.imm) < in_.params.size() ? in_.params[i.imm] : m_.params[i.imm].def, p_);
+            fr.values[i.result] = round_to(
+                static_cast<size_t>(i.imm) < in_.params.size() ? in_.params[i.imm] : m_.params[i.imm].def,
+                p_);
             return Flow::Next;
         case Op::Global: {
             Constant g = in_.globals[i.imm];
-            fr.values[i.result] = g.type == kGlobalTypes[i.imm] ? round_to(g, p_) : Constant::zero(kGlobalTypes[i.imm]);
+            fr.values[i.result] =
+                g.type == kGlobalTypes[i.imm] ? round_to(g, p_) : Constant::zero(kGlobalTypes[i.imm]);
             return Flow::Next;
         }
         case Op::LightField: {
@@ -72,7 +77,8 @@ class Evaluator {
         case Op::Loop:
             // the body completes at most imm times; entry imm + 1 must leave through `break`
             for (long long trip = 0;; ++trip) {
-                if (trip > i.imm) throw std::runtime_error("loop ran past its bound of " + std::to_string(i.imm));
+                if (trip > i.imm)
+                    throw std::runtime_error("loop ran past its bound of " + std::to_string(i.imm));
                 Flow fl = run(i.regions[0], fr);
                 if (fl == Flow::Break) break;
                 if (fl == Flow::Return) return fl;
@@ -109,7 +115,7 @@ class Evaluator {
     int depth_ = 0;
 };
 
-}  // namespace
+} // namespace
 
 EvalResult evaluate(const Module& m, const EvalInputs& in, Precision p) {
     EvalResult r;
@@ -124,4 +130,4 @@ EvalResult evaluate(const Module& m, const EvalInputs& in, Precision p) {
     return r;
 }
 
-}  // namespace lobe
+} // namespace lobe

@@ -12,8 +12,8 @@
 namespace lobe {
 
 struct EvalLight {
-    Constant L = Constant::zero(Type::Vec3);       // unit vector to the light
-    Constant color = Constant::zero(Type::Vec3);   // radiance arriving at the point
+    Constant L = Constant::zero(Type::Vec3);     // unit vector to the light
+    Constant color = Constant::zero(Type::Vec3); // radiance arriving at the point
     Constant distance = Constant::f(0);
 };
 
@@ -23,18 +23,18 @@ constexpr int kGlobalCount = 0
     ;
 
 struct EvalInputs {
-    std::vector<Constant> params;  // one per module parameter; empty = the defaults
-    std::array<Constant, kGlobalCount> globals{};  // indexed by GlobalId; unset ones read as zero
+    std::vector<Constant> params;                 // one per module parameter; empty = the defaults
+    std::array<Constant, kGlobalCount> globals{}; // indexed by GlobalId; unset ones read as zero
     std::vector<EvalLight> lights;
-    std::vector<Constant> args;    // arguments of the entry function (brdf: L, V, N)
+    std::vector<Constant> args; // arguments of the entry function (brdf: L, V, N)
 };
 
 struct EvalResult {
     bool ok = false;
     Constant value;
-    std::string error;  // a broken module (the verifier should have caught it) or a loop past its bound
+    std::string error; // a broken module (the verifier should have caught it) or a loop past its bound
 };
 
 EvalResult evaluate(const Module& m, const EvalInputs& in, Precision p = Precision::Float);
 
-}  // namespace lobe
+} // namespace lobe

@@ -108,18 +108,23 @@ template <class T> struct Eval {
         }
         switch (op) {
         case Op::Rem: return Constant::i(sem::irem(ival(args[0]), ival(args[1])));
-        case Op::Lt: case Op::Le: case Op::Gt: case Op::Ge: {
+        case Op::Lt:
+        case Op::Le:
+        case Op::Gt:
+        case Op::Ge: {
             // int and float scalars; ints compare exactly as doubles
             double x = args[0].v[0], y = args[1].v[0];
             if (args[0].type == Type::Float) x = static_cast<double>(a[0]), y = static_cast<double>(b[0]);
             bool v = op == Op::Lt ? x < y : op == Op::Le ? x <= y : op == Op::Gt ? x > y : x >= y;
             return Constant::b(v);
         }
-        case Op::Eq: case Op::Ne: {
+        case Op::Eq:
+        case Op::Ne: {
             bool eq = true;
             for (int k = 0; k < width(args[0].type); ++k) {
                 double x = args[0].v[k], y = args[1].v[k];
-                if (is_float_based(args[0].type)) x = static_cast<double>(a[k]), y = static_cast<double>(b[k]);
+                if (is_float_based(args[0].type))
+                    x = static_cast<double>(a[k]), y = static_cast<double>(b[k]);
                 eq = eq && x == y;
             }
             return Constant::b(op == Op::Eq ? eq : !eq);
@@ -132,7 +137,7 @@ template <class T> struct Eval {
         case Op::Convert: {
             const Constant& x = args[0];
             switch (result) {
-            case Type::Bool: return Constant::b(x.v[0] != 0);  // NaN -> true, as C++ and GLSL's bool(NaN)
+            case Type::Bool: return Constant::b(x.v[0] != 0); // NaN -> true, as C++ and GLSL's bool(NaN)
             case Type::Int:
                 if (x.type == Type::Float) return Constant::i(sem::to_int(a[0]));
                 return Constant::i(static_cast<int32_t>(x.v[0]));
@@ -147,7 +152,8 @@ template <class T> struct Eval {
         case Op::Construct: {
             int k = 0;
             for (const auto& arg : args)
-                for (int j = 0; j < width(arg.type); ++j) out.v[k++] = static_cast<double>(static_cast<T>(arg.v[j]));
+                for (int j = 0; j < width(arg.type); ++j)
+                    out.v[k++] = static_cast<double>(static_cast<T>(arg.v[j]));
             return out;
         }
         case Op::Swizzle: {
@@ -157,7 +163,8 @@ template <class T> struct Eval {
         }
         case Op::Insert: {
             for (int k = 0; k < n; ++k) r[k] = a[k];
-            for (int k = 0; k < swizzle_count(imm); ++k) r[swizzle_comp(imm, k)] = width(args[1].type) > 1 ? b[k] : b[0];
+            for (int k = 0; k < swizzle_count(imm); ++k)
+                r[swizzle_comp(imm, k)] = width(args[1].type) > 1 ? b[k] : b[0];
             store(r, n);
             return out;
         }
@@ -175,21 +182,36 @@ template <class T> struct Eval {
         case Op::Dot: return Constant::f(static_cast<double>(sem::dot(a, b, n)));
         case Op::Length: return Constant::f(static_cast<double>(sem::length(a, n)));
         case Op::Distance: return Constant::f(static_cast<double>(sem::distance(a, b, n)));
-        case Op::Normalize: sem::normalize(a, r, n); store(r, n); return out;
-        case Op::Cross: sem::cross(a, b, r); store(r, 3); return out;
-        case Op::Reflect: sem::reflect(a, b, r, n); store(r, n); return out;
-        case Op::Refract: sem::refract(a, b, c[0], r, n); store(r, n); return out;
-        case Op::Faceforward: sem::faceforward(a, b, c, r, n); store(r, n); return out;
+        case Op::Normalize:
+            sem::normalize(a, r, n);
+            store(r, n);
+            return out;
+        case Op::Cross:
+            sem::cross(a, b, r);
+            store(r, 3);
+            return out;
+        case Op::Reflect:
+            sem::reflect(a, b, r, n);
+            store(r, n);
+            return out;
+        case Op::Refract:
+            sem::refract(a, b, c[0], r, n);
+            store(r, n);
+            return out;
+        case Op::Faceforward:
+            sem::faceforward(a, b, c, r, n);
+            store(r, n);
+            return out;
         default: assert(false && "not a pure op"); return out;
         }
     }
 };
 
-}  // namespace
+} // namespace
 
 Constant eval_pure_op(Op op, int imm, Type result, std::span<const Constant> args, Precision p) {
     if (p == Precision::Float) return Eval<float>::run(op, imm, result, args);
     return Eval<double>::run(op, imm, result, args);
 }
 
-}  // namespace lobe
+} // namespace lobe

@@ -21,7 +21,8 @@ void clone_region(Function& into, const Region& src, Region& dst, std::vector<Va
             vmap[in.result] = out.result;
         }
         out.regions.resize(in.regions.size());
-        for (size_t r = 0; r < in.regions.size(); ++r) clone_region(into, in.regions[r], out.regions[r], vmap, var_base, hook);
+        for (size_t r = 0; r < in.regions.size(); ++r)
+            clone_region(into, in.regions[r], out.regions[r], vmap, var_base, hook);
         dst.insts.push_back(std::move(out));
     }
 }
@@ -39,7 +40,7 @@ void replace_uses(Function& fn, std::vector<ValueId>& map) {
     auto resolve = [&](ValueId v) {
         ValueId r = v;
         while (map[r] != 0 && map[r] != r) r = map[r];
-        map[v] = r == v ? 0 : r;  // path compression
+        map[v] = r == v ? 0 : r; // path compression
         return r;
     };
     for_each_inst(fn.body, [&](Inst& i) {
@@ -47,4 +48,4 @@ void replace_uses(Function& fn, std::vector<ValueId>& map) {
     });
 }
 
-}  // namespace lobe
+} // namespace lobe

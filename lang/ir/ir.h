@@ -16,13 +16,13 @@
 
 namespace lobe {
 
-using ValueId = uint32_t;  // 0 = no value
+using ValueId = uint32_t; // 0 = no value
 
 struct Region;
 
 struct Inst {
     Op op = Op::Const;
-    Type type = Type::Void;      // result type (Void when there is no result)
+    Type type = Type::Void; // result type (Void when there is no result)
     ValueId result = 0;
     std::vector<ValueId> args;
     int32_t imm = 0;             // param/global/field/var/function index, swizzle code, loop trip bound
@@ -43,8 +43,8 @@ struct Var {
 struct Function {
     std::string name;
     Type ret = Type::Void;
-    std::vector<std::string> arg_names;  // argument k is value k + 1
-    std::vector<Type> values;            // type of each value; [0] unused
+    std::vector<std::string> arg_names; // argument k is value k + 1
+    std::vector<Type> values;           // type of each value; [0] unused
     std::vector<Var> vars;
     Region body;
     Span loc;
@@ -64,7 +64,7 @@ struct IrParam {
     std::optional<Constant> lo, hi;
     std::string doc;
     Span loc;
-    bool is_color = false;  // declared as `color` (an alias of vec3): tools may offer a colour picker
+    bool is_color = false; // declared as `color` (an alias of vec3): tools may offer a colour picker
 };
 
 enum class MaterialForm : uint8_t { Brdf, Surface };
@@ -73,7 +73,7 @@ struct Module {
     std::string material;
     MaterialForm form = MaterialForm::Brdf;
     std::vector<IrParam> params;
-    std::vector<Function> functions;  // functions[entry] is brdf/surface; calls name others by index
+    std::vector<Function> functions; // functions[entry] is brdf/surface; calls name others by index
     int entry = 0;
     Span loc;
 };
@@ -97,12 +97,12 @@ template <class F> void for_each_inst(const Region& r, F&& f) {
 // variables are shifted by `var_base`. `hook` may take over an instruction (return true: it has
 // set vmap for the result itself and nothing is copied).
 using CloneHook = std::function<bool(const Inst&, Region& dst, std::vector<ValueId>& vmap)>;
-void clone_region(Function& into, const Region& src, Region& dst, std::vector<ValueId>& vmap, int var_base = 0,
-                  const CloneHook& hook = {});
+void clone_region(Function& into, const Region& src, Region& dst, std::vector<ValueId>& vmap,
+                  int var_base = 0, const CloneHook& hook = {});
 
 // Counts the uses of every value of `fn`.
 std::vector<uint32_t> count_uses(const Function& fn);
 // Replaces operands according to `map` (map[v] != 0 means v -> map[v]); chains are followed.
 void replace_uses(Function& fn, std::vector<ValueId>& map);
 
-}  // namespace lobe
+} // namespace lobe

@@ -32,13 +32,15 @@ class Lowerer {
         mod_.material = mat_.name;
         mod_.loc = mat_.name_span;
         for (const auto& p : mat_.params) {
-            mod_.params.push_back({p->name, p->type, p->def, p->lo, p->hi, p->doc, p->name_span, p->is_color});
+            mod_.params.push_back(
+                {p->name, p->type, p->def, p->lo, p->hi, p->doc, p->name_span, p->is_color});
             if (p->lo && p->type != Type::Int) mod_.params.back().lo = round_to(*p->lo, Precision::Float);
             if (p->hi && p->type != Type::Int) mod_.params.back().hi = round_to(*p->hi, Precision::Float);
         }
         const FuncDecl* entry = nullptr;
         for (const auto& f : mat_.funcs)
-            if ((f->name == "brdf" && f->args.size() == 3) || (f->name == "surface" && f->args.empty())) entry = f.get();
+            if ((f->name == "brdf" && f->args.size() == 3) || (f->name == "surface" && f->args.empty()))
+                entry = f.get();
         assert(entry);
         mod_.form = entry->name == "brdf" ? MaterialForm::Brdf : MaterialForm::Surface;
         mod_.entry = func_index(entry);
@@ -59,7 +61,7 @@ class Lowerer {
         std::string name = f->name;
         for (const auto& g : funcs_)
             if (g.name == name) name = f->name + "#" + std::to_string(idx);
-        funcs_.emplace_back();  // a deque: fn_ stays valid while calls add functions
+        funcs_.emplace_back(); // a deque: fn_ stays valid while calls add functions
         funcs_[idx].name = name;
         index_[f] = idx;
         pending_.push_back(f);
@@ -147,8 +149,10 @@ class Lowerer {
         loop_depth_ = 0;
         bool ended = stmt_list(f.body->body, 0);
         if (!ended || !simple_) {
-            if (ret_var_ >= 0) emit(Op::Ret, Type::Void, {load(ret_var_)}, 0, f.body->span);
-            else emit(Op::Ret, Type::Void, {}, 0, f.body->span);
+            if (ret_var_ >= 0)
+                emit(Op::Ret, Type::Void, {load(ret_var_)}, 0, f.body->span);
+            else
+                emit(Op::Ret, Type::Void, {}, 0, f.body->span);
         }
         fn_ = nullptr;
     }
@@ -163,7 +167,7 @@ class Lowerer {
             }
             if (s.kind == StmtKind::Break || s.kind == StmtKind::Continue) {
                 emit(s.kind == StmtKind::Break ? Op::Break : Op::Continue, Type::Void, {}, 0, s.span);
-                return false;  // the rest of the list is unreachable
+                return false; // the rest of the list is unreachable
             }
             // `if (c) { ...return } rest` is `if (c) { ...return } else { rest }`: no flag needed
             if (!simple_ && s.kind == StmtKind::If && i + 1 < list.size() &&
@@ -187,7 +191,8 @@ class Lowerer {
             // Inside a loop a return breaks out by itself, unless it sits in an inner loop: then the flag
             // is tested after that loop, even after the last statement, or this loop would go on.
             // Outside loops, the rest of the list runs only while the flag is clear.
-            bool guard = loop_depth_ > 0 ? returns_from_inner_loop(s) : contains_return(s) && i + 1 < list.size();
+            bool guard =
+                loop_depth_ > 0 ? returns_from_inner_loop(s) : contains_return(s) && i + 1 < list.size();
             if (!simple_ && guard) {
                 ValueId flag = load(flag_var_);
                 if (loop_depth_ > 0) {
@@ -221,11 +226,14 @@ class Lowerer {
 
     // The body of an if / loop: a block, or a single statement such as `if (c) return x;`.
     void block(const Stmt& s) {
-        if (s.kind == StmtKind::Block) stmt_list(s.body, 0);
-        else if (s.kind == StmtKind::Return) ret_stmt(s);
+        if (s.kind == StmtKind::Block)
+            stmt_list(s.body, 0);
+        else if (s.kind == StmtKind::Return)
+            ret_stmt(s);
         else if (s.kind == StmtKind::Break || s.kind == StmtKind::Continue)
             emit(s.kind == StmtKind::Break ? Op::Break : Op::Continue, Type::Void, {}, 0, s.span);
-        else stmt(s);
+        else
+            stmt(s);
     }
 
     void stmt(const Stmt& s) {
@@ -240,8 +248,10 @@ class Lowerer {
             }
             break;
         case StmtKind::Assign: assign(*s.target, s.op, s.value.get(), s.span); break;
-        case StmtKind::IncDec: assign(*s.target, s.op == Tok::PlusPlus ? Tok::PlusEq : Tok::MinusEq, nullptr, s.span); break;
-        case StmtKind::Expr: break;  // pure: no effect
+        case StmtKind::IncDec:
+            assign(*s.target, s.op == Tok::PlusPlus ? Tok::PlusEq : Tok::MinusEq, nullptr, s.span);
+            break;
+        case StmtKind::Expr: break; // pure: no effect
         case StmtKind::If: {
             ValueId c = expr(*s.value);
             Inst inst = make_control(Op::If, 2, s.span);
@@ -278,9 +288,10 @@ class Lowerer {
             push(std::move(inst));
             break;
         }
-        case StmtKind::While: case StmtKind::Break: case StmtKind::Continue: case StmtKind::Return:
-            assert(false && "handled by stmt_list / rejected by sema");
-            break;
+        case StmtKind::While:
+        case StmtKind::Break:
+        case StmtKind::Continue:
+        case StmtKind::Return: assert(false && "handled by stmt_list / rejected by sema"); break;
         }
     }
 
@@ -294,7 +305,8 @@ class Lowerer {
         } else {
             ValueId cur = expr(target);
             Type t = target.type;
-            ValueId rhs = value ? expr(*value) : konst(Constant::splat(t == Type::Int ? Type::Int : Type::Float, 1), loc);
+            ValueId rhs = value ? expr(*value)
+                                : konst(Constant::splat(t == Type::Int ? Type::Int : Type::Float, 1), loc);
             rhs = splat_to(rhs, t, loc);
             v = emit(binary_op(op), t, {cur, rhs}, 0, loc);
         }
@@ -392,8 +404,10 @@ class Lowerer {
                 return emit(Op::Convert, e.type, {args[0]}, 0, e.span);
             }
             for (auto& a : args)
-                if (fn_->type_of(a) == Type::Int || fn_->type_of(a) == Type::Bool) a = emit(Op::Convert, Type::Float, {a}, 0, e.span);
-            if (args.size() == 1 && fn_->type_of(args[0]) == Type::Float) return emit(Op::Splat, e.type, {args[0]}, 0, e.span);
+                if (fn_->type_of(a) == Type::Int || fn_->type_of(a) == Type::Bool)
+                    a = emit(Op::Convert, Type::Float, {a}, 0, e.span);
+            if (args.size() == 1 && fn_->type_of(args[0]) == Type::Float)
+                return emit(Op::Splat, e.type, {args[0]}, 0, e.span);
             if (args.size() == 1) {
                 if (fn_->type_of(args[0]) == e.type) return args[0];
                 int comps[4] = {0, 1, 2, 3};
@@ -425,8 +439,10 @@ class Lowerer {
     int loop_depth_ = 0;
 };
 
-}  // namespace
+} // namespace
 
-Module lower_material(const MaterialDecl& m) { return Lowerer(m).run(); }
+Module lower_material(const MaterialDecl& m) {
+    return Lowerer(m).run();
+}
 
-}  // namespace lobe
+} // namespace lobe

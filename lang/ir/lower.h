@@ -9,4 +9,4 @@ namespace lobe {
 
 Module lower_material(const MaterialDecl& m);
 
-}  // namespace lobe
+} // namespace lobe

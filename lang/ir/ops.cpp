@@ -9,7 +9,9 @@ static constexpr std::array<OpInfo, kOpCount> kOps = {{
 #include "lang/ir/ops.def"
 }};
 
-const OpInfo& op_info(Op op) { return kOps[static_cast<size_t>(op)]; }
+const OpInfo& op_info(Op op) {
+    return kOps[static_cast<size_t>(op)];
+}
 
 std::optional<Op> op_from_name(std::string_view text) {
     for (size_t i = 0; i < kOps.size(); ++i)
@@ -23,4 +25,4 @@ std::string swizzle_text(int code) {
     return s;
 }
 
-}  // namespace lobe
+} // namespace lobe

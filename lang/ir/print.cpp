@@ -35,7 +35,8 @@ class Printer {
         for (size_t k = 0; k < f_.arg_count(); ++k) {
             ValueId v = static_cast<ValueId>(k + 1);
             ids_[v] = ++next_;
-            out_ << (k ? ", " : "") << "%" << ids_[v] << ": " << type_name(f_.type_of(v)) << " " << f_.arg_names[k];
+            out_ << (k ? ", " : "") << "%" << ids_[v] << ": " << type_name(f_.type_of(v)) << " "
+                 << f_.arg_names[k];
         }
         out_ << ") -> " << type_name(f_.ret) << " {\n";
         std::set<std::string> used;
@@ -83,9 +84,11 @@ class Printer {
             break;
         case Op::Global: imm = kGlobalNames[i.imm]; break;
         case Op::LightField: imm = kLightFieldNames[i.imm]; break;
-        case Op::Load: case Op::Store: imm = var(i.imm); break;
+        case Op::Load:
+        case Op::Store: imm = var(i.imm); break;
         case Op::Call: imm = func_name(i.imm); break;
-        case Op::Swizzle: case Op::Insert: imm = "." + swizzle_text(i.imm); break;
+        case Op::Swizzle:
+        case Op::Insert: imm = "." + swizzle_text(i.imm); break;
         case Op::Loop: imm = "max " + std::to_string(i.imm); break;
         default: break;
         }
@@ -119,14 +122,16 @@ class Printer {
     std::vector<std::string> var_names_;
 };
 
-}  // namespace
+} // namespace
 
-std::string print_function(const Module& m, const Function& f) { return Printer(m, f).run(); }
+std::string print_function(const Module& m, const Function& f) {
+    return Printer(m, f).run();
+}
 
 std::string print_module(const Module& m) {
     std::ostringstream out;
-    out << "material " << m.material << " (" << (m.form == MaterialForm::Brdf ? "brdf" : "surface") << " form, entry @"
-        << m.functions[m.entry].name << ")\n";
+    out << "material " << m.material << " (" << (m.form == MaterialForm::Brdf ? "brdf" : "surface")
+        << " form, entry @" << m.functions[m.entry].name << ")\n";
     for (const auto& p : m.params) {
         out << "param " << p.name << ": " << type_name(p.type) << " = " << p.def.to_string();
         if (p.lo && p.hi) out << " in [" << p.lo->to_string() << ", " << p.hi->to_string() << "]";
@@ -140,4 +145,4 @@ std::string print_module(const Module& m) {
     return out.str();
 }
 
-}  // namespace lobe
+} // namespace lobe

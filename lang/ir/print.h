@@ -10,4 +10,4 @@ namespace lobe {
 std::string print_module(const Module& m);
 std::string print_function(const Module& m, const Function& f);
 
-}  // namespace lobe
+} // namespace lobe

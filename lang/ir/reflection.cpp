@@ -46,21 +46,27 @@ Module wrap_brdf(const Module& m, const ReflectionOptions& opts) {
         int k = b.var("k", Type::Int);
         b.store(k, b.konst(Constant::i(0)));
         const double golden = M_PI * (3.0 - std::sqrt(5.0));
-        b.loop(K, [&] {
-            ValueId kv = b.load(k);
-            b.if_(b.op(Op::Not, {b.op(Op::Lt, {kv, b.konst(Constant::i(K))})}), [&] { b.brk(); });
-            ValueId kf = b.convert(kv, Type::Float);
-            ValueId u = b.op(Op::Div, {b.op(Op::Add, {kf, b.f(0.5)}), b.f(K)});
-            ValueId r = b.op(Op::Sqrt, {u});
-            ValueId phi = b.op(Op::Mul, {kf, b.f(golden)});
-            ValueId x = b.op(Op::Mul, {r, b.op(Op::Cos, {phi})});
-            ValueId y = b.op(Op::Mul, {r, b.op(Op::Sin, {phi})});
-            ValueId z = b.op(Op::Sqrt, {b.op(Op::Sub, {b.f(1), u})});
-            ValueId dir = b.op(Op::Add, {b.op(Op::Add, {b.op(Op::Mul, {T, b.splat(x, Type::Vec3)}), b.op(Op::Mul, {B, b.splat(y, Type::Vec3)})}),
-                                         b.op(Op::Mul, {N, b.splat(z, Type::Vec3)})});
-            ValueId fr = b.call(brdf, Type::Vec3, {dir, V, N});
-            b.store(c, b.op(Op::Add, {b.load(c), b.op(Op::Mul, {weight, fr})}));
-        }, [&] { b.store(k, b.op(Op::Add, {b.load(k), b.konst(Constant::i(1))})); });
+        b.loop(
+            K,
+            [&] {
+                ValueId kv = b.load(k);
+                b.if_(b.op(Op::Not, {b.op(Op::Lt, {kv, b.konst(Constant::i(K))})}), [&] { b.brk(); });
+                ValueId kf = b.convert(kv, Type::Float);
+                ValueId u = b.op(Op::Div, {b.op(Op::Add, {kf, b.f(0.5)}), b.f(K)});
+                ValueId r = b.op(Op::Sqrt, {u});
+                ValueId phi = b.op(Op::Mul, {kf, b.f(golden)});
+                ValueId x = b.op(Op::Mul, {r, b.op(Op::Cos, {phi})});
+                ValueId y = b.op(Op::Mul, {r, b.op(Op::Sin, {phi})});
+                ValueId z = b.op(Op::Sqrt, {b.op(Op::Sub, {b.f(1), u})});
+                ValueId dir = b.op(Op::Add, {b.op(Op::Add, {b.op(Op::Mul, {T, b.splat(x, Type::Vec3)}),
+                                                            b.op(Op::Mul, {B, b.splat(y, Type::Vec3)})}),
+                                             b.op(Op::Mul, {N, b.splat(z, Type::Vec3)})});
+                ValueId fr = b.call(brdf, Type::Vec3, {dir, V, N});
+                b.store(c, b.op(Op::Add, {b.load(c), b.op(Op::Mul, {weight, fr})}));
+            },
+            [&] {
+                b.store(k, b.op(Op::Add, {b.load(k), b.konst(Constant::i(1))}));
+            });
     }
     b.ret(b.load(c));
     out.functions.push_back(std::move(f));
@@ -69,4 +75,4 @@ Module wrap_brdf(const Module& m, const ReflectionOptions& opts) {
     return out;
 }
 
-}  // namespace lobe
+} // namespace lobe

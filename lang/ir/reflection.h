@@ -16,13 +16,13 @@
 namespace lobe {
 
 struct ReflectionOptions {
-    bool ambient = true;    // add the ambient term
-    bool lights = true;     // add the light loop
-    int env_samples = 0;    // K; 0 = no environment term
+    bool ambient = true; // add the ambient term
+    bool lights = true;  // add the light loop
+    int env_samples = 0; // K; 0 = no environment term
 };
 
 // Returns a module whose entry is `reflect() -> vec3`, calling the brdf of `m` (brdf form).
 // Run the inline pass afterwards to merge them.
 Module wrap_brdf(const Module& m, const ReflectionOptions& opts);
 
-}  // namespace lobe
+} // namespace lobe

@@ -39,10 +39,18 @@ inline int32_t irem(int32_t a, int32_t b) {
     return a % b;
 }
 // Wrapping int arithmetic (two's complement), without C++ undefined behaviour.
-inline int32_t iadd(int32_t a, int32_t b) { return static_cast<int32_t>(static_cast<uint32_t>(a) + static_cast<uint32_t>(b)); }
-inline int32_t isub(int32_t a, int32_t b) { return static_cast<int32_t>(static_cast<uint32_t>(a) - static_cast<uint32_t>(b)); }
-inline int32_t imul(int32_t a, int32_t b) { return static_cast<int32_t>(static_cast<uint32_t>(a) * static_cast<uint32_t>(b)); }
-inline int32_t ineg(int32_t a) { return static_cast<int32_t>(0u - static_cast<uint32_t>(a)); }
+inline int32_t iadd(int32_t a, int32_t b) {
+    return static_cast<int32_t>(static_cast<uint32_t>(a) + static_cast<uint32_t>(b));
+}
+inline int32_t isub(int32_t a, int32_t b) {
+    return static_cast<int32_t>(static_cast<uint32_t>(a) - static_cast<uint32_t>(b));
+}
+inline int32_t imul(int32_t a, int32_t b) {
+    return static_cast<int32_t>(static_cast<uint32_t>(a) * static_cast<uint32_t>(b));
+}
+inline int32_t ineg(int32_t a) {
+    return static_cast<int32_t>(0u - static_cast<uint32_t>(a));
+}
 
 template <class T> inline int32_t to_int(T x) {
     if (!(x == x)) return 0;
@@ -51,31 +59,71 @@ template <class T> inline int32_t to_int(T x) {
     return static_cast<int32_t>(x);
 }
 
-template <class T> inline T abs(T x) { return std::fabs(x); }
-template <class T> inline T sign(T x) { return x > T(0) ? T(1) : x < T(0) ? T(-1) : T(0); }
-template <class T> inline T floor(T x) { return std::floor(x); }
-template <class T> inline T ceil(T x) { return std::ceil(x); }
+template <class T> inline T abs(T x) {
+    return std::fabs(x);
+}
+template <class T> inline T sign(T x) {
+    return x > T(0) ? T(1) : x < T(0) ? T(-1) : T(0);
+}
+template <class T> inline T floor(T x) {
+    return std::floor(x);
+}
+template <class T> inline T ceil(T x) {
+    return std::ceil(x);
+}
 template <class T> inline T fract(T x) {
     T f = x - std::floor(x);
     constexpr T below_one = T(1) - std::numeric_limits<T>::epsilon() / T(2);
     return f < below_one ? f : (f == f ? below_one : f);
 }
-template <class T> inline T sqrt(T x) { return x > T(0) ? std::sqrt(x) : T(0); }
-template <class T> inline T inversesqrt(T x) { return x > T(0) ? T(1) / std::sqrt(x) : T(0); }
-template <class T> inline T exp(T x) { return std::exp(x); }
-template <class T> inline T exp2(T x) { return std::exp2(x); }
-template <class T> inline T log(T x) { return std::log(x > T(0) ? x : std::numeric_limits<T>::min()); }
-template <class T> inline T log2(T x) { return std::log2(x > T(0) ? x : std::numeric_limits<T>::min()); }
-template <class T> inline T sin(T x) { return std::sin(x); }
-template <class T> inline T cos(T x) { return std::cos(x); }
-template <class T> inline T tan(T x) { return std::tan(x); }
-template <class T> inline T clamp_unit(T x) { return x < T(-1) ? T(-1) : x > T(1) ? T(1) : x; }
-template <class T> inline T asin(T x) { return std::asin(clamp_unit(x)); }
-template <class T> inline T acos(T x) { return std::acos(clamp_unit(x)); }
-template <class T> inline T atan(T x) { return std::atan(x); }
-template <class T> inline T atan2(T y, T x) { return (y == T(0) && x == T(0)) ? T(0) : std::atan2(y, x); }
-template <class T> inline T radians(T x) { return x * T(0.017453292519943295769); }
-template <class T> inline T degrees(T x) { return x * T(57.295779513082320877); }
+template <class T> inline T sqrt(T x) {
+    return x > T(0) ? std::sqrt(x) : T(0);
+}
+template <class T> inline T inversesqrt(T x) {
+    return x > T(0) ? T(1) / std::sqrt(x) : T(0);
+}
+template <class T> inline T exp(T x) {
+    return std::exp(x);
+}
+template <class T> inline T exp2(T x) {
+    return std::exp2(x);
+}
+template <class T> inline T log(T x) {
+    return std::log(x > T(0) ? x : std::numeric_limits<T>::min());
+}
+template <class T> inline T log2(T x) {
+    return std::log2(x > T(0) ? x : std::numeric_limits<T>::min());
+}
+template <class T> inline T sin(T x) {
+    return std::sin(x);
+}
+template <class T> inline T cos(T x) {
+    return std::cos(x);
+}
+template <class T> inline T tan(T x) {
+    return std::tan(x);
+}
+template <class T> inline T clamp_unit(T x) {
+    return x < T(-1) ? T(-1) : x > T(1) ? T(1) : x;
+}
+template <class T> inline T asin(T x) {
+    return std::asin(clamp_unit(x));
+}
+template <class T> inline T acos(T x) {
+    return std::acos(clamp_unit(x));
+}
+template <class T> inline T atan(T x) {
+    return std::atan(x);
+}
+template <class T> inline T atan2(T y, T x) {
+    return (y == T(0) && x == T(0)) ? T(0) : std::atan2(y, x);
+}
+template <class T> inline T radians(T x) {
+    return x * T(0.017453292519943295769);
+}
+template <class T> inline T degrees(T x) {
+    return x * T(57.295779513082320877);
+}
 template <class T> inline T pow(T x, T y) {
     if (y == T(0)) return T(1);
     if (x == T(0)) return T(0);
@@ -87,11 +135,21 @@ template <class T> inline T mod(T x, T y) {
     return x - y * std::floor(x / y);
 }
 // Written as compare-and-select (not std::fmin) so batched loops vectorize; same NaN rule.
-template <class T> inline T min(T a, T b) { return (b < a || a != a) ? b : a; }
-template <class T> inline T max(T a, T b) { return (b > a || a != a) ? b : a; }
-template <class T> inline T clamp(T x, T lo, T hi) { return min(max(x, lo), hi); }
-template <class T> inline T mix(T a, T b, T t) { return a * (T(1) - t) + b * t; }
-template <class T> inline T step(T edge, T x) { return x < edge ? T(0) : T(1); }
+template <class T> inline T min(T a, T b) {
+    return (b < a || a != a) ? b : a;
+}
+template <class T> inline T max(T a, T b) {
+    return (b > a || a != a) ? b : a;
+}
+template <class T> inline T clamp(T x, T lo, T hi) {
+    return min(max(x, lo), hi);
+}
+template <class T> inline T mix(T a, T b, T t) {
+    return a * (T(1) - t) + b * t;
+}
+template <class T> inline T step(T edge, T x) {
+    return x < edge ? T(0) : T(1);
+}
 template <class T> inline T smoothstep(T e0, T e1, T x) {
     T d = e1 - e0;
     if (d == T(0)) return step(e0, x);
@@ -105,7 +163,9 @@ template <class T> inline T dot(const T* a, const T* b, int n) {
     for (int k = 1; k < n; ++k) s += a[k] * b[k];
     return s;
 }
-template <class T> inline T length(const T* a, int n) { return std::sqrt(dot(a, a, n)); }
+template <class T> inline T length(const T* a, int n) {
+    return std::sqrt(dot(a, a, n));
+}
 template <class T> inline T distance(const T* a, const T* b, int n) {
     T d[4] = {};
     for (int k = 0; k < n; ++k) d[k] = a[k] - b[k];
@@ -145,4 +205,4 @@ template <class T> inline void faceforward(const T* nrm, const T* i, const T* nr
     for (int k = 0; k < n; ++k) out[k] = keep ? nrm[k] : -nrm[k];
 }
 
-}  // namespace lobe::sem
+} // namespace lobe::sem

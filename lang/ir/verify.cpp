@@ -16,12 +16,14 @@ const Type kLightFieldTypes[] = {
 
 class Verifier {
   public:
-    Verifier(const Module& m, const Function& f, std::vector<std::string>& errs) : m_(m), f_(f), errs_(errs) {}
+    Verifier(const Module& m, const Function& f, std::vector<std::string>& errs)
+        : m_(m), f_(f), errs_(errs) {}
 
     void run() {
         defined_.assign(f_.values.size(), false);
         in_scope_.assign(f_.values.size(), false);
-        for (size_t k = 1; k <= f_.arg_count() && k < f_.values.size(); ++k) defined_[k] = in_scope_[k] = true;
+        for (size_t k = 1; k <= f_.arg_count() && k < f_.values.size(); ++k)
+            defined_[k] = in_scope_[k] = true;
         if (f_.values.size() < f_.arg_count() + 1) err("fewer values than arguments");
         const auto& insts = f_.body.insts;
         if (insts.empty() || insts.back().op != Op::Ret) err("the body does not end in 'ret'");
@@ -37,27 +39,33 @@ class Verifier {
         for (size_t k = 0; k < r.insts.size(); ++k) {
             const Inst& i = r.insts[k];
             const OpInfo& info = op_info(i.op);
-            if ((info.flags & TERM) && k + 1 != r.insts.size()) err(std::string(info.text) + " is not the last instruction of its region");
+            if ((info.flags & TERM) && k + 1 != r.insts.size())
+                err(std::string(info.text) + " is not the last instruction of its region");
             inst(i, loops, lights, is_body && k + 1 == r.insts.size());
             if (i.result) defined_here.push_back(i.result);
         }
         if (!is_body)
-            for (ValueId v : defined_here) in_scope_[v] = false;  // values do not escape their region
+            for (ValueId v : defined_here) in_scope_[v] = false; // values do not escape their region
     }
 
     void inst(const Inst& i, int loops, int lights, bool last_of_body) {
         const OpInfo& info = op_info(i.op);
         std::string name(info.text);
         for (ValueId a : i.args)
-            if (a == 0 || a >= f_.values.size() || !in_scope_[a]) err(name + " uses value %" + std::to_string(a) + " outside its scope");
+            if (a == 0 || a >= f_.values.size() || !in_scope_[a])
+                err(name + " uses value %" + std::to_string(a) + " outside its scope");
         if (info.arity >= 0 && static_cast<int>(i.args.size()) != info.arity)
-            err(name + " has " + std::to_string(i.args.size()) + " operands, expected " + std::to_string(info.arity));
+            err(name + " has " + std::to_string(i.args.size()) + " operands, expected " +
+                std::to_string(info.arity));
         bool has_result = i.type != Type::Void;
         if (has_result != (i.result != 0)) err(name + " result and type disagree");
         if (i.result) {
-            if (i.result >= f_.values.size()) err(name + " defines an unknown value");
-            else if (defined_[i.result]) err(name + " redefines %" + std::to_string(i.result));
-            else if (f_.values[i.result] != i.type) err(name + " result type differs from the value table");
+            if (i.result >= f_.values.size())
+                err(name + " defines an unknown value");
+            else if (defined_[i.result])
+                err(name + " redefines %" + std::to_string(i.result));
+            else if (f_.values[i.result] != i.type)
+                err(name + " result type differs from the value table");
         }
         check_types(i, name);
         switch (i.op) {
@@ -72,7 +80,8 @@ class Verifier {
             if (i.regions.size() != 1) err("foreach_light needs one region");
             if (lights > 0) err("nested foreach_light");
             break;
-        case Op::Break: case Op::Continue:
+        case Op::Break:
+        case Op::Continue:
             if (loops == 0) err(name + " outside of a loop");
             break;
         case Op::Ret:
@@ -90,7 +99,8 @@ class Verifier {
         // regions: the latch of a loop is inside the loop too (continue is not allowed there, break is)
         for (size_t r = 0; r < i.regions.size(); ++r) {
             bool is_loop = i.op == Op::Loop || i.op == Op::ForeachLight;
-            region(i.regions[r], loops + (is_loop ? 1 : 0), lights + (i.op == Op::ForeachLight ? 1 : 0), false);
+            region(i.regions[r], loops + (is_loop ? 1 : 0), lights + (i.op == Op::ForeachLight ? 1 : 0),
+                   false);
         }
     }
 
@@ -104,19 +114,23 @@ class Verifier {
         };
         switch (op_info(i.op).rule) {
         case TypeRule::SameF:
-            if (!is_float_based(i.type) || !all_same(i.type)) bad("operands and result must share one float type");
+            if (!is_float_based(i.type) || !all_same(i.type))
+                bad("operands and result must share one float type");
             break;
         case TypeRule::SameN:
-            if (!is_numeric(i.type) || !all_same(i.type)) bad("operands and result must share one numeric type");
+            if (!is_numeric(i.type) || !all_same(i.type))
+                bad("operands and result must share one numeric type");
             break;
         case TypeRule::SameI:
             if (i.type != Type::Int || !all_same(Type::Int)) bad("operands and result must be int");
             break;
         case TypeRule::Cmp:
-            if (i.type != Type::Bool || !(arg(0) == Type::Int || arg(0) == Type::Float) || arg(1) != arg(0)) bad("compares two scalars of one type");
+            if (i.type != Type::Bool || !(arg(0) == Type::Int || arg(0) == Type::Float) || arg(1) != arg(0))
+                bad("compares two scalars of one type");
             break;
         case TypeRule::Eq:
-            if (i.type != Type::Bool || arg(0) != arg(1) || arg(0) == Type::Void) bad("compares two values of one type");
+            if (i.type != Type::Bool || arg(0) != arg(1) || arg(0) == Type::Void)
+                bad("compares two values of one type");
             break;
         case TypeRule::Logic:
             if (i.type != Type::Bool || !all_same(Type::Bool)) bad("needs bool operands");
@@ -131,10 +145,12 @@ class Verifier {
             if (i.type != Type::Float || !is_float_based(arg(0))) bad("(G) -> float");
             break;
         case TypeRule::Cross:
-            if (i.type != Type::Vec3 || arg(0) != Type::Vec3 || arg(1) != Type::Vec3) bad("(vec3, vec3) -> vec3");
+            if (i.type != Type::Vec3 || arg(0) != Type::Vec3 || arg(1) != Type::Vec3)
+                bad("(vec3, vec3) -> vec3");
             break;
         case TypeRule::Refract:
-            if (!is_float_based(i.type) || arg(0) != i.type || arg(1) != i.type || arg(2) != Type::Float) bad("(G, G, float) -> G");
+            if (!is_float_based(i.type) || arg(0) != i.type || arg(1) != i.type || arg(2) != Type::Float)
+                bad("(G, G, float) -> G");
             break;
         case TypeRule::Special: special(i, bad, arg); break;
         }
@@ -146,16 +162,23 @@ class Verifier {
             if (i.konst.type != i.type) bad("constant of the wrong type");
             break;
         case Op::Param:
-            if (i.imm < 0 || i.imm >= static_cast<int>(m_.params.size())) bad("unknown parameter");
-            else if (m_.params[i.imm].type != i.type) bad("parameter type mismatch");
+            if (i.imm < 0 || i.imm >= static_cast<int>(m_.params.size()))
+                bad("unknown parameter");
+            else if (m_.params[i.imm].type != i.type)
+                bad("parameter type mismatch");
             break;
         case Op::Global:
-            if (i.imm < 0 || i.imm >= static_cast<int>(std::size(kGlobalTypes)) || kGlobalTypes[i.imm] != i.type) bad("bad global");
+            if (i.imm < 0 || i.imm >= static_cast<int>(std::size(kGlobalTypes)) ||
+                kGlobalTypes[i.imm] != i.type)
+                bad("bad global");
             break;
         case Op::LightField:
-            if (i.imm < 0 || i.imm >= static_cast<int>(std::size(kLightFieldTypes)) || kLightFieldTypes[i.imm] != i.type) bad("bad light field");
+            if (i.imm < 0 || i.imm >= static_cast<int>(std::size(kLightFieldTypes)) ||
+                kLightFieldTypes[i.imm] != i.type)
+                bad("bad light field");
             break;
-        case Op::Load: case Op::Store: {
+        case Op::Load:
+        case Op::Store: {
             if (i.imm < 0 || i.imm >= static_cast<int>(f_.vars.size())) {
                 bad("unknown variable");
                 break;
@@ -171,7 +194,8 @@ class Verifier {
             }
             const Function& g = m_.functions[i.imm];
             bool ok = g.ret == i.type && g.arg_count() == i.args.size();
-            for (size_t k = 0; ok && k < i.args.size(); ++k) ok = arg(k) == g.type_of(static_cast<ValueId>(k + 1));
+            for (size_t k = 0; ok && k < i.args.size(); ++k)
+                ok = arg(k) == g.type_of(static_cast<ValueId>(k + 1));
             if (!ok) bad("call does not match @" + g.name);
             break;
         }
@@ -202,10 +226,12 @@ class Verifier {
             break;
         }
         case Op::ExtractDyn:
-            if (!is_vector(arg(0)) || arg(1) != Type::Int || i.type != Type::Float) bad("(vecN, int) -> float");
+            if (!is_vector(arg(0)) || arg(1) != Type::Int || i.type != Type::Float)
+                bad("(vecN, int) -> float");
             break;
         case Op::InsertDyn:
-            if (!is_vector(arg(0)) || arg(1) != Type::Int || arg(2) != Type::Float || i.type != arg(0)) bad("(vecN, int, float) -> vecN");
+            if (!is_vector(arg(0)) || arg(1) != Type::Int || arg(2) != Type::Float || i.type != arg(0))
+                bad("(vecN, int, float) -> vecN");
             break;
         case Op::If:
             if (arg(0) != Type::Bool) bad("condition must be bool");
@@ -220,13 +246,14 @@ class Verifier {
     std::vector<bool> defined_, in_scope_;
 };
 
-}  // namespace
+} // namespace
 
 std::vector<std::string> verify_module(const Module& m) {
     std::vector<std::string> errs;
-    if (m.entry < 0 || m.entry >= static_cast<int>(m.functions.size())) errs.push_back("entry function index out of range");
+    if (m.entry < 0 || m.entry >= static_cast<int>(m.functions.size()))
+        errs.push_back("entry function index out of range");
     for (const auto& f : m.functions) Verifier(m, f, errs).run();
     return errs;
 }
 
-}  // namespace lobe
+} // namespace lobe

@@ -10,4 +10,4 @@ namespace lobe {
 
 std::vector<std::string> verify_module(const Module& m);
 
-}  // namespace lobe
+} // namespace lobe

@@ -61,7 +61,7 @@ struct Cse {
     }
 };
 
-}  // namespace
+} // namespace
 
 bool eliminate_common_subexpressions(Module& m) {
     bool changed = false;
@@ -74,4 +74,4 @@ bool eliminate_common_subexpressions(Module& m) {
     return changed;
 }
 
-}  // namespace lobe
+} // namespace lobe

@@ -9,7 +9,9 @@
 namespace lobe {
 namespace {
 
-bool removable(const Inst& i) { return (op_is_pure(i.op) || i.op == Op::Load) && i.result != 0; }
+bool removable(const Inst& i) {
+    return (op_is_pure(i.op) || i.op == Op::Load) && i.result != 0;
+}
 
 // Removes dead instructions bottom-up; returns true if anything went.
 bool sweep(Region& r, std::vector<uint32_t>& uses) {
@@ -18,9 +20,10 @@ bool sweep(Region& r, std::vector<uint32_t>& uses) {
         Inst& in = r.insts[k];
         for (auto& sub : in.regions) changed = sweep(sub, uses) || changed;
         bool dead = removable(in) && uses[in.result] == 0;
-        bool empty_control = (in.op == Op::If && in.regions[0].insts.empty() && in.regions[1].insts.empty()) ||
-                             (in.op == Op::ForeachLight && in.regions[0].insts.empty()) ||
-                             (in.op == Op::Loop && in.regions[0].insts.empty() && in.regions[1].insts.empty());
+        bool empty_control =
+            (in.op == Op::If && in.regions[0].insts.empty() && in.regions[1].insts.empty()) ||
+            (in.op == Op::ForeachLight && in.regions[0].insts.empty()) ||
+            (in.op == Op::Loop && in.regions[0].insts.empty() && in.regions[1].insts.empty());
         if (dead || empty_control) {
             for (ValueId a : in.args) --uses[a];
             r.insts.erase(r.insts.begin() + static_cast<long>(k));
@@ -38,8 +41,10 @@ bool loop_is_inert(const Inst& loop, const Function& f) {
     bool effect = false;
     for (const Region& r : loop.regions)
         for_each_inst(r, [&](const Inst& i) {
-            if (i.op == Op::Store) stored.push_back(i.imm);
-            else if (!(op_is_pure(i.op) || i.op == Op::Load || i.op == Op::If || i.op == Op::Break || i.op == Op::Continue))
+            if (i.op == Op::Store)
+                stored.push_back(i.imm);
+            else if (!(op_is_pure(i.op) || i.op == Op::Load || i.op == Op::If || i.op == Op::Break ||
+                       i.op == Op::Continue))
                 effect = true;
         });
     if (effect) return false;
@@ -70,7 +75,7 @@ bool remove_inert_loops(Region& r, const Function& f) {
     return changed;
 }
 
-}  // namespace
+} // namespace
 
 bool eliminate_dead_code(Module& m) {
     bool changed = false;
@@ -87,4 +92,4 @@ bool eliminate_dead_code(Module& m) {
     return changed;
 }
 
-}  // namespace lobe
+} // namespace lobe

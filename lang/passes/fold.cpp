@@ -20,7 +20,7 @@
 namespace lobe {
 namespace {
 
-struct Def {  // what defined a value (a copy: instructions move while regions are rebuilt)
+struct Def { // what defined a value (a copy: instructions move while regions are rebuilt)
     Op op;
     int32_t imm;
     std::vector<ValueId> args;
@@ -78,20 +78,22 @@ struct Folder {
         case Op::Sub:
             if (is(a[1], 0.0)) return to(in, a[0]), false;
             break;
-        case Op::Neg: case Op::Not:
+        case Op::Neg:
+        case Op::Not:
             if (const auto& d = def[a[0]]; d && d->op == in.op) return to(in, d->args[0]), false;
             break;
         case Op::Select:
             if (c(a[0])) return to(in, c(a[0])->v[0] != 0 ? a[1] : a[2]), false;
             if (a[1] == a[2]) return to(in, a[1]), false;
             break;
-        case Op::And: case Op::Or:
-            if (a[0] == a[1]) return to(in, a[0]), false;  // x && x, x || x
+        case Op::And:
+        case Op::Or:
+            if (a[0] == a[1]) return to(in, a[0]), false; // x && x, x || x
             for (int k = 0; k < 2; ++k)
                 if (const Constant* x = c(a[k])) {
                     bool v = x->v[0] != 0;
-                    if (v == (in.op == Op::And)) return to(in, a[1 - k]), false;  // and(x, true), or(x, false)
-                    return make_const(in, Constant::b(v)), true;                  // and(x, false), or(x, true)
+                    if (v == (in.op == Op::And)) return to(in, a[1 - k]), false; // and(x, true), or(x, false)
+                    return make_const(in, Constant::b(v)), true;                 // and(x, false), or(x, true)
                 }
             break;
         case Op::Swizzle: return swizzle(in);
@@ -170,12 +172,15 @@ struct Folder {
     }
 };
 
-}  // namespace
+} // namespace
 
 bool fold_constants(Module& m) {
     bool changed = false;
     for (Function& f : m.functions) {
-        Folder fo{f, std::vector<std::optional<Def>>(f.values.size()), std::vector<std::optional<Constant>>(f.values.size()), {}};
+        Folder fo{f,
+                  std::vector<std::optional<Def>>(f.values.size()),
+                  std::vector<std::optional<Constant>>(f.values.size()),
+                  {}};
         fo.region(f.body);
         if (!fo.replace.empty()) replace_uses(f, fo.replace);
         changed = changed || fo.changed;
@@ -183,4 +188,4 @@ bool fold_constants(Module& m) {
     return changed;
 }
 
-}  // namespace lobe
+} // namespace lobe

@@ -9,7 +9,7 @@ namespace {
 struct Inliner {
     Module& m;
     Function& caller;
-    std::vector<ValueId> replace;  // call result -> returned value
+    std::vector<ValueId> replace; // call result -> returned value
     bool changed = false;
 
     void region(Region& r) {
@@ -22,7 +22,7 @@ struct Inliner {
                 continue;
             }
             changed = true;
-            const Function callee = m.functions[in.imm];  // copy: the caller may be the same vector's element
+            const Function callee = m.functions[in.imm]; // copy: the caller may be the same vector's element
             int var_base = static_cast<int>(caller.vars.size());
             for (const Var& v : callee.vars) caller.vars.push_back(v);
             std::vector<ValueId> vmap(callee.values.size(), 0);
@@ -30,7 +30,8 @@ struct Inliner {
             Region body;
             clone_region(caller, callee.body, body, vmap, var_base);
             // the callee ends in its only `ret` (lowering guarantees it): its operand is the call's value
-            ValueId ret = !body.insts.empty() && !body.insts.back().args.empty() ? body.insts.back().args[0] : 0;
+            ValueId ret =
+                !body.insts.empty() && !body.insts.back().args.empty() ? body.insts.back().args[0] : 0;
             body.insts.pop_back();
             for (auto& bi : body.insts) out.push_back(std::move(bi));
             if (in.result) {
@@ -48,7 +49,7 @@ bool has_calls(const Region& r) {
     return any;
 }
 
-}  // namespace
+} // namespace
 
 bool inline_calls(Module& m) {
     bool changed = false;
@@ -69,4 +70,4 @@ bool inline_calls(Module& m) {
     return changed;
 }
 
-}  // namespace lobe
+} // namespace lobe

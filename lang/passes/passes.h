@@ -10,12 +10,12 @@
 
 namespace lobe {
 
-bool inline_calls(Module& m);                     // inline: every call into the entry function
-bool promote_variables(Module& m);                // promote: forward stores to loads, drop dead variables
-bool fold_constants(Module& m);                   // fold: evaluate constant ops, exact identities, constant ifs
-bool eliminate_dead_code(Module& m);              // dce: unused pure values, dead variables, empty regions
-bool eliminate_common_subexpressions(Module& m);  // cse: reuse equal pure values in dominating scope
-bool remove_zero_terms(Module& m);                // zero: x*0, x+0, max(x,0) where proven exact
+bool inline_calls(Module& m);        // inline: every call into the entry function
+bool promote_variables(Module& m);   // promote: forward stores to loads, drop dead variables
+bool fold_constants(Module& m);      // fold: evaluate constant ops, exact identities, constant ifs
+bool eliminate_dead_code(Module& m); // dce: unused pure values, dead variables, empty regions
+bool eliminate_common_subexpressions(Module& m); // cse: reuse equal pure values in dominating scope
+bool remove_zero_terms(Module& m);               // zero: x*0, x+0, max(x,0) where proven exact
 
 // Shared by promote and dce: drops variables that are never loaded (and their stores).
 bool remove_dead_variables(Function& f);
@@ -38,6 +38,7 @@ struct PassTrace {
 
 // Runs the named passes in order, verifying after each one when `verify` is set.
 // Returns an empty string on success, else the verifier's complaint (a compiler bug).
-std::string run_passes(Module& m, const std::vector<std::string>& names, bool verify, std::vector<PassTrace>* trace = nullptr);
+std::string run_passes(Module& m, const std::vector<std::string>& names, bool verify,
+                       std::vector<PassTrace>* trace = nullptr);
 
-}  // namespace lobe
+} // namespace lobe

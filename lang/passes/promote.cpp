@@ -50,7 +50,7 @@ struct Promoter {
                 collect_stores(in.regions[0], killed);
                 collect_stores(in.regions[1], killed);
                 for (int v : killed) known.erase(v);
-            } else if (!in.regions.empty()) {  // loops: a store anywhere may reach the head again
+            } else if (!in.regions.empty()) { // loops: a store anywhere may reach the head again
                 std::set<int> killed;
                 for (auto& sub : in.regions) collect_stores(sub, killed);
                 for (int v : killed) known.erase(v);
@@ -62,7 +62,7 @@ struct Promoter {
     }
 };
 
-}  // namespace
+} // namespace
 
 // Removes variables that are never loaded (with their stores) and renumbers the rest.
 bool remove_dead_variables(Function& f) {
@@ -105,4 +105,4 @@ bool promote_variables(Module& m) {
     return changed;
 }
 
-}  // namespace lobe
+} // namespace lobe

@@ -7,10 +7,12 @@ const std::vector<PassInfo>& pass_registry() {
     static const std::vector<PassInfo> passes = {
         {"inline", "inline every call into the entry function (no recursion exists)", inline_calls},
         {"promote", "forward stored values to loads; remove variables nobody reads", promote_variables},
-        {"fold", "evaluate ops on constants through the shared semantics; exact identities only", fold_constants},
+        {"fold", "evaluate ops on constants through the shared semantics; exact identities only",
+         fold_constants},
         {"cse", "replace a pure op by an equal one that dominates it", eliminate_common_subexpressions},
         {"dce", "remove unused pure values, dead variables and empty control flow", eliminate_dead_code},
-        {"zero", "drop terms with a constant zero factor where value facts prove it exact", remove_zero_terms},
+        {"zero", "drop terms with a constant zero factor where value facts prove it exact",
+         remove_zero_terms},
         {"fixpoint", "repeat promote, fold, cse, dce until nothing changes", nullptr},
     };
     return passes;
@@ -42,7 +44,8 @@ static std::string run_one(Module& m, const PassInfo& p, bool verify, std::vecto
     return {};
 }
 
-std::string run_passes(Module& m, const std::vector<std::string>& names, bool verify, std::vector<PassTrace>* trace) {
+std::string run_passes(Module& m, const std::vector<std::string>& names, bool verify,
+                       std::vector<PassTrace>* trace) {
     for (const auto& n : names) {
         const PassInfo* p = find_pass(n);
         if (!p) return "unknown pass '" + n + "'";
@@ -65,4 +68,4 @@ std::string run_passes(Module& m, const std::vector<std::string>& names, bool ve
     return {};
 }
 
-}  // namespace lobe
+} // namespace lobe

@@ -14,7 +14,9 @@ const char* kGlobalNames[] = {
 #include "lang/globals.def"
 };
 
-Constant vec3c(const glm::vec3& v) { return {Type::Vec3, {v.x, v.y, v.z, 0}}; }
+Constant vec3c(const glm::vec3& v) {
+    return {Type::Vec3, {v.x, v.y, v.z, 0}};
+}
 
 // Emits the fields of light `l` at the point P (sample_light, op by op) into the current region.
 struct LightFields {
@@ -32,7 +34,8 @@ LightFields emit_light(Builder& b, const LightDesc& l, ValueId P) {
     ValueId d = b.op(Op::Sub, {b.konst(vec3c(l.position)), P});
     f.distance = b.op(Op::Length, {d});
     f.L = b.op(Op::Normalize, {d});
-    ValueId atten = l.inverse_square ? b.op(Op::Div, {b.f(1.0), b.op(Op::Mul, {f.distance, f.distance})}) : b.f(1.0);
+    ValueId atten =
+        l.inverse_square ? b.op(Op::Div, {b.f(1.0), b.op(Op::Mul, {f.distance, f.distance})}) : b.f(1.0);
     if (l.kind == LightDesc::Kind::Spot) {
         ValueId cosang = b.op(Op::Neg, {b.op(Op::Dot, {f.L, b.konst(vec3c(l.direction))})});
         ValueId fall = b.op(Op::Smoothstep, {b.f(l.cos_outer), b.f(l.cos_inner), cosang});
@@ -90,16 +93,19 @@ struct Specializer {
         std::vector<Inst> out;
         out.reserve(r.insts.size());
         for (Inst& in : r.insts) {
-            if (in.op == Op::Param && static_cast<size_t>(in.imm) < facts.params.size() && facts.params[in.imm]) {
+            if (in.op == Op::Param && static_cast<size_t>(in.imm) < facts.params.size() &&
+                facts.params[in.imm]) {
                 in.op = Op::Const;
                 in.konst = round_to(*facts.params[in.imm], Precision::Float);
                 in.konst.type = in.type;
                 in.imm = 0;
-            } else if (in.op == Op::Global && in.imm == static_cast<int>(GlobalId::Ambient) && facts.ambient) {
+            } else if (in.op == Op::Global && in.imm == static_cast<int>(GlobalId::Ambient) &&
+                       facts.ambient) {
                 in.op = Op::Const;
                 in.konst = round_to(*facts.ambient, Precision::Float);
                 in.imm = 0;
-            } else if (in.op == Op::Global && in.imm == static_cast<int>(GlobalId::Environment) && facts.environment) {
+            } else if (in.op == Op::Global && in.imm == static_cast<int>(GlobalId::Environment) &&
+                       facts.environment) {
                 in.op = Op::Const;
                 in.konst = round_to(*facts.environment, Precision::Float);
                 in.imm = 0;
@@ -115,7 +121,7 @@ struct Specializer {
 
     void unroll(Inst& loop, std::vector<Inst>& out) {
         ++unrolled;
-        region(loop.regions[0]);  // bind parameters and globals in the body before copying it
+        region(loop.regions[0]); // bind parameters and globals in the body before copying it
         const Region& body = loop.regions[0];
         const bool exits = exits_light_loop(body);
         int done = -1;
@@ -135,8 +141,9 @@ struct Specializer {
             for (size_t v = 0; v < vmap.size(); ++v) vmap[v] = static_cast<ValueId>(v);
             clone_region(f, body, copy, vmap, 0, [&](const Inst& i, Region&, std::vector<ValueId>& map) {
                 if (i.op != Op::LightField) return false;
-                map[i.result] = i.imm == static_cast<int>(LightFieldId::L) ? lf.L
-                                : i.imm == static_cast<int>(LightFieldId::Color) ? lf.color : lf.distance;
+                map[i.result] = i.imm == static_cast<int>(LightFieldId::L)       ? lf.L
+                                : i.imm == static_cast<int>(LightFieldId::Color) ? lf.color
+                                                                                 : lf.distance;
                 return true;
             });
             if (!exits) {
@@ -165,7 +172,7 @@ struct Specializer {
     }
 };
 
-}  // namespace
+} // namespace
 
 void specialize(Module& m, const SceneFacts& facts, std::vector<std::string>* notes) {
     Function& f = m.functions[m.entry];
@@ -175,19 +182,25 @@ void specialize(Module& m, const SceneFacts& facts, std::vector<std::string>* no
     int bound = 0;
     std::string open;
     for (size_t k = 0; k < m.params.size(); ++k) {
-        if (k < facts.params.size() && facts.params[k]) ++bound;
-        else open += (open.empty() ? "" : ", ") + m.params[k].name;
+        if (k < facts.params.size() && facts.params[k])
+            ++bound;
+        else
+            open += (open.empty() ? "" : ", ") + m.params[k].name;
     }
-    notes->push_back("parameters: " + std::to_string(bound) + " of " + std::to_string(m.params.size()) + " bound as constants" +
-                     (open.empty() ? "" : " (left open: " + open + ")"));
+    notes->push_back("parameters: " + std::to_string(bound) + " of " + std::to_string(m.params.size()) +
+                     " bound as constants" + (open.empty() ? "" : " (left open: " + open + ")"));
     if (s.unrolled) {
         int dir = 0, point = 0, spot = 0;
         for (const auto& l : facts.lights)
-            (l.kind == LightDesc::Kind::Directional ? dir : l.kind == LightDesc::Kind::Point ? point : spot)++;
-        std::string kinds = std::to_string(dir) + " directional, " + std::to_string(point) + " point, " + std::to_string(spot) + " spot";
-        notes->push_back(facts.lights.empty() ? "light loop: removed (the scene has no direct lights)"
-                                              : "light loop: unrolled for " + std::to_string(facts.lights.size()) +
-                                                    " lights (" + kinds + "); each light computes only its kind's fields");
+            (l.kind == LightDesc::Kind::Directional ? dir
+             : l.kind == LightDesc::Kind::Point     ? point
+                                                    : spot)++;
+        std::string kinds = std::to_string(dir) + " directional, " + std::to_string(point) + " point, " +
+                            std::to_string(spot) + " spot";
+        notes->push_back(facts.lights.empty()
+                             ? "light loop: removed (the scene has no direct lights)"
+                             : "light loop: unrolled for " + std::to_string(facts.lights.size()) +
+                                   " lights (" + kinds + "); each light computes only its kind's fields");
     }
     if (facts.ambient) notes->push_back("ambient: the constant " + facts.ambient->to_string());
     if (facts.environment) notes->push_back("environment: the constant " + facts.environment->to_string());
@@ -198,7 +211,8 @@ std::vector<std::string> globals_read(const Module& m) {
     for (const auto& f : m.functions)
         for_each_inst(f.body, [&](const Inst& i) {
             if (i.op == Op::Global) seen[i.imm] = true;
-            if (i.op == Op::ForeachLight) seen[static_cast<int>(GlobalId::P)] = true;  // lights are evaluated at P
+            if (i.op == Op::ForeachLight)
+                seen[static_cast<int>(GlobalId::P)] = true; // lights are evaluated at P
         });
     std::vector<std::string> out;
     for (size_t k = 0; k < seen.size(); ++k)
@@ -206,4 +220,4 @@ std::vector<std::string> globals_read(const Module& m) {
     return out;
 }
 
-}  // namespace lobe
+} // namespace lobe

@@ -17,7 +17,7 @@
 namespace lobe {
 
 struct SceneFacts {
-    std::vector<std::optional<Constant>> params;  // per module parameter: a value binds it
+    std::vector<std::optional<Constant>> params; // per module parameter: a value binds it
     bool lights_known = true;
     std::vector<LightDesc> lights;                // directional, point and spot lights, in scene order
     std::optional<Constant> ambient, environment; // vec3 constants
@@ -29,4 +29,4 @@ void specialize(Module& m, const SceneFacts& facts, std::vector<std::string>* no
 // The shading globals the module still reads (names), for --explain and the renderer.
 std::vector<std::string> globals_read(const Module& m);
 
-}  // namespace lobe
+} // namespace lobe

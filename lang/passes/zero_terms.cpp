@@ -20,19 +20,21 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kMaxF = std::numeric_limits<float>::max();
-constexpr double kSlack = 1e-5;  // float rounding of the bounds below
+constexpr double kSlack = 1e-5; // float rounding of the bounds below
 
 struct Fact {
-    double lo = -kInf, hi = kInf;  // every component (may be +-inf)
-    bool nan = true;               // may be NaN
-    bool negzero = true;           // may be -0
-    bool unit = false;             // vectors: length <= 1 (+ rounding)
+    double lo = -kInf, hi = kInf; // every component (may be +-inf)
+    bool nan = true;              // may be NaN
+    bool negzero = true;          // may be -0
+    bool unit = false;            // vectors: length <= 1 (+ rounding)
     bool finite() const { return !nan && lo > -kMaxF && hi < kMaxF; }
     static Fact top() { return {}; }
     static Fact range(double lo, double hi, bool negzero = true) { return {lo, hi, false, negzero, false}; }
 };
 
-Fact unit_vec() { return {-1 - kSlack, 1 + kSlack, false, true, true}; }
+Fact unit_vec() {
+    return {-1 - kSlack, 1 + kSlack, false, true, true};
+}
 
 // Widens bounds that left the float range to infinity.
 Fact clampf(Fact f) {
@@ -57,7 +59,7 @@ Fact mul(const Fact& a, const Fact& b) {
     Fact r;
     r.lo = kInf, r.hi = -kInf;
     for (double v : c) {
-        if (std::isnan(v)) v = 0;  // 0 * inf: covered by the nan flag below
+        if (std::isnan(v)) v = 0; // 0 * inf: covered by the nan flag below
         r.lo = std::min(r.lo, v), r.hi = std::max(r.hi, v);
     }
     r.lo -= kSlack * std::fabs(r.lo), r.hi += kSlack * std::fabs(r.hi);
@@ -69,7 +71,8 @@ Fact mul(const Fact& a, const Fact& b) {
 }
 
 Fact join(const Fact& a, const Fact& b) {
-    return {std::min(a.lo, b.lo), std::max(a.hi, b.hi), a.nan || b.nan, a.negzero || b.negzero, a.unit && b.unit};
+    return {std::min(a.lo, b.lo), std::max(a.hi, b.hi), a.nan || b.nan, a.negzero || b.negzero,
+            a.unit && b.unit};
 }
 
 struct Analysis {
@@ -88,19 +91,26 @@ struct Analysis {
             double len2 = 0;
             for (int k = 0; k < width(i.type); ++k) {
                 double v = i.konst.v[k];
-                if (std::isnan(v)) r.nan = true;
-                else r.lo = std::min(r.lo, v), r.hi = std::max(r.hi, v);
+                if (std::isnan(v))
+                    r.nan = true;
+                else
+                    r.lo = std::min(r.lo, v), r.hi = std::max(r.hi, v);
                 if (v == 0 && std::signbit(v)) r.negzero = true;
                 len2 += v * v;
             }
             if (r.lo > r.hi) r.lo = -kInf, r.hi = kInf;
-            r.unit = is_vector(i.type) && len2 <= 1.0 + kSlack;  // a normalized constant may round above 1
+            r.unit = is_vector(i.type) && len2 <= 1.0 + kSlack; // a normalized constant may round above 1
             return r;
         }
         case Op::Global:
             switch (static_cast<GlobalId>(i.imm)) {
-            case GlobalId::N: case GlobalId::Ng: case GlobalId::V: case GlobalId::T: case GlobalId::B: return unit_vec();
-            case GlobalId::Ambient: case GlobalId::Environment: return Fact::range(0, kMaxF);
+            case GlobalId::N:
+            case GlobalId::Ng:
+            case GlobalId::V:
+            case GlobalId::T:
+            case GlobalId::B: return unit_vec();
+            case GlobalId::Ambient:
+            case GlobalId::Environment: return Fact::range(0, kMaxF);
             default: return Fact::range(-kMaxF, kMaxF);
             }
         case Op::LightField:
@@ -112,7 +122,7 @@ struct Analysis {
             Fact b = A(1);
             Fact nb{-b.hi, -b.lo, b.nan, b.lo <= 0 && b.hi >= 0, b.unit};
             Fact r = add(A(0), nb);
-            r.negzero = A(0).negzero && (b.lo <= 0 && b.hi >= 0);  // -0 - (+0) = -0
+            r.negzero = A(0).negzero && (b.lo <= 0 && b.hi >= 0); // -0 - (+0) = -0
             return r;
         }
         case Op::Neg: {
@@ -128,21 +138,24 @@ struct Analysis {
                 Fact r{*std::min_element(c, c + 4), *std::max_element(c, c + 4), false, true, false};
                 if (!std::isfinite(r.lo)) r.lo = -kMaxF;
                 if (!std::isfinite(r.hi)) r.hi = kMaxF;
-                r.lo = std::min(r.lo, 0.0) - kSlack * std::fabs(r.lo), r.hi = std::max(r.hi, 0.0) + kSlack * std::fabs(r.hi);
+                r.lo = std::min(r.lo, 0.0) - kSlack * std::fabs(r.lo),
+                r.hi = std::max(r.hi, 0.0) + kSlack * std::fabs(r.hi);
                 r.negzero = a.negzero || (a.lo < 0);
                 return r;
             }
             return Fact::range(-kMaxF, kMaxF);
         }
-        case Op::Max: case Op::Min: {
+        case Op::Max:
+        case Op::Min: {
             Fact a = A(0), b = A(1);
             bool mx = i.op == Op::Max;
-            Fact r{mx ? std::max(a.lo, b.lo) : std::min(a.lo, b.lo), mx ? std::max(a.hi, b.hi) : std::min(a.hi, b.hi),
-                   a.nan && b.nan, a.negzero || b.negzero, false};
-            if (a.nan || b.nan) r = join(r, join(a, b)), r.nan = a.nan && b.nan;  // a NaN yields the other
+            Fact r{mx ? std::max(a.lo, b.lo) : std::min(a.lo, b.lo),
+                   mx ? std::max(a.hi, b.hi) : std::min(a.hi, b.hi), a.nan && b.nan, a.negzero || b.negzero,
+                   false};
+            if (a.nan || b.nan) r = join(r, join(a, b)), r.nan = a.nan && b.nan; // a NaN yields the other
             return r;
         }
-        case Op::Clamp: {  // clamp(x, lo, hi) = min(max(x, lo), hi) is never NaN unless lo or hi is
+        case Op::Clamp: { // clamp(x, lo, hi) = min(max(x, lo), hi) is never NaN unless lo or hi is
             Fact lo = A(1), hi = A(2);
             return {std::min(lo.lo, hi.lo), std::max(lo.hi, hi.hi), lo.nan || hi.nan, true, false};
         }
@@ -155,11 +168,12 @@ struct Analysis {
             for (int k = 1; k < n; ++k) s = add(s, p);
             return s;
         }
-        case Op::Length: case Op::Distance: {
+        case Op::Length:
+        case Op::Distance: {
             bool u = i.op == Op::Length && A(0).unit;
             return Fact::range(0, u ? 1 + kSlack : kInf, false);
         }
-        case Op::Normalize: return unit_vec();  // 0 for zero, NaN or overflowing inputs
+        case Op::Normalize: return unit_vec(); // 0 for zero, NaN or overflowing inputs
         case Op::Reflect: {
             Fact a = A(0), b = A(1);
             if (a.unit && b.unit) return unit_vec();
@@ -183,7 +197,7 @@ struct Analysis {
             r.unit = false;
             return r;
         }
-        case Op::Swizzle: return A(0);  // a sub-vector of a vector of length <= 1 has length <= 1
+        case Op::Swizzle: return A(0); // a sub-vector of a vector of length <= 1 has length <= 1
         case Op::Construct: {
             Fact r = A(0);
             for (size_t k = 1; k < i.args.size(); ++k) r = join(r, A(k));
@@ -252,12 +266,14 @@ struct Analysis {
                             forward(in, in.args[1 - k]);
                             break;
                         }
-                } else if (in.op == Op::Max && is_zero(in.args[1]) && facts[in.args[0]].lo >= 0 && !facts[in.args[0]].nan) {
+                } else if (in.op == Op::Max && is_zero(in.args[1]) && facts[in.args[0]].lo >= 0 &&
+                           !facts[in.args[0]].nan) {
                     forward(in, in.args[0]);
                 }
-                if (in.op == Op::Const || replace.size() <= in.result || !replace[in.result]) facts[in.result] = transfer(in);
+                if (in.op == Op::Const || replace.size() <= in.result || !replace[in.result])
+                    facts[in.result] = transfer(in);
                 defs[in.result] = {in.op, in.args};
-                if (replace.size() > in.result && replace[in.result]) continue;  // forwarded: drop it
+                if (replace.size() > in.result && replace[in.result]) continue; // forwarded: drop it
             }
             out.push_back(std::move(in));
         }
@@ -292,7 +308,7 @@ struct Analysis {
     }
 };
 
-}  // namespace
+} // namespace
 
 bool remove_zero_terms(Module& m) {
     bool changed = false;
@@ -305,4 +321,4 @@ bool remove_zero_terms(Module& m) {
     return changed;
 }
 
-}  // namespace lobe
+} // namespace lobe

@@ -13,11 +13,11 @@ namespace lobe {
 enum ExitCode { kExitOk = 0, kExitErrors = 1, kExitUsage = 2, kExitInternal = 3 };
 
 struct CommonOptions {
-    bool color = false;  // colour diagnostics (stderr is a terminal)
+    bool color = false; // colour diagnostics (stderr is a terminal)
 };
 
 void add_lang_commands(CLI::App& app, const CommonOptions& common, int& exit_code);
 void add_render_command(CLI::App& app, const CommonOptions& common, int& exit_code);
 void add_compile_command(CLI::App& app, const CommonOptions& common, int& exit_code);
 
-}  // namespace lobe
+} // namespace lobe

@@ -21,7 +21,7 @@ struct CompileArgs {
     std::string file, target = "glsl450", material, form = "library", out, spirv, shading = "phong";
     int env_samples = 64; // as the CPU renderer's default (runtime/render/render.h)
     bool no_validate = false;
-    std::string scene;    // specialize the program to this scene (as `lobe render` does)
+    std::string scene; // specialize the program to this scene (as `lobe render` does)
     bool explain = false, no_specialize = false;
 };
 
@@ -93,13 +93,15 @@ int run_compile(const CompileArgs& a, const CommonOptions& common) {
             if (!a.scene.empty()) {
                 // the very module `lobe render` runs for this material in that scene (specialized)
                 Scene scene = load_scene(a.scene);
-                std::vector<Constant> params = scene_params_for(scene, a.scene, mats[0]->name, a.file, lowered.params);
+                std::vector<Constant> params =
+                    scene_params_for(scene, a.scene, mats[0]->name, a.file, lowered.params);
                 MaterialOptions mo;
                 mo.env_samples = a.env_samples;
                 mo.specialize = !a.no_specialize;
                 PreparedModule prep = prepare_for_scene(lowered, scene, params, mo);
                 if (a.explain) {
-                    std::cerr << "material '" << mats[0]->name << "': " << prep.ops_before << " ops generic, " << prep.ops_after
+                    std::cerr << "material '" << mats[0]->name << "': " << prep.ops_before << " ops generic, "
+                              << prep.ops_after
                               << (a.no_specialize ? " (not specialized)\n" : " specialized\n");
                     for (const auto& line : prep.explain) std::cerr << "  " << line << "\n";
                 }
@@ -108,8 +110,10 @@ int run_compile(const CompileArgs& a, const CommonOptions& common) {
                 m = glsl::program_module(lowered, {true, true, a.env_samples}, &err);
                 if (!err.empty()) throw glsl::EmitError(err);
             }
-            glsl::ProgramShaders p = glsl::emit_program(
-                m, opts, a.shading == "gouraud" ? glsl::Shading::Gouraud : a.shading == "flat" ? glsl::Shading::Flat : glsl::Shading::Phong);
+            glsl::ProgramShaders p = glsl::emit_program(m, opts,
+                                                        a.shading == "gouraud" ? glsl::Shading::Gouraud
+                                                        : a.shading == "flat"  ? glsl::Shading::Flat
+                                                                               : glsl::Shading::Phong);
             const bool to_stdout = a.out.empty() || a.out == "-";
             outputs.push_back({to_stdout ? "" : a.out + ".vert", std::move(p.vertex), glsl::Stage::Vertex});
             outputs.push_back(
@@ -204,13 +208,16 @@ void add_compile_command(CLI::App& app, const CommonOptions& common, int& exit_c
                     "output file (library) or base name (program: OUT.vert, OUT.frag); default stdout");
     cmd->add_option("--spirv", a.spirv,
                     "also write SPIR-V (program form, glsl450): BASE.vert.spv, BASE.frag.spv");
-    cmd->add_option("--shading", a.shading, "program form: phong (per fragment), gouraud (per vertex) or flat (per face; un-indexed meshes)")
+    cmd->add_option(
+           "--shading", a.shading,
+           "program form: phong (per fragment), gouraud (per vertex) or flat (per face; un-indexed meshes)")
         ->check(CLI::IsMember({"phong", "gouraud", "flat"}));
     cmd->add_option("--env-samples", a.env_samples,
                     "program form, brdf materials: directions for the environment light (0: none)")
         ->check(CLI::Range(0, 65536));
     cmd->add_flag("--no-validate", a.no_validate, "write the GLSL without validating it (debugging only)");
-    cmd->add_option("--scene", a.scene, "program form: specialize to this scene (lights, parameters), as lobe render does")
+    cmd->add_option("--scene", a.scene,
+                    "program form: specialize to this scene (lights, parameters), as lobe render does")
         ->check(CLI::ExistingFile);
     cmd->add_flag("--explain", a.explain, "with --scene: print what was simulated and removed (on stderr)");
     cmd->add_flag("--no-specialize", a.no_specialize, "with --scene: keep the generic shader (same pixels)");

@@ -15,7 +15,9 @@ namespace lobe {
 namespace {
 
 // Floats as the shortest decimal that reads back to the same float (0.04, not 0.0399999991).
-double json_number(double x) { return std::stod(format_number(x, false)); }
+double json_number(double x) {
+    return std::stod(format_number(x, false));
+}
 
 nlohmann::json constant_json(const Constant& c) {
     if (c.type == Type::Bool) return c.v[0] != 0;
@@ -26,7 +28,7 @@ nlohmann::json constant_json(const Constant& c) {
     return a;
 }
 
-}  // namespace
+} // namespace
 
 void add_lang_commands(CLI::App& app, const CommonOptions& common, int& exit_code) {
     // ---- check ----
@@ -54,12 +56,15 @@ void add_lang_commands(CLI::App& app, const CommonOptions& common, int& exit_cod
     static bool no_verify = false;
     ir->add_option("file", ir_file, "lobe source file")->required()->check(CLI::ExistingFile);
     ir->add_option("--material,-m", ir_material, "material to print (default: every material in the file)");
-    auto* passes_opt = ir->add_option("--passes", ir_passes, "comma-separated passes to run in order (see --list-passes)");
-    ir->add_option("-O", opt_level, "optimization level: -O0 (none), -O1, -O2 (inline + fold/cse/dce to a fixed point)")
+    auto* passes_opt =
+        ir->add_option("--passes", ir_passes, "comma-separated passes to run in order (see --list-passes)");
+    ir->add_option("-O", opt_level,
+                   "optimization level: -O0 (none), -O1, -O2 (inline + fold/cse/dce to a fixed point)")
         ->check(CLI::Range(0, 2))
         ->excludes(passes_opt);
     ir->add_option("-o,--output", ir_out, "write to this file instead of stdout");
-    ir->add_option("--scene", ir_scene, "the IR `lobe render` runs for this scene: reflection equation, specialization, -O2")
+    ir->add_option("--scene", ir_scene,
+                   "the IR `lobe render` runs for this scene: reflection equation, specialization, -O2")
         ->check(CLI::ExistingFile);
     ir->add_flag("--no-specialize", ir_no_specialize, "with --scene: the generic shader");
     ir->add_flag("--no-verify", no_verify, "skip the IR verifier between passes (debugging only)");
@@ -97,7 +102,7 @@ void add_lang_commands(CLI::App& app, const CommonOptions& common, int& exit_cod
                 exit_code = kExitInternal;
                 return;
             }
-            if (!ir_scene.empty()) {  // what the renderer runs; the explanation as comments
+            if (!ir_scene.empty()) { // what the renderer runs; the explanation as comments
                 try {
                     Scene scene = load_scene(ir_scene);
                     MaterialOptions mo;
@@ -105,7 +110,8 @@ void add_lang_commands(CLI::App& app, const CommonOptions& common, int& exit_cod
                     PreparedModule prep = prepare_for_scene(
                         mod, scene, scene_params_for(scene, ir_scene, m->name, ir_file, mod.params), mo);
                     mod = std::move(prep.module);
-                    text += "; " + std::to_string(prep.ops_before) + " ops generic, " + std::to_string(prep.ops_after) + " after\n";
+                    text += "; " + std::to_string(prep.ops_before) + " ops generic, " +
+                            std::to_string(prep.ops_after) + " after\n";
                     for (const auto& line : prep.explain) text += "; " + line + "\n";
                 } catch (const SceneError& e) {
                     std::cerr << e.what() << "\n";
@@ -166,4 +172,4 @@ void add_lang_commands(CLI::App& app, const CommonOptions& common, int& exit_cod
     });
 }
 
-}  // namespace lobe
+} // namespace lobe

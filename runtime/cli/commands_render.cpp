@@ -13,27 +13,38 @@
 namespace lobe {
 
 void add_render_command(CLI::App& app, const CommonOptions& common, int& exit_code) {
-    auto* cmd = app.add_subcommand("render", "Render a scene (JSON) with the CPU renderer and write an image");
+    auto* cmd =
+        app.add_subcommand("render", "Render a scene (JSON) with the CPU renderer and write an image");
     static std::string scene_path, out_path, shading, backend = "cpu";
     static int samples = 0, threads = 0, width = 0, height = 0, env_samples = 64;
     static bool cull_back = false, quiet = false, explain = false, no_specialize = false;
     cmd->add_option("scene", scene_path, "scene file (docs/scene.md)")->required()->check(CLI::ExistingFile);
-    cmd->add_option("-o,--output", out_path, "output image: .png .jpg .tif (sRGB 8-bit), .exr .hdr (linear float)")->required();
-    cmd->add_option("--shading", shading, "override every object's shading rate")->check(CLI::IsMember({"flat", "gouraud", "phong"}));
-    cmd->add_option("--samples", samples, "samples per pixel (a perfect square: 1, 4, 9, 16, ...)")->check(CLI::PositiveNumber);
-    cmd->add_option("--threads", threads, "worker threads (default: all cores); the image does not depend on it")->check(CLI::NonNegativeNumber);
+    cmd->add_option("-o,--output", out_path,
+                    "output image: .png .jpg .tif (sRGB 8-bit), .exr .hdr (linear float)")
+        ->required();
+    cmd->add_option("--shading", shading, "override every object's shading rate")
+        ->check(CLI::IsMember({"flat", "gouraud", "phong"}));
+    cmd->add_option("--samples", samples, "samples per pixel (a perfect square: 1, 4, 9, 16, ...)")
+        ->check(CLI::PositiveNumber);
+    cmd->add_option("--threads", threads,
+                    "worker threads (default: all cores); the image does not depend on it")
+        ->check(CLI::NonNegativeNumber);
     cmd->add_option("--width", width, "image width (overrides the scene)")->check(CLI::PositiveNumber);
     cmd->add_option("--height", height, "image height (overrides the scene)")->check(CLI::PositiveNumber);
-    cmd->add_option("--env-samples", env_samples, "directions for an environment light's integral")->check(CLI::Range(1, 4096));
+    cmd->add_option("--env-samples", env_samples, "directions for an environment light's integral")
+        ->check(CLI::Range(1, 4096));
     cmd->add_flag("--cull-back", cull_back, "do not draw back faces");
-    cmd->add_option("--backend", backend, "cpu: the rasterizer + interpreter; gl: the emitted GLSL on Mesa llvmpipe")
+    cmd->add_option("--backend", backend,
+                    "cpu: the rasterizer + interpreter; gl: the emitted GLSL on Mesa llvmpipe")
         ->check(CLI::IsMember({"cpu", "gl"}));
     cmd->add_flag("-q,--quiet", quiet, "no summary line");
-    cmd->add_flag("--explain", explain, "print, per material, the effects simulated and removed, op counts and globals needed");
-    cmd->add_flag("--no-specialize", no_specialize, "render with the generic shaders (same pixels; for tests and benchmarks)");
+    cmd->add_flag("--explain", explain,
+                  "print, per material, the effects simulated and removed, op counts and globals needed");
+    cmd->add_flag("--no-specialize", no_specialize,
+                  "render with the generic shaders (same pixels; for tests and benchmarks)");
     cmd->callback([&] {
         try {
-            check_output_path(out_path);  // refuse before rendering, not after
+            check_output_path(out_path); // refuse before rendering, not after
             Scene scene = load_scene(scene_path);
             RenderOptions opts;
             if (shading == "flat") opts.shading = Shading::Flat;
@@ -54,7 +65,8 @@ void add_render_command(CLI::App& app, const CommonOptions& common, int& exit_co
                     int prev = shown.load();
                     if (pct > prev && shown.compare_exchange_strong(prev, pct)) {
                         int bar = pct * 30 / 100;
-                        std::fprintf(stderr, "\r[%.*s%*s] %3d%%", bar, "==============================", 30 - bar, "", pct);
+                        std::fprintf(stderr, "\r[%.*s%*s] %3d%%", bar,
+                                     "==============================", 30 - bar, "", pct);
                         if (done == total) std::fprintf(stderr, "\r%*s\r", 40, "");
                     }
                 };
@@ -64,9 +76,11 @@ void add_render_command(CLI::App& app, const CommonOptions& common, int& exit_co
                 if (explain)
                     for (const auto& line : g.stats.explain) std::cout << line << "\n";
                 if (!quiet)
-                    std::fprintf(stderr, "lobe: %s: %dx%d on %s, %zu triangles; context %.1f ms, compile %.1f ms, draw %.1f ms (first, with JIT)\n",
-                                 out_path.c_str(), g.image.width, g.image.height, g.gl.renderer.c_str(), g.stats.triangles,
-                                 g.gl.context_ms, g.gl.compile_ms, g.gl.first_draw_ms);
+                    std::fprintf(stderr,
+                                 "lobe: %s: %dx%d on %s, %zu triangles; context %.1f ms, compile %.1f ms, "
+                                 "draw %.1f ms (first, with JIT)\n",
+                                 out_path.c_str(), g.image.width, g.image.height, g.gl.renderer.c_str(),
+                                 g.stats.triangles, g.gl.context_ms, g.gl.compile_ms, g.gl.first_draw_ms);
                 exit_code = kExitOk;
                 return;
             }
@@ -77,11 +91,12 @@ void add_render_command(CLI::App& app, const CommonOptions& common, int& exit_co
             if (!quiet) {
                 const RenderStats& s = r.stats;
                 std::fprintf(stderr,
-                             "lobe: %s: %dx%d, %zu triangles, %llu samples shaded, %d threads; compile %.1f ms, meshes %.1f ms, "
+                             "lobe: %s: %dx%d, %zu triangles, %llu samples shaded, %d threads; compile %.1f "
+                             "ms, meshes %.1f ms, "
                              "raster %.1f ms, shade %.1f ms (both summed over threads), total %.1f ms\n",
                              out_path.c_str(), r.image.width, r.image.height, s.triangles,
-                             static_cast<unsigned long long>(s.frame.samples_shaded), s.frame.threads, s.compile_ms, s.mesh_ms,
-                             s.frame.raster_ms, s.frame.shade_ms, s.total_ms);
+                             static_cast<unsigned long long>(s.frame.samples_shaded), s.frame.threads,
+                             s.compile_ms, s.mesh_ms, s.frame.raster_ms, s.frame.shade_ms, s.total_ms);
             }
             exit_code = kExitOk;
         } catch (const SceneError& e) {
@@ -101,4 +116,4 @@ void add_render_command(CLI::App& app, const CommonOptions& common, int& exit_co
     (void)common;
 }
 
-}  // namespace lobe
+} // namespace lobe

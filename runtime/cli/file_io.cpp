@@ -60,4 +60,4 @@ bool write_file_atomic(const std::string& path, const std::string& content, std:
     return true;
 }
 
-}  // namespace lobe
+} // namespace lobe

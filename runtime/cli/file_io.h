@@ -9,4 +9,4 @@ namespace lobe {
 std::optional<std::string> read_file(const std::string& path, std::string* error);
 bool write_file_atomic(const std::string& path, const std::string& content, std::string* error);
 
-}  // namespace lobe
+} // namespace lobe

@@ -24,7 +24,8 @@ int main(int argc, char** argv) {
     } catch (const CLI::CallForVersion& e) {
         return app.exit(e);
     } catch (const CLI::ParseError& e) {
-        std::cerr << "lobe: error: " << e.what() << "\nRun 'lobe --help' (or 'lobe COMMAND --help') for usage.\n";
+        std::cerr << "lobe: error: " << e.what()
+                  << "\nRun 'lobe --help' (or 'lobe COMMAND --help') for usage.\n";
         return lobe::kExitUsage;
     } catch (const std::exception& e) {
         std::cerr << "lobe: internal error: " << e.what() << "\n";

@@ -129,7 +129,8 @@ DrawResult draw(std::span<const Pass> passes, const DrawOptions& options) {
     if (!Context::get(&result.error)) return result;
     for (const Pass& p : passes)
         if (!p.program || !p.program->ok()) {
-            result.error = "program did not compile: " + (p.program ? p.program->log() : std::string("(none)"));
+            result.error =
+                "program did not compile: " + (p.program ? p.program->log() : std::string("(none)"));
             return result;
         }
     const int k = options.samples_per_axis;
@@ -159,7 +160,8 @@ DrawResult draw(std::span<const Pass> passes, const DrawOptions& options) {
         const Program& program = *passes[p].program;
         glUseProgram(program.id());
         detail::BoundUniforms bound;
-        if (!detail::bind_uniforms(program.id(), passes[p].uniforms, passes[p].buffers, bound, result.error)) return result;
+        if (!detail::bind_uniforms(program.id(), passes[p].uniforms, passes[p].buffers, bound, result.error))
+            return result;
         for (auto& name : bound.inactive) result.inactive_uniforms.push_back(std::move(name));
         for (const GpuMesh& m : gpu[p]) {
             glBindVertexArray(m.vao.get());

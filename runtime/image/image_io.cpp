@@ -73,7 +73,8 @@ void check_output_path(const fs::path& path) {
     encoding_for(path);
     fs::path dir = path.has_parent_path() ? path.parent_path() : fs::path(".");
     std::error_code ec;
-    if (!fs::is_directory(dir, ec)) throw ImageError(path.string() + ": cannot write: no folder '" + dir.string() + "'");
+    if (!fs::is_directory(dir, ec))
+        throw ImageError(path.string() + ": cannot write: no folder '" + dir.string() + "'");
 }
 
 void write_image(const fs::path& path, int width, int height, const float* rgb_linear) {

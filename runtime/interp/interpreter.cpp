@@ -15,12 +15,20 @@ namespace {
 constexpr uint32_t kTrue = 0xFFFFFFFFu;
 constexpr int kMasksPerLevel = 6;
 
-inline uint32_t* as_u(float* p) { return reinterpret_cast<uint32_t*>(p); }
-inline const uint32_t* as_u(const float* p) { return reinterpret_cast<const uint32_t*>(p); }
-inline int32_t* as_i(float* p) { return reinterpret_cast<int32_t*>(p); }
-inline const int32_t* as_i(const float* p) { return reinterpret_cast<const int32_t*>(p); }
+inline uint32_t* as_u(float* p) {
+    return reinterpret_cast<uint32_t*>(p);
+}
+inline const uint32_t* as_u(const float* p) {
+    return reinterpret_cast<const uint32_t*>(p);
+}
+inline int32_t* as_i(float* p) {
+    return reinterpret_cast<int32_t*>(p);
+}
+inline const int32_t* as_i(const float* p) {
+    return reinterpret_cast<const int32_t*>(p);
+}
 
-}  // namespace
+} // namespace
 
 Frame::Frame(const Program& p) : p_(p) {
     // 64-byte aligned slot storage
@@ -53,9 +61,13 @@ void Frame::exec(uint32_t begin, uint32_t end, uint32_t* mask, int depth, LoopSt
     for (uint32_t pc = begin; pc < end;) {
         const Instr& in = p_.code[pc];
         switch (in.code) {
-        case Code::Compute: compute(in); ++pc; break;
+        case Code::Compute:
+            compute(in);
+            ++pc;
+            break;
         case Code::Copy:
-            for (int c = 0; c < width(in.type); ++c) std::memcpy(slot(in.dst[c]), slot(in.src[0][c]), sizeof(float) * n);
+            for (int c = 0; c < width(in.type); ++c)
+                std::memcpy(slot(in.dst[c]), slot(in.src[0][c]), sizeof(float) * n);
             ++pc;
             break;
         case Code::Store:
@@ -79,7 +91,7 @@ void Frame::exec(uint32_t begin, uint32_t end, uint32_t* mask, int depth, LoopSt
             }
             if (at) exec(pc + 1, in.mid, mt, depth + 1, loop);
             if (ae) exec(in.mid, in.end, me, depth + 1, loop);
-            if (loop) {  // lanes that broke or continued inside skip the rest of this region
+            if (loop) { // lanes that broke or continued inside skip the rest of this region
                 uint32_t left = 0;
                 for (int i = 0; i < n; ++i) left |= (mask[i] &= ~(loop->brk[i] | loop->cont[i]));
                 if (!left) return;
@@ -87,7 +99,8 @@ void Frame::exec(uint32_t begin, uint32_t end, uint32_t* mask, int depth, LoopSt
             pc = in.end;
             break;
         }
-        case Code::Loop: case Code::Lights: {
+        case Code::Loop:
+        case Code::Lights: {
             uint32_t* live = mask_at((depth + 1) * kMasksPerLevel + 2);
             uint32_t* brk = live + kLanes;
             uint32_t* cont = brk + kLanes;
@@ -95,7 +108,8 @@ void Frame::exec(uint32_t begin, uint32_t end, uint32_t* mask, int depth, LoopSt
             std::memcpy(live, mask, sizeof(uint32_t) * n);
             std::memset(brk, 0, sizeof(uint32_t) * n);
             LoopState ls{brk, cont};
-            auto pass = [&](uint32_t b, uint32_t e) {  // runs [b, e) for the live lanes; false when none remain
+            auto pass = [&](uint32_t b,
+                            uint32_t e) { // runs [b, e) for the live lanes; false when none remain
                 std::memcpy(cur, live, sizeof(uint32_t) * n);
                 std::memset(cont, 0, sizeof(uint32_t) * n);
                 exec(b, e, cur, depth + 1, &ls);
@@ -140,8 +154,9 @@ void Frame::exec(uint32_t begin, uint32_t end, uint32_t* mask, int depth, LoopSt
 namespace {
 
 // Per-lane geometric ops on N-component vectors, through the shared semantics.
-template <int N, class F> void lanes_vec(int n, const std::array<const float*, 4>& a, const std::array<const float*, 4>& b,
-                                         const std::array<const float*, 4>& c, const std::array<float*, 4>& o, F f) {
+template <int N, class F>
+void lanes_vec(int n, const std::array<const float*, 4>& a, const std::array<const float*, 4>& b,
+               const std::array<const float*, 4>& c, const std::array<float*, 4>& o, F f) {
     for (int i = 0; i < n; ++i) {
         float x[4] = {}, y[4] = {}, z[4] = {}, r[4] = {};
         for (int k = 0; k < N; ++k) {
@@ -155,7 +170,7 @@ template <int N, class F> void lanes_vec(int n, const std::array<const float*, 4
     }
 }
 
-}  // namespace
+} // namespace
 
 void Frame::compute(const Instr& in) {
     const int n = n_;
@@ -192,7 +207,7 @@ void Frame::compute(const Instr& in) {
         const int32_t *a = as_i(src(0, 0)), *b = as_i(src(1, 0));
         for (int i = 0; i < n; ++i) o[i] = f(a[i], b[i]);
     };
-    auto mask_out = [&](auto f) {  // f(i) -> bool
+    auto mask_out = [&](auto f) { // f(i) -> bool
         uint32_t* o = as_u(dst(0));
         for (int i = 0; i < n; ++i) o[i] = f(i) ? kTrue : 0u;
     };
@@ -206,10 +221,18 @@ void Frame::compute(const Instr& in) {
             o[k] = dst(k);
         }
         switch (aw) {
-        case 1: lanes_vec<1>(n, a, b, c, o, [&](float* x, float* y, float* z, float* r) { f(x, y, z, r, 1); }); break;
-        case 2: lanes_vec<2>(n, a, b, c, o, [&](float* x, float* y, float* z, float* r) { f(x, y, z, r, 2); }); break;
-        case 3: lanes_vec<3>(n, a, b, c, o, [&](float* x, float* y, float* z, float* r) { f(x, y, z, r, 3); }); break;
-        default: lanes_vec<4>(n, a, b, c, o, [&](float* x, float* y, float* z, float* r) { f(x, y, z, r, 4); }); break;
+        case 1:
+            lanes_vec<1>(n, a, b, c, o, [&](float* x, float* y, float* z, float* r) { f(x, y, z, r, 1); });
+            break;
+        case 2:
+            lanes_vec<2>(n, a, b, c, o, [&](float* x, float* y, float* z, float* r) { f(x, y, z, r, 2); });
+            break;
+        case 3:
+            lanes_vec<3>(n, a, b, c, o, [&](float* x, float* y, float* z, float* r) { f(x, y, z, r, 3); });
+            break;
+        default:
+            lanes_vec<4>(n, a, b, c, o, [&](float* x, float* y, float* z, float* r) { f(x, y, z, r, 4); });
+            break;
         }
     };
     const bool is_int = in.type == Type::Int;
@@ -220,18 +243,27 @@ void Frame::compute(const Instr& in) {
             int32_t* o = as_i(dst(0));
             const int32_t* a = as_i(src(0, 0));
             for (int i = 0; i < n; ++i) o[i] = sem::ineg(a[i]);
-        } else cw1([](float a) { return -a; });
+        } else
+            cw1([](float a) { return -a; });
         break;
     case Op::Add: is_int ? int2(sem::iadd) : cw2([](float a, float b) { return a + b; }); break;
     case Op::Sub: is_int ? int2(sem::isub) : cw2([](float a, float b) { return a - b; }); break;
     case Op::Mul: is_int ? int2(sem::imul) : cw2([](float a, float b) { return a * b; }); break;
     case Op::Div: is_int ? int2(sem::idiv) : cw2([](float a, float b) { return sem::div(a, b); }); break;
     case Op::Rem: int2(sem::irem); break;
-    case Op::Lt: case Op::Le: case Op::Gt: case Op::Ge: {
+    case Op::Lt:
+    case Op::Le:
+    case Op::Gt:
+    case Op::Ge: {
         Op op = in.op;
         if (in.arg_type == Type::Int) {
             const int32_t *a = as_i(src(0, 0)), *b = as_i(src(1, 0));
-            mask_out([&](int i) { return op == Op::Lt ? a[i] < b[i] : op == Op::Le ? a[i] <= b[i] : op == Op::Gt ? a[i] > b[i] : a[i] >= b[i]; });
+            mask_out([&](int i) {
+                return op == Op::Lt   ? a[i] < b[i]
+                       : op == Op::Le ? a[i] <= b[i]
+                       : op == Op::Gt ? a[i] > b[i]
+                                      : a[i] >= b[i];
+            });
         } else {
             const float *a = src(0, 0), *b = src(1, 0);
             switch (op) {
@@ -243,7 +275,8 @@ void Frame::compute(const Instr& in) {
         }
         break;
     }
-    case Op::Eq: case Op::Ne: {
+    case Op::Eq:
+    case Op::Ne: {
         uint32_t* o = as_u(dst(0));
         const bool ne = in.op == Op::Ne;
         for (int i = 0; i < n; ++i) o[i] = kTrue;
@@ -260,12 +293,17 @@ void Frame::compute(const Instr& in) {
             for (int i = 0; i < n; ++i) o[i] = ~o[i];
         break;
     }
-    case Op::And: case Op::Or: case Op::Xor: {
+    case Op::And:
+    case Op::Or:
+    case Op::Xor: {
         uint32_t* o = as_u(dst(0));
         const uint32_t *a = as_u(src(0, 0)), *b = as_u(src(1, 0));
-        if (in.op == Op::And) for (int i = 0; i < n; ++i) o[i] = a[i] & b[i];
-        else if (in.op == Op::Or) for (int i = 0; i < n; ++i) o[i] = a[i] | b[i];
-        else for (int i = 0; i < n; ++i) o[i] = a[i] ^ b[i];
+        if (in.op == Op::And)
+            for (int i = 0; i < n; ++i) o[i] = a[i] & b[i];
+        else if (in.op == Op::Or)
+            for (int i = 0; i < n; ++i) o[i] = a[i] | b[i];
+        else
+            for (int i = 0; i < n; ++i) o[i] = a[i] ^ b[i];
         break;
     }
     case Op::Not: {
@@ -287,13 +325,20 @@ void Frame::compute(const Instr& in) {
         float* o = dst(0);
         const float* a = src(0, 0);
         Type from = in.arg_type, to = in.type;
-        if (from == to) std::memcpy(o, a, sizeof(float) * n);
-        else if (to == Type::Float && from == Type::Int) for (int i = 0; i < n; ++i) o[i] = static_cast<float>(as_i(a)[i]);
-        else if (to == Type::Float) for (int i = 0; i < n; ++i) as_u(o)[i] = as_u(a)[i] & std::bit_cast<uint32_t>(1.0f);
-        else if (to == Type::Int && from == Type::Float) for (int i = 0; i < n; ++i) as_i(o)[i] = sem::to_int(a[i]);
-        else if (to == Type::Int) for (int i = 0; i < n; ++i) as_i(o)[i] = static_cast<int32_t>(as_u(a)[i] & 1u);
-        else if (from == Type::Float) for (int i = 0; i < n; ++i) as_u(o)[i] = a[i] != 0.0f ? kTrue : 0u;
-        else for (int i = 0; i < n; ++i) as_u(o)[i] = as_i(a)[i] != 0 ? kTrue : 0u;
+        if (from == to)
+            std::memcpy(o, a, sizeof(float) * n);
+        else if (to == Type::Float && from == Type::Int)
+            for (int i = 0; i < n; ++i) o[i] = static_cast<float>(as_i(a)[i]);
+        else if (to == Type::Float)
+            for (int i = 0; i < n; ++i) as_u(o)[i] = as_u(a)[i] & std::bit_cast<uint32_t>(1.0f);
+        else if (to == Type::Int && from == Type::Float)
+            for (int i = 0; i < n; ++i) as_i(o)[i] = sem::to_int(a[i]);
+        else if (to == Type::Int)
+            for (int i = 0; i < n; ++i) as_i(o)[i] = static_cast<int32_t>(as_u(a)[i] & 1u);
+        else if (from == Type::Float)
+            for (int i = 0; i < n; ++i) as_u(o)[i] = a[i] != 0.0f ? kTrue : 0u;
+        else
+            for (int i = 0; i < n; ++i) as_u(o)[i] = as_i(a)[i] != 0 ? kTrue : 0u;
         break;
     }
     case Op::ExtractDyn: {
@@ -345,14 +390,24 @@ void Frame::compute(const Instr& in) {
     case Op::Smoothstep: cw3(sem::smoothstep<float>); break;
     case Op::Dot: vec([](float* x, float* y, float*, float* r, int k) { r[0] = sem::dot(x, y, k); }); break;
     case Op::Length: vec([](float* x, float*, float*, float* r, int k) { r[0] = sem::length(x, k); }); break;
-    case Op::Distance: vec([](float* x, float* y, float*, float* r, int k) { r[0] = sem::distance(x, y, k); }); break;
-    case Op::Normalize: vec([](float* x, float*, float*, float* r, int k) { sem::normalize(x, r, k); }); break;
+    case Op::Distance:
+        vec([](float* x, float* y, float*, float* r, int k) { r[0] = sem::distance(x, y, k); });
+        break;
+    case Op::Normalize:
+        vec([](float* x, float*, float*, float* r, int k) { sem::normalize(x, r, k); });
+        break;
     case Op::Cross: vec([](float* x, float* y, float*, float* r, int) { sem::cross(x, y, r); }); break;
-    case Op::Reflect: vec([](float* x, float* y, float*, float* r, int k) { sem::reflect(x, y, r, k); }); break;
-    case Op::Refract: vec([](float* x, float* y, float* z, float* r, int k) { sem::refract(x, y, z[0], r, k); }); break;
-    case Op::Faceforward: vec([](float* x, float* y, float* z, float* r, int k) { sem::faceforward(x, y, z, r, k); }); break;
-    default: break;  // renames (swizzle, splat, ...) and control ops never reach compute()
+    case Op::Reflect:
+        vec([](float* x, float* y, float*, float* r, int k) { sem::reflect(x, y, r, k); });
+        break;
+    case Op::Refract:
+        vec([](float* x, float* y, float* z, float* r, int k) { sem::refract(x, y, z[0], r, k); });
+        break;
+    case Op::Faceforward:
+        vec([](float* x, float* y, float* z, float* r, int k) { sem::faceforward(x, y, z, r, k); });
+        break;
+    default: break; // renames (swizzle, splat, ...) and control ops never reach compute()
     }
 }
 
-}  // namespace lobe::interp
+} // namespace lobe::interp

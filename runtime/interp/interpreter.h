@@ -22,12 +22,14 @@ class Frame {
 
   private:
     float* slot(SlotId s) { return reinterpret_cast<float*>(storage_ + static_cast<size_t>(s) * kLanes); }
-    const float* slot(SlotId s) const { return reinterpret_cast<const float*>(storage_ + static_cast<size_t>(s) * kLanes); }
+    const float* slot(SlotId s) const {
+        return reinterpret_cast<const float*>(storage_ + static_cast<size_t>(s) * kLanes);
+    }
     uint32_t* mask_at(int k) { return masks_.data() + static_cast<size_t>(k) * kLanes; }
 
     struct LoopState {
-        uint32_t* brk;   // lanes that left the loop
-        uint32_t* cont;  // lanes that left this iteration
+        uint32_t* brk;  // lanes that left the loop
+        uint32_t* cont; // lanes that left this iteration
     };
     // Executes code[begin, end) for the lanes in `mask`; returns false when no lane is left.
     void exec(uint32_t begin, uint32_t end, uint32_t* mask, int depth, LoopState* loop);
@@ -37,9 +39,9 @@ class Frame {
     std::vector<uint32_t> buffer_;
     uint32_t* storage_ = nullptr;
     std::vector<uint32_t> masks_;
-    int n_ = 0;  // lanes computed: count rounded up to a multiple of 8
+    int n_ = 0; // lanes computed: count rounded up to a multiple of 8
     int count_ = 0;
     std::span<const LightDesc> lights_;
 };
 
-}  // namespace lobe::interp
+} // namespace lobe::interp

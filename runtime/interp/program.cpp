@@ -14,8 +14,8 @@ namespace {
 // A virtual slot: one component's storage before physical slots are assigned.
 struct VSlot {
     enum Kind : uint8_t { Temp, Permanent } kind = Temp;
-    uint32_t def = 0;       // position of the defining instruction
-    uint32_t last_use = 0;  // position of the last use (extended over loops)
+    uint32_t def = 0;      // position of the defining instruction
+    uint32_t last_use = 0; // position of the last use (extended over loops)
 };
 
 uint32_t const_bits(const Constant& c, int k) {
@@ -28,16 +28,19 @@ uint32_t const_bits(const Constant& c, int k) {
 
 class Compiler {
   public:
-    Compiler(const Module& m, const std::vector<Constant>& params) : m_(m), f_(m.functions[m.entry]), params_(params) {}
+    Compiler(const Module& m, const std::vector<Constant>& params)
+        : m_(m), f_(m.functions[m.entry]), params_(params) {}
 
     Program run() {
         for_each_inst(f_.body, [](const Inst& i) {
-            if (i.op == Op::Call) throw std::runtime_error("interpreter: run the inline pass first (calls remain)");
+            if (i.op == Op::Call)
+                throw std::runtime_error("interpreter: run the inline pass first (calls remain)");
         });
         comps_.assign(f_.values.size(), {});
         for (auto& c : comps_) c.fill(kNone);
         if (f_.arg_count() > 0)
-            throw std::runtime_error("interpreter: the entry function must take no arguments (wrap brdf first)");
+            throw std::runtime_error(
+                "interpreter: the entry function must take no arguments (wrap brdf first)");
         var_slots_.resize(f_.vars.size());
         for (size_t v = 0; v < f_.vars.size(); ++v)
             for (int c = 0; c < width(f_.vars[v].type); ++c) var_slots_[v][c] = permanent();
@@ -75,7 +78,7 @@ class Compiler {
         VSlot& vs = vslots_[s];
         if (vs.kind != VSlot::Temp) return;
         uint32_t last = pos;
-        for (const auto& [start, end] : loops_)  // outermost first
+        for (const auto& [start, end] : loops_) // outermost first
             if (start > vs.def) {
                 last = std::max(last, end);
                 break;
@@ -92,7 +95,7 @@ class Compiler {
                 uint32_t end_pos = pos + count_insts(i);
                 loops_.push_back({pos, end_pos});
             }
-            if (i.op == Op::ForeachLight) {  // lights are evaluated at P
+            if (i.op == Op::ForeachLight) { // lights are evaluated at P
                 auto& g = global_vslots_[static_cast<int>(GlobalId::P)];
                 for (int c = 0; c < 3; ++c)
                     if (g[c] == kNone) g[c] = permanent();
@@ -171,8 +174,9 @@ class Compiler {
         std::vector<uint32_t> order;
         for (size_t s = 0; s < vslots_.size(); ++s)
             if (vslots_[s].kind == VSlot::Temp) order.push_back(static_cast<uint32_t>(s));
-        std::stable_sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) { return vslots_[a].def < vslots_[b].def; });
-        std::multimap<uint32_t, SlotId> busy;  // last_use -> physical slot
+        std::stable_sort(order.begin(), order.end(),
+                         [&](uint32_t a, uint32_t b) { return vslots_[a].def < vslots_[b].def; });
+        std::multimap<uint32_t, SlotId> busy; // last_use -> physical slot
         std::vector<SlotId> free_list;
         for (uint32_t s : order) {
             const VSlot& vs = vslots_[s];
@@ -225,9 +229,14 @@ class Compiler {
             for (size_t k = 0; k < i.args.size() && k < 3; ++k) in.src[k] = phys(i.args[k]);
             if (i.result) in.dst = phys(i.result);
             switch (i.op) {
-            case Op::Const: case Op::Param: case Op::Global: case Op::LightField: case Op::Swizzle: case Op::Splat:
-            case Op::Construct: case Op::Insert:
-                continue;  // slot renaming only
+            case Op::Const:
+            case Op::Param:
+            case Op::Global:
+            case Op::LightField:
+            case Op::Swizzle:
+            case Op::Splat:
+            case Op::Construct:
+            case Op::Insert: continue; // slot renaming only
             case Op::Load: {
                 in.code = Code::Copy;
                 for (int c = 0; c < 4; ++c)
@@ -238,11 +247,14 @@ class Compiler {
             case Op::Store: {
                 in.code = Code::Store;
                 in.type = f_.vars[i.imm].type;
-                for (int c = 0; c < 4; ++c) in.dst[c] = c < width(in.type) ? phys_[var_slots_[i.imm][c]] : kNoSlot;
+                for (int c = 0; c < 4; ++c)
+                    in.dst[c] = c < width(in.type) ? phys_[var_slots_[i.imm][c]] : kNoSlot;
                 p_.code.push_back(in);
                 continue;
             }
-            case Op::If: case Op::Loop: case Op::ForeachLight: {
+            case Op::If:
+            case Op::Loop:
+            case Op::ForeachLight: {
                 in.code = i.op == Op::If ? Code::If : i.op == Op::Loop ? Code::Loop : Code::Lights;
                 if (i.op == Op::ForeachLight) p_.uses_lights = true;
                 size_t at = p_.code.size();
@@ -293,13 +305,16 @@ class Compiler {
     uint32_t next_phys_ = 0;
 };
 
-}  // namespace
+} // namespace
 
-Program compile(const Module& m, const std::vector<Constant>& params) { return Compiler(m, params).run(); }
+Program compile(const Module& m, const std::vector<Constant>& params) {
+    return Compiler(m, params).run();
+}
 
 std::string Program::describe() const {
     std::ostringstream out;
-    out << "slots " << slot_count << ", constants " << constants.size() << ", instructions " << code.size() << "\n";
+    out << "slots " << slot_count << ", constants " << constants.size() << ", instructions " << code.size()
+        << "\n";
     for (size_t pc = 0; pc < code.size(); ++pc) {
         const Instr& in = code[pc];
         out << pc << ": ";
@@ -319,4 +334,4 @@ std::string Program::describe() const {
     return out.str();
 }
 
-}  // namespace lobe::interp
+} // namespace lobe::interp

@@ -14,39 +14,40 @@
 
 namespace lobe::interp {
 
-constexpr int kLanes = 256;  // the largest batch (the rasterizer's kMaxBatch)
+constexpr int kLanes = 256; // the largest batch (the rasterizer's kMaxBatch)
 
 using SlotId = uint16_t;
 constexpr SlotId kNoSlot = 0xFFFF;
 
 enum class Code : uint8_t {
-    Compute,      // a pure IR op over slots
-    Copy,         // dst = src (load of a variable: a snapshot)
-    Store,        // variable slots = src under the current mask
-    If,           // cond slot; then [pc+1, mid), else [mid, end)
-    Loop,         // body [pc+1, mid), latch [mid, end); imm = trip bound
-    Lights,       // body [pc+1, end): once per light, light-field slots filled first
-    Break, Continue,
-    Ret,          // the result slots
+    Compute, // a pure IR op over slots
+    Copy,    // dst = src (load of a variable: a snapshot)
+    Store,   // variable slots = src under the current mask
+    If,      // cond slot; then [pc+1, mid), else [mid, end)
+    Loop,    // body [pc+1, mid), latch [mid, end); imm = trip bound
+    Lights,  // body [pc+1, end): once per light, light-field slots filled first
+    Break,
+    Continue,
+    Ret, // the result slots
 };
 
 struct Instr {
     Code code = Code::Compute;
     Op op = Op::Const;
-    Type type = Type::Void;       // result type
-    Type arg_type = Type::Void;   // type of the first operand (dot, length, convert, comparisons)
-    Type arg2_type = Type::Void;  // type of the second operand (insert_dyn's value, ...)
+    Type type = Type::Void;      // result type
+    Type arg_type = Type::Void;  // type of the first operand (dot, length, convert, comparisons)
+    Type arg2_type = Type::Void; // type of the second operand (insert_dyn's value, ...)
     uint8_t nargs = 0;
     std::array<SlotId, 4> dst{kNoSlot, kNoSlot, kNoSlot, kNoSlot};
     std::array<std::array<SlotId, 4>, 3> src{};
     int32_t imm = 0;
-    uint32_t mid = 0, end = 0;    // region extents (control instructions)
+    uint32_t mid = 0, end = 0; // region extents (control instructions)
 };
 
 struct Program {
     std::vector<Instr> code;
     int slot_count = 0;
-    int mask_depth = 0;  // deepest nesting of masked regions
+    int mask_depth = 0; // deepest nesting of masked regions
     // slots the caller fills per batch (kNoSlot where the program does not read that global)
     std::array<std::array<SlotId, 4>, kGlobalCount> global_slots{};
     std::array<bool, kGlobalCount> globals_needed{};
@@ -58,11 +59,11 @@ struct Program {
     std::array<SlotId, 4> result{};
     Type result_type = Type::Vec3;
 
-    std::string describe() const;  // a listing, for debugging and tests
+    std::string describe() const; // a listing, for debugging and tests
 };
 
 // Compiles the entry function of `m` (which must be call-free: run the inline pass first) with its
 // parameters bound to `params` (empty: the defaults). Throws std::runtime_error on IR it cannot run.
 Program compile(const Module& m, const std::vector<Constant>& params = {});
 
-}  // namespace lobe::interp
+} // namespace lobe::interp

@@ -17,6 +17,8 @@ inline glm::vec3 face_normal(const glm::vec3& a, const glm::vec3& b, const glm::
     return unit_or_zero(glm::cross(b - a, c - a));
 }
 
-inline glm::vec3 centroid(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c) { return (a + b + c) / 3.0f; }
+inline glm::vec3 centroid(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c) {
+    return (a + b + c) / 3.0f;
+}
 
-}  // namespace lobe
+} // namespace lobe

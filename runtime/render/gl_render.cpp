@@ -17,7 +17,9 @@ namespace lobe {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double ms_since(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
+double ms_since(Clock::time_point t) {
+    return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
+}
 
 gl::Uniform param_uniform(const std::string& name, const Constant& c) {
     switch (c.type) {
@@ -35,16 +37,24 @@ std::vector<gl::Uniform> scene_uniforms(const Scene& scene, const glm::mat4& vp)
     std::vector<gl::Uniform> u;
     u.push_back(gl::Uniform::of("u_view_proj", vp));
     u.push_back(gl::Uniform::of("u_eye", scene.camera.eye));
-    u.push_back(gl::Uniform::of("u_ortho", static_cast<int32_t>(scene.camera.type == Projection::Orthographic)));
+    u.push_back(
+        gl::Uniform::of("u_ortho", static_cast<int32_t>(scene.camera.type == Projection::Orthographic)));
     u.push_back(gl::Uniform::of("u_view_dir", -scene.camera.forward()));
     glm::vec3 ambient(0.0f), env(0.0f);
     std::vector<int32_t> kind, inv_sq;
     std::vector<float> cos_outer, cos_inner, pos, dir, rad;
     for (const Light& l : scene.lights) {
-        if (l.type == LightType::Ambient) { ambient += l.radiance(); continue; }
-        if (l.type == LightType::Environment) { env += l.radiance(); continue; }
+        if (l.type == LightType::Ambient) {
+            ambient += l.radiance();
+            continue;
+        }
+        if (l.type == LightType::Environment) {
+            env += l.radiance();
+            continue;
+        }
         if (kind.size() == static_cast<size_t>(glsl::kMaxLights))
-            throw std::runtime_error("--backend gl draws at most " + std::to_string(glsl::kMaxLights) + " direct lights");
+            throw std::runtime_error("--backend gl draws at most " + std::to_string(glsl::kMaxLights) +
+                                     " direct lights");
         LightDesc d = l.desc();
         kind.push_back(d.kind == LightDesc::Kind::Directional ? glsl::kLightDirectional
                        : d.kind == LightDesc::Kind::Point     ? glsl::kLightPoint
@@ -52,7 +62,8 @@ std::vector<gl::Uniform> scene_uniforms(const Scene& scene, const glm::mat4& vp)
         inv_sq.push_back(d.inverse_square ? 1 : 0);
         cos_outer.push_back(d.cos_outer);
         cos_inner.push_back(d.cos_inner);
-        for (int c = 0; c < 3; ++c) pos.push_back(d.position[c]), dir.push_back(d.direction[c]), rad.push_back(d.radiance[c]);
+        for (int c = 0; c < 3; ++c)
+            pos.push_back(d.position[c]), dir.push_back(d.direction[c]), rad.push_back(d.radiance[c]);
     }
     u.push_back(gl::Uniform::of("u_ambient", ambient));
     u.push_back(gl::Uniform::of("u_environment", env));
@@ -74,8 +85,12 @@ std::vector<gl::Uniform> scene_uniforms(const Scene& scene, const glm::mat4& vp)
 gl::Mesh gl_flat_mesh(const Mesh& m) {
     gl::Mesh g;
     g.stride_floats = 18;
-    g.layout = {{glsl::kPositionLocation, 3, 0}, {glsl::kNormalLocation, 3, 3}, {glsl::kUvLocation, 2, 6},
-                {glsl::kTangentLocation, 4, 8}, {glsl::kShadePositionLocation, 3, 12}, {glsl::kShadeNormalLocation, 3, 15}};
+    g.layout = {{glsl::kPositionLocation, 3, 0},
+                {glsl::kNormalLocation, 3, 3},
+                {glsl::kUvLocation, 2, 6},
+                {glsl::kTangentLocation, 4, 8},
+                {glsl::kShadePositionLocation, 3, 12},
+                {glsl::kShadeNormalLocation, 3, 15}};
     for (size_t t = 0; t < m.triangle_count(); ++t) {
         uint32_t i0 = m.indices[3 * t], i1 = m.indices[3 * t + 1], i2 = m.indices[3 * t + 2];
         glm::vec3 c = centroid(m.positions[i0], m.positions[i1], m.positions[i2]);
@@ -84,30 +99,35 @@ gl::Mesh gl_flat_mesh(const Mesh& m) {
         glm::vec4 tan = m.tangents.empty() ? glm::vec4(0.0f) : m.tangents[i0];
         for (uint32_t i : {i0, i1, i2}) {
             const glm::vec3 &p = m.positions[i], &n = m.normals[i];
-            for (float x : {p.x, p.y, p.z, n.x, n.y, n.z, uv.x, uv.y, tan.x, tan.y, tan.z, tan.w, c.x, c.y, c.z, fn.x, fn.y, fn.z})
+            for (float x : {p.x, p.y, p.z, n.x, n.y, n.z, uv.x, uv.y, tan.x, tan.y, tan.z, tan.w, c.x, c.y,
+                            c.z, fn.x, fn.y, fn.z})
                 g.attributes.push_back(x);
         }
     }
-    return g;  // no indices: drawn in order
+    return g; // no indices: drawn in order
 }
 
 // a_position, a_normal, a_uv, a_tangent interleaved (docs/glsl.md).
 gl::Mesh gl_mesh(const Mesh& m) {
     gl::Mesh g;
     g.stride_floats = 12;
-    g.layout = {{glsl::kPositionLocation, 3, 0}, {glsl::kNormalLocation, 3, 3}, {glsl::kUvLocation, 2, 6}, {glsl::kTangentLocation, 4, 8}};
+    g.layout = {{glsl::kPositionLocation, 3, 0},
+                {glsl::kNormalLocation, 3, 3},
+                {glsl::kUvLocation, 2, 6},
+                {glsl::kTangentLocation, 4, 8}};
     g.attributes.reserve(m.vertex_count() * 12);
     for (size_t v = 0; v < m.vertex_count(); ++v) {
         const glm::vec3 &p = m.positions[v], &n = m.normals[v];
         glm::vec2 uv = m.uvs.empty() ? glm::vec2(0.0f) : m.uvs[v];
         glm::vec4 t = m.tangents.empty() ? glm::vec4(0.0f) : m.tangents[v];
-        for (float x : {p.x, p.y, p.z, n.x, n.y, n.z, uv.x, uv.y, t.x, t.y, t.z, t.w}) g.attributes.push_back(x);
+        for (float x : {p.x, p.y, p.z, n.x, n.y, n.z, uv.x, uv.y, t.x, t.y, t.z, t.w})
+            g.attributes.push_back(x);
     }
     g.indices = m.indices;
     return g;
 }
 
-}  // namespace
+} // namespace
 
 GlRenderResult render_scene_gl(const Scene& scene, const std::string& scene_name, const RenderOptions& opts,
                                std::ostream& diag, int redraws) {
@@ -125,7 +145,9 @@ GlRenderResult render_scene_gl(const Scene& scene, const std::string& scene_name
     const int height = opts.height.value_or(scene.image.height);
     const int samples = opts.samples.value_or(scene.image.samples);
     const int k = static_cast<int>(std::lround(std::sqrt(static_cast<double>(samples))));
-    if (k * k != samples) throw SceneError(scene_name + ": error: /image/samples: " + std::to_string(samples) + " is not a perfect square");
+    if (k * k != samples)
+        throw SceneError(scene_name + ": error: /image/samples: " + std::to_string(samples) +
+                         " is not a perfect square");
 
     MaterialOptions mo;
     mo.env_samples = opts.env_samples;
@@ -146,7 +168,9 @@ GlRenderResult render_scene_gl(const Scene& scene, const std::string& scene_name
                                                      : s == Shading::Flat  ? glsl::Shading::Flat
                                                                            : glsl::Shading::Phong);
         gl::Program p = gl::Program::from_source(sh.vertex, sh.fragment);
-        if (!p.ok()) throw std::runtime_error("internal error: the emitted GLSL of material '" + obj.material + "' does not compile:\n" + p.log());
+        if (!p.ok())
+            throw std::runtime_error("internal error: the emitted GLSL of material '" + obj.material +
+                                     "' does not compile:\n" + p.log());
         programs.emplace(key, std::move(p));
         param_names[key] = sh.param_uniforms;
     }
@@ -162,15 +186,20 @@ GlRenderResult render_scene_gl(const Scene& scene, const std::string& scene_name
         const Object& obj = scene.objects[o];
         Mesh mesh = build_mesh(obj, scene);
         res.stats.triangles += mesh.triangle_count();
-        meshes[o] = opts.shading.value_or(scene.shading_of(obj)) == Shading::Flat ? gl_flat_mesh(mesh) : gl_mesh(mesh);
-        auto key = std::make_pair(obj.material, static_cast<int>(opts.shading.value_or(scene.shading_of(obj))));
+        meshes[o] = opts.shading.value_or(scene.shading_of(obj)) == Shading::Flat ? gl_flat_mesh(mesh)
+                                                                                  : gl_mesh(mesh);
+        auto key =
+            std::make_pair(obj.material, static_cast<int>(opts.shading.value_or(scene.shading_of(obj))));
         uniforms[o] = common;
         const CompiledMaterial& cm = mats.at(obj.material);
         const auto& names = param_names.at(key);
-        for (size_t p = 0; p < names.size() && p < cm.params.size(); ++p) uniforms[o].push_back(param_uniform(names[p], cm.params[p]));
+        for (size_t p = 0; p < names.size() && p < cm.params.size(); ++p)
+            uniforms[o].push_back(param_uniform(names[p], cm.params[p]));
     }
     for (size_t o = 0; o < scene.objects.size(); ++o) {
-        auto key = std::make_pair(scene.objects[o].material, static_cast<int>(opts.shading.value_or(scene.shading_of(scene.objects[o]))));
+        auto key =
+            std::make_pair(scene.objects[o].material,
+                           static_cast<int>(opts.shading.value_or(scene.shading_of(scene.objects[o]))));
         passes.push_back({&programs.at(key), std::span<const gl::Mesh>(&meshes[o], 1), uniforms[o], {}});
     }
     gl::DrawOptions d;
@@ -192,9 +221,10 @@ GlRenderResult render_scene_gl(const Scene& scene, const std::string& scene_name
     res.image.width = width;
     res.image.height = height;
     res.image.rgb = std::move(r.rgb);
-    for (const auto& [key, m] : mats) res.stats.explain.insert(res.stats.explain.end(), m.explain.begin(), m.explain.end());
+    for (const auto& [key, m] : mats)
+        res.stats.explain.insert(res.stats.explain.end(), m.explain.begin(), m.explain.end());
     res.stats.total_ms = ms_since(t0);
     return res;
 }
 
-}  // namespace lobe
+} // namespace lobe

@@ -11,11 +11,11 @@
 namespace lobe {
 
 struct GlRenderStats {
-    double context_ms = 0;      // EGL context creation (once per process)
-    double compile_ms = 0;      // GLSL compile + link of every material
-    double first_draw_ms = 0;   // includes llvmpipe's JIT of the shaders
-    double draw_ms = 0;         // steady state: the frame drawn again (the last redraw)
-    std::vector<double> redraw_ms;  // every redraw
+    double context_ms = 0;         // EGL context creation (once per process)
+    double compile_ms = 0;         // GLSL compile + link of every material
+    double first_draw_ms = 0;      // includes llvmpipe's JIT of the shaders
+    double draw_ms = 0;            // steady state: the frame drawn again (the last redraw)
+    std::vector<double> redraw_ms; // every redraw
     std::string renderer;
 };
 
@@ -30,4 +30,4 @@ struct GlRenderResult {
 GlRenderResult render_scene_gl(const Scene& scene, const std::string& scene_name, const RenderOptions& opts,
                                std::ostream& diag, int redraws = 0);
 
-}  // namespace lobe
+} // namespace lobe

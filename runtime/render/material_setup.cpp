@@ -21,13 +21,13 @@ int count_ops(const Module& m) {
     return n;
 }
 
-}  // namespace
+} // namespace
 
 std::string bind_param(const IrParam& p, const nlohmann::json& value, Constant& out) {
     const int n = width(p.type);
     out = Constant{p.type, {}};
-    std::string want = p.type == Type::Bool ? "true or false"
-                       : p.type == Type::Int ? "an integer"
+    std::string want = p.type == Type::Bool    ? "true or false"
+                       : p.type == Type::Int   ? "an integer"
                        : p.type == Type::Float ? "a number"
                                                : "an array of " + std::to_string(n) + " numbers";
     if (p.type == Type::Bool) {
@@ -50,33 +50,38 @@ std::string bind_param(const IrParam& p, const nlohmann::json& value, Constant& 
     for (int k = 0; k < n; ++k) {
         double v = vals[k];
         if (!std::isfinite(v)) return "value is not finite";
-        if (p.type == Type::Int && (v != std::floor(v) || std::fabs(v) > 2147483647.0)) return "expected " + want;
+        if (p.type == Type::Int && (v != std::floor(v) || std::fabs(v) > 2147483647.0))
+            return "expected " + want;
         if ((p.lo && v < p.lo->v[0]) || (p.hi && v > p.hi->v[0]))
-            return format_number(v, false) + " is outside the range [" + p.lo->to_string() + ", " + p.hi->to_string() + "]";
+            return format_number(v, false) + " is outside the range [" + p.lo->to_string() + ", " +
+                   p.hi->to_string() + "]";
         out.v[k] = p.type == Type::Int ? v : static_cast<float>(v);
     }
     return {};
 }
 
-PreparedModule prepare_for_scene(Module m, const Scene& scene, const std::vector<Constant>& params, const MaterialOptions& opts) {
+PreparedModule prepare_for_scene(Module m, const Scene& scene, const std::vector<Constant>& params,
+                                 const MaterialOptions& opts) {
     PreparedModule out;
     // the reflection equation's terms for the light kinds the scene has (the others are zero)
     bool has_env = false, has_ambient = false, has_lights = false;
     for (const auto& l : scene.lights) {
         has_env |= l.type == LightType::Environment;
         has_ambient |= l.type == LightType::Ambient;
-        has_lights |= l.type == LightType::Directional || l.type == LightType::Point || l.type == LightType::Spot;
+        has_lights |=
+            l.type == LightType::Directional || l.type == LightType::Point || l.type == LightType::Spot;
     }
     if (m.form == MaterialForm::Brdf) {
         m = wrap_brdf(m, {has_ambient, has_lights, has_env ? opts.env_samples : 0});
-        out.explain.push_back(std::string("reflection equation: ") + (has_lights ? "direct lights" : "no direct lights") +
-                              (has_ambient ? ", ambient" : ", no ambient") +
-                              (has_env ? ", environment integral (" + std::to_string(opts.env_samples) + " directions)"
-                                       : ", no environment integral"));
+        out.explain.push_back(
+            std::string("reflection equation: ") + (has_lights ? "direct lights" : "no direct lights") +
+            (has_ambient ? ", ambient" : ", no ambient") +
+            (has_env ? ", environment integral (" + std::to_string(opts.env_samples) + " directions)"
+                     : ", no environment integral"));
     }
     run_passes(m, {"inline"}, true);
     {
-        Module generic = m;  // the unspecialized, optimized shader: what --no-specialize runs
+        Module generic = m; // the unspecialized, optimized shader: what --no-specialize runs
         run_passes(generic, optimization_pipeline(opts.opt_level), true);
         out.ops_before = count_ops(generic);
         if (!opts.specialize) m = std::move(generic);
@@ -86,9 +91,12 @@ PreparedModule prepare_for_scene(Module m, const Scene& scene, const std::vector
         for (const auto& p : params) facts.params.push_back(p);
         glm::vec3 ambient(0.0f), env(0.0f);
         for (const auto& l : scene.lights) {
-            if (l.type == LightType::Ambient) ambient += l.radiance();
-            else if (l.type == LightType::Environment) env += l.radiance();
-            else facts.lights.push_back(l.desc());
+            if (l.type == LightType::Ambient)
+                ambient += l.radiance();
+            else if (l.type == LightType::Environment)
+                env += l.radiance();
+            else
+                facts.lights.push_back(l.desc());
         }
         facts.ambient = Constant{Type::Vec3, {ambient.x, ambient.y, ambient.z, 0}};
         facts.environment = Constant{Type::Vec3, {env.x, env.y, env.z, 0}};
@@ -97,9 +105,12 @@ PreparedModule prepare_for_scene(Module m, const Scene& scene, const std::vector
         if (auto err = run_passes(m, {"fixpoint", "zero", "fixpoint"}, true, &trace); !err.empty())
             throw std::runtime_error("internal error: " + err);
         for (const auto& t : trace)
-            if (t.pass == "zero" && t.changed) out.explain.push_back("zero factors: terms multiplied by a constant 0 removed (proven exact)");
+            if (t.pass == "zero" && t.changed)
+                out.explain.push_back(
+                    "zero factors: terms multiplied by a constant 0 removed (proven exact)");
     } else {
-        out.explain.push_back("not specialized (--no-specialize): parameters bound at run time, light loop generic");
+        out.explain.push_back(
+            "not specialized (--no-specialize): parameters bound at run time, light loop generic");
     }
     out.ops_after = count_ops(m);
     std::string globals;
@@ -109,20 +120,24 @@ PreparedModule prepare_for_scene(Module m, const Scene& scene, const std::vector
     return out;
 }
 
-std::vector<Constant> scene_params_for(const Scene& scene, const std::string& scene_name, const std::string& name,
-                                       const std::filesystem::path& file, const std::vector<IrParam>& params) {
+std::vector<Constant> scene_params_for(const Scene& scene, const std::string& scene_name,
+                                       const std::string& name, const std::filesystem::path& file,
+                                       const std::vector<IrParam>& params) {
     std::vector<Constant> out;
     for (const auto& p : params) out.push_back(p.def);
     std::error_code ec;
     for (const auto& [key, ref] : scene.materials) {
         bool same = ref.is_stdlib() ? ref.stdlib == name
-                                    : std::filesystem::weakly_canonical(ref.file, ec) == std::filesystem::weakly_canonical(file, ec);
+                                    : std::filesystem::weakly_canonical(ref.file, ec) ==
+                                          std::filesystem::weakly_canonical(file, ec);
         if (!same) continue;
         for (const auto& [pname, value] : ref.params.items())
             for (size_t k = 0; k < params.size(); ++k)
                 if (params[k].name == pname) {
                     std::string err = bind_param(params[k], value, out[k]);
-                    if (!err.empty()) throw SceneError(scene_name + ": error: /materials/" + key + "/params/" + pname + ": " + err);
+                    if (!err.empty())
+                        throw SceneError(scene_name + ": error: /materials/" + key + "/params/" + pname +
+                                         ": " + err);
                 }
         break;
     }
@@ -158,7 +173,8 @@ CompiledMaterial compile_material(const Scene& scene, const std::string& key, co
         }
     } else {
         auto mats = comp.user_materials();
-        if (mats.empty()) throw SceneError("error: " + where + "/shader: '" + ref.file.string() + "' declares no material");
+        if (mats.empty())
+            throw SceneError("error: " + where + "/shader: '" + ref.file.string() + "' declares no material");
         decl = mats.front();
     }
     CompiledMaterial out;
@@ -170,22 +186,25 @@ CompiledMaterial compile_material(const Scene& scene, const std::string& key, co
     out.params.reserve(m.params.size());
     for (const auto& p : m.params) out.params.push_back(p.def);
     for (const auto& [pname, value] : ref.params.items()) {
-        auto it = std::find_if(m.params.begin(), m.params.end(), [&](const IrParam& p) { return p.name == pname; });
+        auto it =
+            std::find_if(m.params.begin(), m.params.end(), [&](const IrParam& p) { return p.name == pname; });
         if (it == m.params.end()) {
             std::vector<std::string> names;
             for (const auto& p : m.params) names.push_back(p.name);
             std::string best = closest_match(pname, names);
             std::string list;
             for (const auto& nm : names) list += (list.empty() ? "" : ", ") + nm;
-            throw SceneError("error: " + where + "/params/" + pname + ": material '" + decl->name + "' has no parameter '" +
-                             pname + "'" + (best.empty() ? "" : "; did you mean '" + best + "'?") +
+            throw SceneError("error: " + where + "/params/" + pname + ": material '" + decl->name +
+                             "' has no parameter '" + pname + "'" +
+                             (best.empty() ? "" : "; did you mean '" + best + "'?") +
                              " (parameters: " + (list.empty() ? "none" : list) + ")");
         }
         Constant c;
         std::string err = bind_param(*it, value, c);
         if (!err.empty())
-            throw SceneError("error: " + where + "/params/" + pname + ": " + err + " (parameter '" + pname + "' of material '" +
-                             decl->name + "' is " + std::string(type_name(it->type)) + ")");
+            throw SceneError("error: " + where + "/params/" + pname + ": " + err + " (parameter '" + pname +
+                             "' of material '" + decl->name + "' is " + std::string(type_name(it->type)) +
+                             ")");
         out.params[static_cast<size_t>(it - m.params.begin())] = c;
     }
 
@@ -199,13 +218,16 @@ CompiledMaterial compile_material(const Scene& scene, const std::string& key, co
     return out;
 }
 
-std::map<std::string, CompiledMaterial> compile_scene_materials(const Scene& scene, const std::string& scene_name,
-                                                                const MaterialOptions& opts, std::ostream& diag) {
+std::map<std::string, CompiledMaterial> compile_scene_materials(const Scene& scene,
+                                                                const std::string& scene_name,
+                                                                const MaterialOptions& opts,
+                                                                std::ostream& diag) {
     std::map<std::string, CompiledMaterial> mats;
     for (const auto& obj : scene.objects) {
         if (mats.count(obj.material)) continue;
         try {
-            mats.emplace(obj.material, compile_material(scene, obj.material, scene.materials.at(obj.material), opts, diag));
+            mats.emplace(obj.material,
+                         compile_material(scene, obj.material, scene.materials.at(obj.material), opts, diag));
         } catch (const SceneError& e) {
             throw SceneError(scene_name + ": " + e.what());
         }
@@ -213,4 +235,4 @@ std::map<std::string, CompiledMaterial> compile_scene_materials(const Scene& sce
     return mats;
 }
 
-}  // namespace lobe
+} // namespace lobe

@@ -15,19 +15,19 @@
 namespace lobe {
 
 struct MaterialOptions {
-    int env_samples = 64;   // directions for the environment integral (brdf form)
+    int env_samples = 64; // directions for the environment integral (brdf form)
     int opt_level = 2;
     bool specialize = true; // compile against the scene (lang/passes/specialize.h)
 };
 
 struct CompiledMaterial {
-    std::string name;          // the scene's key
-    std::string shader;        // the lobe material's name
-    Module module;             // after wrapping and optimization (what both back ends run)
+    std::string name;   // the scene's key
+    std::string shader; // the lobe material's name
+    Module module;      // after wrapping and optimization (what both back ends run)
     std::vector<Constant> params;
     interp::Program program;
-    int ops_before = 0, ops_after = 0;    // generic (inlined) and final instruction counts
-    std::vector<std::string> explain;    // what was kept and removed, for --explain
+    int ops_before = 0, ops_after = 0; // generic (inlined) and final instruction counts
+    std::vector<std::string> explain;  // what was kept and removed, for --explain
 };
 
 struct PreparedModule {
@@ -37,12 +37,14 @@ struct PreparedModule {
 };
 // Wraps a brdf-form module in the reflection equation for the scene's light kinds, inlines,
 // specializes it to the scene (unless opts.specialize is off) and optimizes it.
-PreparedModule prepare_for_scene(Module m, const Scene& scene, const std::vector<Constant>& params, const MaterialOptions& opts);
+PreparedModule prepare_for_scene(Module m, const Scene& scene, const std::vector<Constant>& params,
+                                 const MaterialOptions& opts);
 
 // The parameter values `scene` gives the material `name` declared in `file` (the first scene material
 // whose shader is that stdlib name or that file), else the defaults. Throws SceneError for bad values.
-std::vector<Constant> scene_params_for(const Scene& scene, const std::string& scene_name, const std::string& name,
-                                       const std::filesystem::path& file, const std::vector<IrParam>& params);
+std::vector<Constant> scene_params_for(const Scene& scene, const std::string& scene_name,
+                                       const std::string& name, const std::filesystem::path& file,
+                                       const std::vector<IrParam>& params);
 
 // Throws SceneError (bad parameter values, unknown material) with a message naming the JSON path;
 // lobe compile errors are rendered to `diag` and reported as a SceneError too.
@@ -51,11 +53,13 @@ CompiledMaterial compile_material(const Scene& scene, const std::string& key, co
 
 // Every material the scene's objects use, compiled once each (keyed by the scene's material name).
 // SceneErrors are prefixed with `scene_name`.
-std::map<std::string, CompiledMaterial> compile_scene_materials(const Scene& scene, const std::string& scene_name,
-                                                                const MaterialOptions& opts, std::ostream& diag);
+std::map<std::string, CompiledMaterial> compile_scene_materials(const Scene& scene,
+                                                                const std::string& scene_name,
+                                                                const MaterialOptions& opts,
+                                                                std::ostream& diag);
 
 // Converts a scene JSON value to a constant of the parameter's type, checking the range.
 // Returns an error message (empty when fine).
 std::string bind_param(const IrParam& p, const nlohmann::json& value, Constant& out);
 
-}  // namespace lobe
+} // namespace lobe

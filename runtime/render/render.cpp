@@ -16,7 +16,9 @@ namespace lobe {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double ms_since(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
+double ms_since(Clock::time_point t) {
+    return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
+}
 
 constexpr int kLanes = interp::kLanes;
 
@@ -25,7 +27,7 @@ struct FrameConsts {
     glm::vec3 ambient{0.0f}, environment{0.0f};
     std::vector<LightDesc> lights;
     bool ortho = false;
-    glm::vec3 eye{0.0f}, view_dir{0.0f};  // view_dir: unit, toward the camera (orthographic V)
+    glm::vec3 eye{0.0f}, view_dir{0.0f}; // view_dir: unit, toward the camera (orthographic V)
 };
 
 // Per-lane shading inputs, SoA; N and Ng are unit and already turned toward the viewer.
@@ -35,7 +37,7 @@ struct Lanes {
     const float* N[3] = {};
     const float* Ng[3] = {};
     const float* uv[2] = {};
-    const float* tangent[4] = {};  // null when the mesh has no tangents
+    const float* tangent[4] = {}; // null when the mesh has no tangents
 };
 
 // Per-thread scratch for one draw.
@@ -77,7 +79,7 @@ void shade_lanes(interp::Frame& f, const FrameConsts& fc, const Lanes& in, float
     if (f.global(GlobalId::T, 0) || f.global(GlobalId::B, 0)) {
         for (int i = 0; i < n; ++i) {
             float nn[3] = {in.N[0][i], in.N[1][i], in.N[2][i]}, t[3], b[3];
-            float tan[4] = {0, 0, 0, 0};  // w = 0: no mesh tangent, the basis around N
+            float tan[4] = {0, 0, 0, 0}; // w = 0: no mesh tangent, the basis around N
             if (in.tangent[0])
                 for (int c = 0; c < 4; ++c) tan[c] = in.tangent[c][i];
             tangent_frame(nn, tan, t, b);
@@ -92,7 +94,8 @@ void shade_lanes(interp::Frame& f, const FrameConsts& fc, const Lanes& in, float
     put(GlobalId::N, 3, in.N);
     put(GlobalId::Ng, 3, in.Ng);
     put(GlobalId::V, 3, V);
-    if (in.uv[0]) put(GlobalId::UV, 2, in.uv);
+    if (in.uv[0])
+        put(GlobalId::UV, 2, in.uv);
     else
         for (int c = 0; c < 2; ++c)
             if (float* d = f.global(GlobalId::UV, c)) fill(d, 0.0f, n);
@@ -128,16 +131,17 @@ struct Draw {
     std::vector<glm::vec4> clip;
     std::vector<float> vary;
     int nvary = 0;
-    int oP = -1, oN = -1, oUV = -1, oT = -1, oC = -1;  // varying offsets
+    int oP = -1, oN = -1, oUV = -1, oT = -1, oC = -1; // varying offsets
     std::vector<uint32_t> indices;
-    std::vector<glm::vec3> face_normal;  // per triangle, unit (zero for degenerate triangles)
-    std::vector<glm::vec3> face_color;   // flat shading: per triangle
+    std::vector<glm::vec3> face_normal; // per triangle, unit (zero for degenerate triangles)
+    std::vector<glm::vec3> face_color;  // flat shading: per triangle
 };
 
 // Shades points given as arrays of structures (vertices or face centroids) in batches.
 void shade_points(const CompiledMaterial& mat, const FrameConsts& fc, const std::vector<glm::vec3>& P,
-                  const std::vector<glm::vec3>& N, const std::vector<glm::vec3>& Ng, const std::vector<glm::vec2>* uv,
-                  const std::vector<glm::vec4>* tangent, std::vector<glm::vec3>& out, const NativeShader* native) {
+                  const std::vector<glm::vec3>& N, const std::vector<glm::vec3>& Ng,
+                  const std::vector<glm::vec2>* uv, const std::vector<glm::vec4>* tangent,
+                  std::vector<glm::vec3>& out, const NativeShader* native) {
     interp::Frame frame(mat.program);
     auto s = std::make_unique<Scratch>();
     auto soa = std::make_unique<float[][kLanes]>(18);
@@ -166,7 +170,7 @@ void shade_points(const CompiledMaterial& mat, const FrameConsts& fc, const std:
     }
 }
 
-}  // namespace
+} // namespace
 
 RenderResult render_scene(const Scene& scene, const std::string& scene_name, const RenderOptions& opts,
                           std::ostream& diag, const NativeShader* native) {
@@ -183,9 +187,10 @@ RenderResult render_scene(const Scene& scene, const std::string& scene_name, con
     mo.specialize = opts.specialize;
     std::map<std::string, CompiledMaterial> mats = compile_scene_materials(scene, scene_name, mo, diag);
     for (const auto& [k, m] : mats) {
-        st.materials.push_back(k + " (" + m.shader + "): " + std::to_string(m.ops_before) + " -> " + std::to_string(m.ops_after) + " ops");
-        st.explain.push_back("material '" + k + "' (" + m.shader + "): " + std::to_string(m.ops_before) + " ops generic, " +
-                             std::to_string(m.ops_after) + " specialized");
+        st.materials.push_back(k + " (" + m.shader + "): " + std::to_string(m.ops_before) + " -> " +
+                               std::to_string(m.ops_after) + " ops");
+        st.explain.push_back("material '" + k + "' (" + m.shader + "): " + std::to_string(m.ops_before) +
+                             " ops generic, " + std::to_string(m.ops_after) + " specialized");
         for (const auto& e : m.explain) st.explain.push_back("  " + e);
     }
     st.compile_ms = ms_since(t0);
@@ -227,7 +232,8 @@ RenderResult render_scene(const Scene& scene, const std::string& scene_name, con
             d.vary.resize(nv * static_cast<size_t>(o));
             for (size_t v = 0; v < nv; ++v) {
                 float* p = &d.vary[v * static_cast<size_t>(o)];
-                for (int c = 0; c < 3; ++c) p[d.oP + c] = mesh.positions[v][c], p[d.oN + c] = mesh.normals[v][c];
+                for (int c = 0; c < 3; ++c)
+                    p[d.oP + c] = mesh.positions[v][c], p[d.oN + c] = mesh.normals[v][c];
                 if (d.oUV >= 0) p[d.oUV] = mesh.uvs[v].x, p[d.oUV + 1] = mesh.uvs[v].y;
                 if (d.oT >= 0)
                     for (int c = 0; c < 4; ++c) p[d.oT + c] = mesh.tangents[v][c];
@@ -241,8 +247,8 @@ RenderResult render_scene(const Scene& scene, const std::string& scene_name, con
                 N[v] = glm::dot(mesh.normals[v], view) < 0.0f ? -mesh.normals[v] : mesh.normals[v];
                 Ng[v] = N[v];
             }
-            shade_points(*d.mat, fc, mesh.positions, N, Ng, has_uv ? &mesh.uvs : nullptr, has_tan ? &mesh.tangents : nullptr,
-                         colors, native);
+            shade_points(*d.mat, fc, mesh.positions, N, Ng, has_uv ? &mesh.uvs : nullptr,
+                         has_tan ? &mesh.tangents : nullptr, colors, native);
             st.vertices_shaded += nv;
             d.oC = 0;
             d.nvary = 3;
@@ -260,10 +266,11 @@ RenderResult render_scene(const Scene& scene, const std::string& scene_name, con
                 P[t] = centroid(mesh.positions[i0], mesh.positions[i1], mesh.positions[i2]);
                 glm::vec3 view = fc.ortho ? fc.view_dir : unit_or_zero(fc.eye - P[t]);
                 N[t] = glm::dot(d.face_normal[t], view) < 0.0f ? -d.face_normal[t] : d.face_normal[t];
-                if (has_uv) uv[t] = (mesh.uvs[i0] + mesh.uvs[i1] + mesh.uvs[i2]) / 3.0f;  // as centroid()
+                if (has_uv) uv[t] = (mesh.uvs[i0] + mesh.uvs[i1] + mesh.uvs[i2]) / 3.0f; // as centroid()
                 if (has_tan) tan[t] = mesh.tangents[i0];
             }
-            shade_points(*d.mat, fc, P, N, N, has_uv ? &uv : nullptr, has_tan ? &tan : nullptr, d.face_color, native);
+            shade_points(*d.mat, fc, P, N, N, has_uv ? &uv : nullptr, has_tan ? &tan : nullptr, d.face_color,
+                         native);
             st.faces_shaded += nt;
             d.nvary = 0;
             d.indices = mesh.indices;
@@ -279,7 +286,8 @@ RenderResult render_scene(const Scene& scene, const std::string& scene_name, con
     for (auto& s : scratch) s = std::make_unique<Scratch>();
     for (size_t k = 0; k < draws.size(); ++k)
         if (draws[k].shading == Shading::Phong)
-            for (int t = 0; t < threads; ++t) frames[k].push_back(std::make_unique<interp::Frame>(draws[k].mat->program));
+            for (int t = 0; t < threads; ++t)
+                frames[k].push_back(std::make_unique<interp::Frame>(draws[k].mat->program));
 
     std::vector<raster::DrawCall> calls(draws.size());
     for (size_t k = 0; k < draws.size(); ++k) {
@@ -301,7 +309,7 @@ RenderResult render_scene(const Scene& scene, const std::string& scene_name, con
                     float raw[3] = {b.vary[dd.oN][i], b.vary[dd.oN + 1][i], b.vary[dd.oN + 2][i]}, u[3];
                     sem::normalize(raw, u, 3);
                     const glm::vec3& fn = dd.face_normal[b.prim[i]];
-                    float sign = b.front_facing[i] ? 1.0f : -1.0f;  // two-sided: turn toward the viewer
+                    float sign = b.front_facing[i] ? 1.0f : -1.0f; // two-sided: turn toward the viewer
                     for (int c = 0; c < 3; ++c) N[c][i] = sign * u[c], Ng[c][i] = sign * fn[c];
                 }
                 Lanes in;
@@ -331,9 +339,10 @@ RenderResult render_scene(const Scene& scene, const std::string& scene_name, con
     ro.threads = threads;
     ro.background = scene.image.background;
     ro.progress = opts.progress;
-    st.frame = opts.rasterizer ? opts.rasterizer->render(res.image, calls, ro) : raster::render(res.image, calls, ro);
+    st.frame = opts.rasterizer ? opts.rasterizer->render(res.image, calls, ro)
+                               : raster::render(res.image, calls, ro);
     st.total_ms = ms_since(t0);
     return res;
 }
 
-}  // namespace lobe
+} // namespace lobe

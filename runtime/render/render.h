@@ -15,24 +15,24 @@
 namespace lobe {
 
 struct RenderOptions {
-    std::optional<Shading> shading;   // overrides the scene and every object
+    std::optional<Shading> shading; // overrides the scene and every object
     std::optional<int> samples, width, height;
-    int threads = 0;                  // 0: all cores
-    int env_samples = 64;             // directions for an environment light
+    int threads = 0;      // 0: all cores
+    int env_samples = 64; // directions for an environment light
     bool cull_back = false;
-    bool specialize = true;           // compile each material against the scene (--no-specialize)
-    raster::Rasterizer* rasterizer = nullptr;  // reuse one across frames (benchmarks); null: a fresh one
-    std::function<void(int done, int total)> progress;  // tiles done (called from worker threads)
+    bool specialize = true;                   // compile each material against the scene (--no-specialize)
+    raster::Rasterizer* rasterizer = nullptr; // reuse one across frames (benchmarks); null: a fresh one
+    std::function<void(int done, int total)> progress; // tiles done (called from worker threads)
 };
 
 struct RenderStats {
     raster::FrameStats frame;
     size_t triangles = 0;
-    size_t vertices_shaded = 0;   // Gouraud
-    size_t faces_shaded = 0;      // flat
+    size_t vertices_shaded = 0; // Gouraud
+    size_t faces_shaded = 0;    // flat
     double compile_ms = 0, mesh_ms = 0, vertex_ms = 0, total_ms = 0;
-    std::vector<std::string> materials;  // "key (shader): ops before -> after"
-    std::vector<std::string> explain;    // per material: what was simulated and what was not
+    std::vector<std::string> materials; // "key (shader): ops before -> after"
+    std::vector<std::string> explain;   // per material: what was simulated and what was not
 };
 
 struct RenderResult {
@@ -54,4 +54,4 @@ using NativeShader = std::function<void(const ShadingGlobals&, float* const rgb[
 RenderResult render_scene(const Scene& scene, const std::string& scene_name, const RenderOptions& opts,
                           std::ostream& diag, const NativeShader* native = nullptr);
 
-}  // namespace lobe
+} // namespace lobe

@@ -25,7 +25,9 @@ float Light::attenuate(float distance) const {
     return sem::div(1.0f, distance * distance);
 }
 
-float Light::spot_falloff(float cos_theta) const { return lobe::spot_falloff(desc(), cos_theta); }
+float Light::spot_falloff(float cos_theta) const {
+    return lobe::spot_falloff(desc(), cos_theta);
+}
 
 Light::Sample Light::illuminate(const glm::vec3& p) const {
     if (type != LightType::Directional && type != LightType::Point && type != LightType::Spot) return {};

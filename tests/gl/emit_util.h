@@ -23,7 +23,6 @@
 
 namespace lobe::test {
 
-
 // The lowered (not yet optimized) module of material `name` in `source`; sets *error on failure.
 inline Module lower_material(const std::string& source, const std::string& name, std::string* error) {
     Compilation comp;

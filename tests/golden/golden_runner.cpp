@@ -49,7 +49,8 @@ struct Result {
 };
 
 static Result run(const std::string& lobe, const fs::path& file, const std::string& args) {
-    std::string cmd = "cd " + shell_quote(file.parent_path().string()) + " && NO_COLOR=1 " + shell_quote(lobe) + " " + args + " 2>&1";
+    std::string cmd = "cd " + shell_quote(file.parent_path().string()) + " && NO_COLOR=1 " +
+                      shell_quote(lobe) + " " + args + " 2>&1";
     Result r;
     FILE* p = popen(cmd.c_str(), "r");
     if (!p) return {127, {"golden_runner: cannot run " + cmd}};
@@ -80,7 +81,8 @@ static int one(const std::string& lobe, const fs::path& file, bool update) {
             break;
         }
     }
-    for (size_t at; (at = args.find("%s")) != std::string::npos;) args.replace(at, 2, shell_quote(file.filename().string()));
+    for (size_t at; (at = args.find("%s")) != std::string::npos;)
+        args.replace(at, 2, shell_quote(file.filename().string()));
     Result r = run(lobe, file, args);
     std::vector<std::string> actual = {"// exit: " + std::to_string(r.exit)};
     for (const auto& l : r.lines) actual.push_back(rstrip(l.empty() ? "//" : "// " + l));
@@ -96,7 +98,8 @@ static int one(const std::string& lobe, const fs::path& file, bool update) {
         return 0;
     }
     if (marker == src.size()) {
-        std::cerr << file.string() << ": no expectation block; run golden_runner --update and review the result\n";
+        std::cerr << file.string()
+                  << ": no expectation block; run golden_runner --update and review the result\n";
         return 1;
     }
     std::vector<std::string> expected;
@@ -108,7 +111,8 @@ static int one(const std::string& lobe, const fs::path& file, bool update) {
     for (size_t k = 0; k < n; ++k) {
         const std::string* e = k < expected.size() ? &expected[k] : nullptr;
         const std::string* a = k < actual.size() ? &actual[k] : nullptr;
-        if (e && a && *e == *a) std::cerr << "  " << *e << "\n";
+        if (e && a && *e == *a)
+            std::cerr << "  " << *e << "\n";
         else {
             if (e) std::cerr << "- " << *e << "\n";
             if (a) std::cerr << "+ " << *a << "\n";
@@ -123,12 +127,15 @@ int main(int argc, char** argv) {
     std::vector<fs::path> files;
     for (int i = 1; i < argc; ++i) {
         std::string a = argv[i];
-        if (a == "--update") update = true;
-        else if (a == "--lobe" && i + 1 < argc) lobe = fs::absolute(argv[++i]).string();
+        if (a == "--update")
+            update = true;
+        else if (a == "--lobe" && i + 1 < argc)
+            lobe = fs::absolute(argv[++i]).string();
         else if (fs::is_directory(a)) {
             for (const auto& e : fs::recursive_directory_iterator(a))
                 if (e.path().extension() == ".lobe") files.push_back(fs::absolute(e.path()));
-        } else files.push_back(fs::absolute(a));
+        } else
+            files.push_back(fs::absolute(a));
     }
     if (lobe.empty() || files.empty()) {
         std::cerr << "usage: golden_runner --lobe PATH [--update] FILE|DIR...\n";
@@ -137,7 +144,9 @@ int main(int argc, char** argv) {
     std::sort(files.begin(), files.end());
     int failed = 0;
     for (const auto& f : files) failed += one(lobe, f, update);
-    if (update) std::cout << files.size() << " updated; review them with `git diff`\n";
-    else if (files.size() > 1) std::cout << files.size() - failed << " passed, " << failed << " failed\n";
+    if (update)
+        std::cout << files.size() << " updated; review them with `git diff`\n";
+    else if (files.size() > 1)
+        std::cout << files.size() - failed << " passed, " << failed << " failed\n";
     return failed ? 1 : 0;
 }

@@ -37,16 +37,18 @@ std::vector<Point> make_points(int count, std::mt19937& rng, bool degenerate) {
             for (int c = 0; c < 3; ++c) p.g[static_cast<int>(id)][c] = v[c];
         };
         glm::vec3 n = unit(rng), v = unit(rng);
-        if (degenerate) {  // zero vectors, grazing and back-facing directions, a light at P
+        if (degenerate) { // zero vectors, grazing and back-facing directions, a light at P
             switch (k % 5) {
             case 0: n = glm::vec3(0); break;
             case 1: v = glm::vec3(0); break;
-            case 2: v = glm::normalize(glm::cross(n, unit(rng))); break;  // V exactly perpendicular-ish
+            case 2: v = glm::normalize(glm::cross(n, unit(rng))); break; // V exactly perpendicular-ish
             case 3: v = -n; break;
             default: break;
             }
         }
-        set(GlobalId::P, degenerate && k % 7 == 0 ? glm::vec3(1, 2, 3) : glm::vec3(u(rng) * 4 - 2, u(rng) * 4 - 2, u(rng) * 4 - 2));
+        set(GlobalId::P, degenerate && k % 7 == 0
+                             ? glm::vec3(1, 2, 3)
+                             : glm::vec3(u(rng) * 4 - 2, u(rng) * 4 - 2, u(rng) * 4 - 2));
         set(GlobalId::N, n);
         set(GlobalId::Ng, n);
         set(GlobalId::V, v);
@@ -66,7 +68,7 @@ std::vector<LightDesc> make_lights() {
     ls[0].direction = glm::normalize(glm::vec3(-1, -1, -1));
     ls[0].radiance = glm::vec3(1.0f, 0.9f, 0.8f);
     ls[1].kind = LightDesc::Kind::Point;
-    ls[1].position = glm::vec3(1, 2, 3);  // some degenerate points sit exactly here
+    ls[1].position = glm::vec3(1, 2, 3); // some degenerate points sit exactly here
     ls[1].radiance = glm::vec3(20.0f);
     ls[2].kind = LightDesc::Kind::Spot;
     ls[2].position = glm::vec3(0, 4, 0);
@@ -102,7 +104,8 @@ void check_module(const Module& m, const std::string& what) {
                                  {pts[i].g[g][0], pts[i].g[g][1], pts[i].g[g][2], 0}};
             for (const auto& l : lights) {
                 LightSample s = sample_light(l, pts[i].g[0][0], pts[i].g[0][1], pts[i].g[0][2]);
-                in.lights.push_back({{Type::Vec3, {s.L.x, s.L.y, s.L.z, 0}}, {Type::Vec3, {s.color.x, s.color.y, s.color.z, 0}},
+                in.lights.push_back({{Type::Vec3, {s.L.x, s.L.y, s.L.z, 0}},
+                                     {Type::Vec3, {s.color.x, s.color.y, s.color.z, 0}},
                                      Constant::f(s.distance)});
             }
             EvalResult want = evaluate(m, in);
@@ -110,7 +113,8 @@ void check_module(const Module& m, const std::string& what) {
             for (int c = 0; c < 3; ++c)
                 ASSERT_TRUE(same(frame.result(c)[i], want.value.v[c]))
                     << what << ": lane " << i << " round " << round << " component " << c << ": interpreter "
-                    << frame.result(c)[i] << ", evaluator " << want.value.v[c] << "\n" << print_module(m) << prog.describe();
+                    << frame.result(c)[i] << ", evaluator " << want.value.v[c] << "\n"
+                    << print_module(m) << prog.describe();
         }
     }
 }
@@ -128,8 +132,10 @@ void check_material(const Compilation& comp, const MaterialDecl& mat) {
 
 TEST(Interpreter, MatchesTheReferenceEvaluatorOnEveryMaterial) {
     std::vector<SourceInput> files;
-    for (const auto& e : std::filesystem::directory_iterator(std::filesystem::path(LOBE_SOURCE_DIR) / "examples" / "materials"))
-        if (e.path().extension() == ".lobe") files.push_back({e.path().filename().string(), test::read_text(e.path())});
+    for (const auto& e : std::filesystem::directory_iterator(std::filesystem::path(LOBE_SOURCE_DIR) /
+                                                             "examples" / "materials"))
+        if (e.path().extension() == ".lobe")
+            files.push_back({e.path().filename().string(), test::read_text(e.path())});
     int checked = 0;
     for (const auto& f : files) {
         Compilation c;
@@ -138,7 +144,8 @@ TEST(Interpreter, MatchesTheReferenceEvaluatorOnEveryMaterial) {
     }
     Compilation std_only;
     ASSERT_TRUE(std_only.load({}, test::stdlib_inputs()));
-    for (const auto& name : std_only.material_names()) check_material(std_only, *std_only.find_material(name)), ++checked;
+    for (const auto& name : std_only.material_names())
+        check_material(std_only, *std_only.find_material(name)), ++checked;
     EXPECT_GE(checked, 10);
 }
 
@@ -185,7 +192,9 @@ TEST(Interpreter, HardCasesMatchTheEvaluator) {
     for (const auto& e : test::hard_case_expressions()) {
         SCOPED_TRACE(e);
         Compilation comp;
-        ASSERT_TRUE(comp.load({{"t.lobe", "material t { color surface() { return vec3(" + test::substitute(e, "P.x", "P.y", "P.z") + "); } }"}}, {}));
+        ASSERT_TRUE(comp.load({{"t.lobe", "material t { color surface() { return vec3(" +
+                                              test::substitute(e, "P.x", "P.y", "P.z") + "); } }"}},
+                              {}));
         Module m = test::lower_first(comp);
         ASSERT_EQ(run_passes(m, optimization_pipeline(2), true), "");
         interp::Program prog = interp::compile(m);
@@ -203,8 +212,8 @@ TEST(Interpreter, HardCasesMatchTheEvaluator) {
                 EvalResult want = evaluate(m, in);
                 ASSERT_TRUE(want.ok);
                 ASSERT_TRUE(same(frame.result(0)[i], want.value.v[0]))
-                    << "P = (" << p[0] << ", " << p[1] << ", " << p[2] << "): interpreter " << frame.result(0)[i]
-                    << ", evaluator " << want.value.v[0];
+                    << "P = (" << p[0] << ", " << p[1] << ", " << p[2] << "): interpreter "
+                    << frame.result(0)[i] << ", evaluator " << want.value.v[0];
             }
         }
     }
@@ -222,7 +231,8 @@ TEST(Interpreter, ReportsOnlyTheGlobalsItReads) {
 }
 
 TEST(Interpreter, SlotsAreReused) {
-    auto c = test::compile_ok("material m { color surface() { color x = N; for (int i = 0; i < 4; i++) x = normalize(x * 2.0 + V); return x; } }");
+    auto c = test::compile_ok("material m { color surface() { color x = N; for (int i = 0; i < 4; i++) x = "
+                              "normalize(x * 2.0 + V); return x; } }");
     Module m = test::lower_first(*c);
     ASSERT_EQ(run_passes(m, {"inline"}, true), "");
     interp::Program p = interp::compile(m);
@@ -230,5 +240,5 @@ TEST(Interpreter, SlotsAreReused) {
     EXPECT_LT(static_cast<size_t>(p.slot_count), values * 3);
 }
 
-}  // namespace
-}  // namespace lobe
+} // namespace
+} // namespace lobe

@@ -7,29 +7,68 @@
 namespace lobe::test {
 
 inline const std::vector<std::string>& hard_case_expressions() {
-    static const std::vector<std::string> exprs = {
-        "$a + $b", "$a - $b", "$a * $b", "$a / $b", "pow($a, $b)", "mod($a, $b)", "min($a, $b)", "max($a, $b)",
-        "clamp($a, $b, $c)", "mix($a, $b, $c)", "step($a, $b)", "smoothstep($a, $b, $c)", "atan($a, $b)", "sqrt($a)",
-        "inversesqrt($a)", "log($a)", "log2($a)", "exp($a)", "exp2($a)", "sin($a)", "cos($a)", "tan($a)", "asin($a)",
-        "acos($a)", "atan($a)", "abs($a)", "sign($a)", "floor($a)", "ceil($a)", "fract($a)", "radians($a)",
-        "degrees($a)", "normalize(vec3($a, $b, $c)).x", "normalize(vec3($a, $b, $c)).z", "length(vec3($a, $b, $c))",
-        "distance(vec2($a, $b), vec2($c))", "dot(vec3($a, $b, $c), vec3($c, $a, $b))",
-        "cross(vec3($a, $b, $c), vec3($c, $a, $b)).y", "reflect(vec3($a, $b, $c), vec3(0.0, 1.0, 0.0)).y",
-        "refract(vec3($a, $b, $c), vec3(0.0, 1.0, 0.0), 1.5).x", "faceforward(vec3($a), vec3($b), vec3($c)).x",
-        "float(int($a))", "$a < $b ? $a : $b", "float($a == $b)", "float($a >= $b)", "float(int($a) / int($b))",
-        "float(int($a) % int($b))", "float(bool($a))"};
+    static const std::vector<std::string> exprs = {"$a + $b",
+                                                   "$a - $b",
+                                                   "$a * $b",
+                                                   "$a / $b",
+                                                   "pow($a, $b)",
+                                                   "mod($a, $b)",
+                                                   "min($a, $b)",
+                                                   "max($a, $b)",
+                                                   "clamp($a, $b, $c)",
+                                                   "mix($a, $b, $c)",
+                                                   "step($a, $b)",
+                                                   "smoothstep($a, $b, $c)",
+                                                   "atan($a, $b)",
+                                                   "sqrt($a)",
+                                                   "inversesqrt($a)",
+                                                   "log($a)",
+                                                   "log2($a)",
+                                                   "exp($a)",
+                                                   "exp2($a)",
+                                                   "sin($a)",
+                                                   "cos($a)",
+                                                   "tan($a)",
+                                                   "asin($a)",
+                                                   "acos($a)",
+                                                   "atan($a)",
+                                                   "abs($a)",
+                                                   "sign($a)",
+                                                   "floor($a)",
+                                                   "ceil($a)",
+                                                   "fract($a)",
+                                                   "radians($a)",
+                                                   "degrees($a)",
+                                                   "normalize(vec3($a, $b, $c)).x",
+                                                   "normalize(vec3($a, $b, $c)).z",
+                                                   "length(vec3($a, $b, $c))",
+                                                   "distance(vec2($a, $b), vec2($c))",
+                                                   "dot(vec3($a, $b, $c), vec3($c, $a, $b))",
+                                                   "cross(vec3($a, $b, $c), vec3($c, $a, $b)).y",
+                                                   "reflect(vec3($a, $b, $c), vec3(0.0, 1.0, 0.0)).y",
+                                                   "refract(vec3($a, $b, $c), vec3(0.0, 1.0, 0.0), 1.5).x",
+                                                   "faceforward(vec3($a), vec3($b), vec3($c)).x",
+                                                   "float(int($a))",
+                                                   "$a < $b ? $a : $b",
+                                                   "float($a == $b)",
+                                                   "float($a >= $b)",
+                                                   "float(int($a) / int($b))",
+                                                   "float(int($a) % int($b))",
+                                                   "float(bool($a))"};
     return exprs;
 }
 
 inline const std::vector<double>& hard_case_values() {
-    static const std::vector<double> values = {0.0, -0.0, 1.0, -1.0, 2.5, -2.5, 0.5, 1e30, -1e-30, 1e-45, 3.0, 1e39};
+    static const std::vector<double> values = {0.0, -0.0, 1.0,    -1.0,  2.5, -2.5,
+                                               0.5, 1e30, -1e-30, 1e-45, 3.0, 1e39};
     return values;
 }
 
-inline std::string substitute(std::string s, const std::string& a, const std::string& b, const std::string& c) {
+inline std::string substitute(std::string s, const std::string& a, const std::string& b,
+                              const std::string& c) {
     for (auto [key, val] : {std::pair<const char*, std::string>{"$a", a}, {"$b", b}, {"$c", c}})
         for (size_t at; (at = s.find(key)) != std::string::npos;) s.replace(at, 2, val);
     return s;
 }
 
-}  // namespace lobe::test
+} // namespace lobe::test

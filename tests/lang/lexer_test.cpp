@@ -20,17 +20,18 @@ struct Lexed {
 
 TEST(Lexer, PunctuatorsAreMaximalMunch) {
     Lexed l("a+=b++ && c<=d != e || !f ^^ g");
-    std::vector<Tok> want = {Tok::Ident, Tok::PlusEq, Tok::Ident, Tok::PlusPlus, Tok::AmpAmp, Tok::Ident, Tok::LessEq,
-                             Tok::Ident, Tok::BangEq, Tok::Ident, Tok::PipePipe, Tok::Bang, Tok::Ident, Tok::CaretCaret,
-                             Tok::Ident, Tok::Eof};
+    std::vector<Tok> want = {Tok::Ident,  Tok::PlusEq,     Tok::Ident,    Tok::PlusPlus,
+                             Tok::AmpAmp, Tok::Ident,      Tok::LessEq,   Tok::Ident,
+                             Tok::BangEq, Tok::Ident,      Tok::PipePipe, Tok::Bang,
+                             Tok::Ident,  Tok::CaretCaret, Tok::Ident,    Tok::Eof};
     EXPECT_EQ(l.kinds(), want);
     EXPECT_FALSE(l.diags.has_errors());
 }
 
 TEST(Lexer, NumbersIntAndFloatForms) {
     Lexed l("1 0x1F 1.0 1. .5 1e3 2.5e-2 3f 4.0F");
-    std::vector<Tok> want = {Tok::IntLit, Tok::IntLit, Tok::FloatLit, Tok::FloatLit, Tok::FloatLit, Tok::FloatLit,
-                             Tok::FloatLit, Tok::FloatLit, Tok::FloatLit, Tok::Eof};
+    std::vector<Tok> want = {Tok::IntLit,   Tok::IntLit,   Tok::FloatLit, Tok::FloatLit, Tok::FloatLit,
+                             Tok::FloatLit, Tok::FloatLit, Tok::FloatLit, Tok::FloatLit, Tok::Eof};
     EXPECT_EQ(l.kinds(), want);
     EXPECT_EQ(l.text(4), ".5");
     EXPECT_FALSE(l.diags.has_errors());
@@ -38,8 +39,8 @@ TEST(Lexer, NumbersIntAndFloatForms) {
 
 TEST(Lexer, KeywordsVersusIdentifiers) {
     Lexed l("material materials color colour for light in lights");
-    std::vector<Tok> want = {Tok::KwMaterial, Tok::Ident, Tok::KwColor, Tok::Ident, Tok::KwFor, Tok::Ident,
-                             Tok::KwIn, Tok::KwLights, Tok::Eof};
+    std::vector<Tok> want = {Tok::KwMaterial, Tok::Ident, Tok::KwColor,  Tok::Ident, Tok::KwFor,
+                             Tok::Ident,      Tok::KwIn,  Tok::KwLights, Tok::Eof};
     EXPECT_EQ(l.kinds(), want);
 }
 
@@ -71,5 +72,5 @@ TEST(Lexer, SpansAreByteRanges) {
     EXPECT_EQ(l.sm.line_col(l.result.tokens[1].span.file, l.result.tokens[1].span.begin).col, 9u);
 }
 
-}  // namespace
-}  // namespace lobe
+} // namespace
+} // namespace lobe

@@ -16,7 +16,8 @@ struct Parsed {
 std::string show(const Expr& e, const SourceManager& sm) {
     switch (e.kind) {
     case ExprKind::Binary:
-        return "(" + show(*e.args[0], sm) + " " + std::string(tok_spelling(e.op)) + " " + show(*e.args[1], sm) + ")";
+        return "(" + show(*e.args[0], sm) + " " + std::string(tok_spelling(e.op)) + " " +
+               show(*e.args[1], sm) + ")";
     case ExprKind::Unary: return "(" + std::string(tok_spelling(e.op)) + show(*e.args[0], sm) + ")";
     case ExprKind::Ternary:
         return "(" + show(*e.args[0], sm) + " ? " + show(*e.args[1], sm) + " : " + show(*e.args[2], sm) + ")";
@@ -57,7 +58,7 @@ TEST(Parser, TernaryIsRightAssociativeAndLowest) {
 TEST(Parser, PostfixChains) {
     EXPECT_EQ(expr_of("normalize(L + V).xyz[0]"), "normalize((L + V)).xyz[0]");
     EXPECT_EQ(expr_of("vec3(1.0, 2.0, 3.0).zyx"), "vec3(1.0, 2.0, 3.0).zyx");
-    EXPECT_EQ(expr_of("light.color"), "light.color");  // a keyword spelled as a field
+    EXPECT_EQ(expr_of("light.color"), "light.color"); // a keyword spelled as a field
 }
 
 TEST(Parser, MaterialWithParamsRangesAndDocs) {
@@ -110,7 +111,7 @@ float c() { return (1.0; }
 float d() { return 2.0; }
 )");
     EXPECT_EQ(p.diags.error_count(), 3) << p.diags.render_to_string();
-    EXPECT_EQ(p.unit.funcs.size(), 4u);  // every function survives recovery
+    EXPECT_EQ(p.unit.funcs.size(), 4u); // every function survives recovery
 }
 
 TEST(Parser, MissingSemicolonPointsAfterThePreviousToken) {
@@ -119,5 +120,5 @@ TEST(Parser, MissingSemicolonPointsAfterThePreviousToken) {
     EXPECT_NE(out.find("t.lobe:1:26: error: expected ';' after the declaration"), std::string::npos) << out;
 }
 
-}  // namespace
-}  // namespace lobe
+} // namespace
+} // namespace lobe

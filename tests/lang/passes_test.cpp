@@ -18,7 +18,9 @@
 namespace lobe {
 namespace {
 
-Constant vec3(double x, double y, double z) { return {Type::Vec3, {x, y, z, 0}}; }
+Constant vec3(double x, double y, double z) {
+    return {Type::Vec3, {x, y, z, 0}};
+}
 
 Constant random_unit(std::mt19937& rng) {
     std::normal_distribution<double> n(0, 1);
@@ -48,7 +50,8 @@ EvalInputs random_inputs(const Module& m, std::mt19937& rng) {
     in.globals[g(GlobalId::Ambient)] = vec3(u(rng) * 0.2, u(rng) * 0.2, u(rng) * 0.2);
     int lights = static_cast<int>(u(rng) * 4);
     for (int k = 0; k < lights; ++k)
-        in.lights.push_back({random_unit(rng), vec3(u(rng) * 3, u(rng) * 3, u(rng) * 3), Constant::f(1 + u(rng) * 9)});
+        in.lights.push_back(
+            {random_unit(rng), vec3(u(rng) * 3, u(rng) * 3, u(rng) * 3), Constant::f(1 + u(rng) * 9)});
     if (m.form == MaterialForm::Brdf) in.args = {random_unit(rng), random_unit(rng), random_unit(rng)};
     return in;
 }
@@ -71,7 +74,8 @@ std::vector<MaterialCase> all_materials() {
     std::filesystem::path ex = std::filesystem::path(LOBE_SOURCE_DIR) / "examples" / "materials";
     if (std::filesystem::exists(ex))
         for (const auto& e : std::filesystem::directory_iterator(ex))
-            if (e.path().extension() == ".lobe") out.push_back({e.path().filename().string(), e.path().string()});
+            if (e.path().extension() == ".lobe")
+                out.push_back({e.path().filename().string(), e.path().string()});
     return out;
 }
 
@@ -94,8 +98,9 @@ void check_passes_preserve(const Compilation& c, const MaterialDecl& mat) {
             EvalResult r = evaluate(m, points[k]);
             ASSERT_TRUE(r.ok) << r.error;
             ASSERT_TRUE(same_bits(r.value, expected[k]))
-                << mat.name << " after " << after << " at point " << k << ": " << r.value.to_string() << " vs "
-                << expected[k].to_string() << "\n" << print_module(m);
+                << mat.name << " after " << after << " at point " << k << ": " << r.value.to_string()
+                << " vs " << expected[k].to_string() << "\n"
+                << print_module(m);
         }
     };
     // each pass alone (after inlining) and the full pipeline
@@ -136,7 +141,7 @@ TEST(Passes, FoldingAgreesWithRunTimeEvaluation) {
     const auto& values = test::hard_case_values();
     auto lit = [](double v) {
         std::string s = format_number(static_cast<float>(v), true);
-        if (s == "inf") s = "1e39";  // rounds to +inf as a float literal
+        if (s == "inf") s = "1e39"; // rounds to +inf as a float literal
         return "(" + s + ")";
     };
     auto subst = test::substitute;
@@ -145,8 +150,10 @@ TEST(Passes, FoldingAgreesWithRunTimeEvaluation) {
         for (size_t i = 0; i < values.size(); ++i)
             for (size_t j = 0; j < values.size(); j += 2) {
                 double a = values[i], b = values[j], cv = values[(i + j + 1) % values.size()];
-                std::string folded_src = "material k { color surface() { return vec3(" + subst(e, lit(a), lit(b), lit(cv)) + "); } }";
-                std::string runtime_src = "material r { color surface() { return vec3(" + subst(e, "P.x", "P.y", "P.z") + "); } }";
+                std::string folded_src = "material k { color surface() { return vec3(" +
+                                         subst(e, lit(a), lit(b), lit(cv)) + "); } }";
+                std::string runtime_src =
+                    "material r { color surface() { return vec3(" + subst(e, "P.x", "P.y", "P.z") + "); } }";
                 SCOPED_TRACE(folded_src);
                 Compilation ck, cr;
                 ASSERT_TRUE(ck.load({{"k.lobe", folded_src}}, {})) << ck.diagnostics().render_to_string();
@@ -159,7 +166,8 @@ TEST(Passes, FoldingAgreesWithRunTimeEvaluation) {
                 in.globals[static_cast<size_t>(GlobalId::P)] = vec3(a, b, cv);
                 EvalResult rk = evaluate(mk, {}), rr = evaluate(mr, in);
                 ASSERT_TRUE(rk.ok && rr.ok);
-                ASSERT_TRUE(same_bits(rk.value, rr.value)) << rk.value.to_string() << " folded vs " << rr.value.to_string();
+                ASSERT_TRUE(same_bits(rk.value, rr.value))
+                    << rk.value.to_string() << " folded vs " << rr.value.to_string();
                 ++checked;
             }
     EXPECT_GT(checked, 500);
@@ -167,11 +175,28 @@ TEST(Passes, FoldingAgreesWithRunTimeEvaluation) {
 
 // Identities the folder applies to run-time values must hold for -0, ±inf and NaN too.
 TEST(Passes, IdentitiesAreExactForSpecialValues) {
-    const std::vector<std::string> exprs = {
-        "P.x + 0.0", "P.x + (-0.0)", "0.0 + P.x", "P.x - 0.0", "P.x - (-0.0)", "P.x * 1.0", "1.0 * P.x", "P.x * 0.0",
-        "P.x / 1.0", "-(-P.x)", "P.x - P.x", "P.x * 2.0 * 0.5", "min(P.x, P.x)", "max(P.x, 0.0)", "(P.x > 0.0 || true) ? P.x : 1.0",
-        "(P.x > 0.0 && false) ? P.x : 1.0", "vec3(P.x).y", "vec3(P.x, P.y, P.z).zyx.z", "pow(P.x, 1.0)", "sqrt(P.x * P.x)"};
-    const double inf = std::numeric_limits<double>::infinity(), nan = std::numeric_limits<double>::quiet_NaN();
+    const std::vector<std::string> exprs = {"P.x + 0.0",
+                                            "P.x + (-0.0)",
+                                            "0.0 + P.x",
+                                            "P.x - 0.0",
+                                            "P.x - (-0.0)",
+                                            "P.x * 1.0",
+                                            "1.0 * P.x",
+                                            "P.x * 0.0",
+                                            "P.x / 1.0",
+                                            "-(-P.x)",
+                                            "P.x - P.x",
+                                            "P.x * 2.0 * 0.5",
+                                            "min(P.x, P.x)",
+                                            "max(P.x, 0.0)",
+                                            "(P.x > 0.0 || true) ? P.x : 1.0",
+                                            "(P.x > 0.0 && false) ? P.x : 1.0",
+                                            "vec3(P.x).y",
+                                            "vec3(P.x, P.y, P.z).zyx.z",
+                                            "pow(P.x, 1.0)",
+                                            "sqrt(P.x * P.x)"};
+    const double inf = std::numeric_limits<double>::infinity(),
+                 nan = std::numeric_limits<double>::quiet_NaN();
     const std::vector<double> values = {0.0, -0.0, 1.0, -3.5, inf, -inf, nan, 1e-45};
     for (const auto& e : exprs) {
         SCOPED_TRACE(e);
@@ -185,8 +210,9 @@ TEST(Passes, IdentitiesAreExactForSpecialValues) {
             in.globals[static_cast<size_t>(GlobalId::P)] = vec3(v, 2.0, v);
             EvalResult r0 = evaluate(o0, in), r2 = evaluate(o2, in);
             ASSERT_TRUE(r0.ok && r2.ok);
-            EXPECT_TRUE(same_bits(r0.value, r2.value))
-                << "at P.x = " << v << ": -O0 " << r0.value.to_string() << ", -O2 " << r2.value.to_string() << "\n" << print_module(o2);
+            EXPECT_TRUE(same_bits(r0.value, r2.value)) << "at P.x = " << v << ": -O0 " << r0.value.to_string()
+                                                       << ", -O2 " << r2.value.to_string() << "\n"
+                                                       << print_module(o2);
         }
     }
 }
@@ -210,21 +236,22 @@ material m { color surface() { return color(f(), g(1.0), g(-1.0)); } })");
 }
 
 TEST(Verifier, RejectsBrokenModules) {
-    auto c = test::compile_ok("material m { color surface() { color c = N; for light in lights { c += light.color; } return c; } }");
+    auto c = test::compile_ok("material m { color surface() { color c = N; for light in lights { c += "
+                              "light.color; } return c; } }");
     Module good = test::lower_first(*c);
     ASSERT_TRUE(verify_module(good).empty());
     {
-        Module m = good;  // a use before its definition
+        Module m = good; // a use before its definition
         std::swap(m.functions[0].body.insts[0], m.functions[0].body.insts[1]);
         EXPECT_FALSE(verify_module(m).empty());
     }
     {
-        Module m = good;  // wrong result type
+        Module m = good; // wrong result type
         m.functions[0].body.insts[0].type = Type::Float;
         EXPECT_FALSE(verify_module(m).empty());
     }
     {
-        Module m = good;  // a light field outside the light loop
+        Module m = good; // a light field outside the light loop
         Inst i;
         i.op = Op::LightField;
         i.type = Type::Vec3;
@@ -233,18 +260,18 @@ TEST(Verifier, RejectsBrokenModules) {
         EXPECT_FALSE(verify_module(m).empty());
     }
     {
-        Module m = good;  // break outside a loop
+        Module m = good; // break outside a loop
         Inst i;
         i.op = Op::Break;
         m.functions[0].body.insts.insert(m.functions[0].body.insts.end() - 1, i);
         EXPECT_FALSE(verify_module(m).empty());
     }
     {
-        Module m = good;  // no ret at the end
+        Module m = good; // no ret at the end
         m.functions[0].body.insts.pop_back();
         EXPECT_FALSE(verify_module(m).empty());
     }
 }
 
-}  // namespace
-}  // namespace lobe
+} // namespace
+} // namespace lobe

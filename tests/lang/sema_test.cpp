@@ -27,7 +27,7 @@ TEST(Sema, ScalarOperandsOfVectorArithmeticAreSplatted) {
     auto c = compile_ok("vec3 f(vec3 v) { return v * 2.0 + 1; }");
     const Stmt& ret = body_stmt(*c, 0, 0);
     EXPECT_EQ(ret.value->type, Type::Vec3);
-    EXPECT_EQ(ret.value->args[1]->kind, ExprKind::Convert);  // 1 -> 1.0 -> vec3(1.0)
+    EXPECT_EQ(ret.value->args[1]->kind, ExprKind::Convert); // 1 -> 1.0 -> vec3(1.0)
     EXPECT_EQ(ret.value->args[1]->type, Type::Vec3);
 }
 
@@ -35,7 +35,7 @@ TEST(Sema, OverloadResolutionPrefersExactMatches) {
     auto c = compile_ok("vec3 f(vec3 v) { return max(v, 0.0); }  float g(float x) { return max(x, 1); }");
     const Expr& call = *body_stmt(*c, 0, 0).value;
     ASSERT_EQ(call.ref, RefKind::Builtin);
-    EXPECT_EQ(builtin(call.index).args[1], Type::Float);  // the G(G, float) overload
+    EXPECT_EQ(builtin(call.index).args[1], Type::Float); // the G(G, float) overload
     const Expr& call2 = *body_stmt(*c, 1, 0).value;
     EXPECT_EQ(call2.type, Type::Float);
 }
@@ -57,7 +57,7 @@ TEST(Sema, LoopTripCountsUseTheCountersArithmetic) {
     EXPECT_EQ(body_stmt(*c, 0, 1).trip_count, 8);
     EXPECT_EQ(body_stmt(*c, 0, 2).trip_count, 5);
     int trips = 0;
-    for (float x = 0.0f; x < 1.0f; x += 0.1f) ++trips;  // the same float steps as the shader
+    for (float x = 0.0f; x < 1.0f; x += 0.1f) ++trips; // the same float steps as the shader
     EXPECT_EQ(body_stmt(*c, 0, 3).trip_count, trips);
 }
 
@@ -95,5 +95,5 @@ TEST(Sema, StdlibChecksClean) {
     EXPECT_EQ(c.diagnostics().warning_count(), 0) << c.diagnostics().render_to_string();
 }
 
-}  // namespace
-}  // namespace lobe
+} // namespace
+} // namespace lobe

@@ -19,11 +19,11 @@ TYPED_TEST(Semantics, Division) {
     EXPECT_EQ(sem::div<T>(1, 0), 0);
     EXPECT_EQ(sem::div<T>(0, 0), 0);
     EXPECT_EQ(sem::div<T>(-1, 0), 0);
-    EXPECT_EQ(sem::div<T>(std::numeric_limits<T>::max(), T(0.5)), 0);  // overflow -> 0
+    EXPECT_EQ(sem::div<T>(std::numeric_limits<T>::max(), T(0.5)), 0); // overflow -> 0
     EXPECT_EQ(sem::div<T>(6, 3), 2);
     EXPECT_EQ(sem::idiv(7, 0), 0);
     EXPECT_EQ(sem::idiv(std::numeric_limits<int32_t>::min(), -1), std::numeric_limits<int32_t>::min());
-    EXPECT_EQ(sem::idiv(-7, 2), -3);  // truncation
+    EXPECT_EQ(sem::idiv(-7, 2), -3); // truncation
     EXPECT_EQ(sem::irem(7, 0), 0);
     EXPECT_EQ(sem::irem(-7, 2), -1);
 }
@@ -34,8 +34,8 @@ TYPED_TEST(Semantics, Pow) {
     EXPECT_EQ(sem::pow<T>(5, 0), 1);
     EXPECT_EQ(sem::pow<T>(-3, 0), 1);
     EXPECT_EQ(sem::pow<T>(0, 2), 0);
-    EXPECT_EQ(sem::pow<T>(0, -1), 0);  // GLSL: undefined; lobe: 0
-    EXPECT_EQ(sem::pow<T>(-2, 2), 4);  // integer exponent keeps its sign rule
+    EXPECT_EQ(sem::pow<T>(0, -1), 0); // GLSL: undefined; lobe: 0
+    EXPECT_EQ(sem::pow<T>(-2, 2), 4); // integer exponent keeps its sign rule
     EXPECT_EQ(sem::pow<T>(-2, 3), -8);
     EXPECT_EQ(sem::pow<T>(-2, T(0.5)), 0);
     EXPECT_NEAR(sem::pow<T>(2, T(0.5)), std::sqrt(T(2)), 1e-6);
@@ -61,7 +61,7 @@ TYPED_TEST(Semantics, InverseTrigClampsItsArgument) {
     EXPECT_EQ(sem::acos<T>(-2), std::acos(T(-1)));
     EXPECT_EQ(sem::asin<T>(2), std::asin(T(1)));
     EXPECT_EQ(sem::atan2<T>(0, 0), 0);
-    EXPECT_EQ(sem::atan2<T>(T(0), T(-0.0)), 0);  // std::atan2 gives pi here
+    EXPECT_EQ(sem::atan2<T>(T(0), T(-0.0)), 0); // std::atan2 gives pi here
     EXPECT_EQ(sem::atan2<T>(T(-0.0), T(-1)), std::atan2(T(-0.0), T(-1)));
 }
 
@@ -83,7 +83,7 @@ TYPED_TEST(Semantics, StepsAndFract) {
     EXPECT_EQ(sem::smoothstep<T>(0, 1, T(0.5)), T(0.5));
     EXPECT_EQ(sem::step<T>(1, 1), 1);
     EXPECT_EQ(sem::step<T>(1, T(0.999)), 0);
-    EXPECT_LT(sem::fract<T>(-std::numeric_limits<T>::denorm_min()), 1);  // x - floor(x) would round to 1
+    EXPECT_LT(sem::fract<T>(-std::numeric_limits<T>::denorm_min()), 1); // x - floor(x) would round to 1
     EXPECT_EQ(sem::fract<T>(T(-0.25)), T(0.75));
     EXPECT_EQ(sem::mod<T>(5, 0), 0);
     EXPECT_EQ(sem::mod<T>(-1, 3), 2);
@@ -104,7 +104,7 @@ TYPED_TEST(Semantics, NormalizeZeroAndTinyVectors) {
     EXPECT_NEAR(out[2], 0.8, 1e-6);
     T huge[3] = {std::numeric_limits<T>::max(), 0, 0};
     sem::normalize(huge, out, 3);
-    EXPECT_TRUE(std::isfinite(out[0]));  // dot overflows: defined as 0, never NaN
+    EXPECT_TRUE(std::isfinite(out[0])); // dot overflows: defined as 0, never NaN
 }
 
 TYPED_TEST(Semantics, GeometricOps) {
@@ -117,11 +117,11 @@ TYPED_TEST(Semantics, GeometricOps) {
     sem::cross(x, y, out);
     EXPECT_EQ(out[2], 1);
     T inc[3] = {T(0.8), T(-0.6), 0};
-    sem::refract(inc, n, T(1.5), out, 3);  // total internal reflection
+    sem::refract(inc, n, T(1.5), out, 3); // total internal reflection
     EXPECT_EQ(out[0], 0);
     EXPECT_EQ(out[1], 0);
     T nref[3] = {0, 1, 0};
-    sem::faceforward(n, y, nref, out, 3);  // dot(Nref, I) > 0 -> -N
+    sem::faceforward(n, y, nref, out, 3); // dot(Nref, I) > 0 -> -N
     EXPECT_EQ(out[1], -1);
 }
 
@@ -146,7 +146,8 @@ TEST(EvalOp, FloatPrecisionRoundsEveryResult) {
 TEST(EvalOp, VectorOpsSplatAndSwizzle) {
     Constant v{Type::Vec3, {1, 2, 3, 0}};
     int comps[3] = {2, 0, 0};
-    Constant s = eval_pure_op(Op::Swizzle, make_swizzle(comps, 3), Type::Vec3, std::span<const Constant>(&v, 1));
+    Constant s =
+        eval_pure_op(Op::Swizzle, make_swizzle(comps, 3), Type::Vec3, std::span<const Constant>(&v, 1));
     EXPECT_EQ(s.v[0], 3);
     EXPECT_EQ(s.v[1], 1);
     Constant pair[2] = {v, Constant{Type::Vec3, {0, 0, 0, 0}}};
@@ -156,5 +157,5 @@ TEST(EvalOp, VectorOpsSplatAndSwizzle) {
     EXPECT_FLOAT_EQ(static_cast<float>(len.v[0]), std::sqrt(14.0f));
 }
 
-}  // namespace
-}  // namespace lobe
+} // namespace
+} // namespace lobe

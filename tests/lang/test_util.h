@@ -46,4 +46,4 @@ inline std::string read_text(const std::filesystem::path& p) {
     return s.str();
 }
 
-}  // namespace lobe::test
+} // namespace lobe::test

@@ -20,7 +20,7 @@ namespace {
 namespace fs = std::filesystem;
 
 const fs::path kScenes = fs::path(LOBE_SOURCE_DIR) / "examples" / "scenes";
-constexpr int kWidth = 96;  // the reduced width; the height keeps the scene's aspect ratio
+constexpr int kWidth = 96; // the reduced width; the height keeps the scene's aspect ratio
 
 std::vector<std::string> scene_names() {
     std::vector<std::string> names;
@@ -65,7 +65,8 @@ Disc disc_of(const Scene& s, const Object& o, int w, int h) {
     };
     glm::vec3 centre = o.transform.translate;
     float radius = o.params.radius * std::abs(o.transform.scale.x);
-    glm::vec3 up = glm::normalize(glm::cross(glm::cross(s.camera.forward(), s.camera.up), s.camera.forward()));
+    glm::vec3 up =
+        glm::normalize(glm::cross(glm::cross(s.camera.forward(), s.camera.up), s.camera.forward()));
     glm::vec2 c = to_pixel(centre), e = to_pixel(centre + radius * up);
     return {c.x, c.y, glm::length(e - c)};
 }
@@ -81,7 +82,9 @@ std::vector<glm::vec3> pixels_in(const RenderResult& r, Disc d, float frac) {
     return out;
 }
 
-float luminance(glm::vec3 c) { return 0.2126f * c.x + 0.7152f * c.y + 0.0722f * c.z; }
+float luminance(glm::vec3 c) {
+    return 0.2126f * c.x + 0.7152f * c.y + 0.0722f * c.z;
+}
 float max_luminance(const std::vector<glm::vec3>& px) {
     float m = 0;
     for (auto c : px) m = std::max(m, luminance(c));
@@ -118,11 +121,14 @@ TEST_P(ExampleScene, RendersFiniteAndNotBlack) {
     for (int y = 0; y < img.height; ++y)
         for (int x = 0; x < img.width; ++x) {
             glm::vec3 c = img.at(x, y);
-            if (!std::isfinite(c.x) || !std::isfinite(c.y) || !std::isfinite(c.z)) ++non_finite;
-            else if (std::max({c.x, c.y, c.z}) > 0.02f && glm::length(c - bg) > 0.02f) ++lit;
+            if (!std::isfinite(c.x) || !std::isfinite(c.y) || !std::isfinite(c.z))
+                ++non_finite;
+            else if (std::max({c.x, c.y, c.z}) > 0.02f && glm::length(c - bg) > 0.02f)
+                ++lit;
         }
     EXPECT_EQ(non_finite, 0u) << name << ": pixels with NaN or Inf";
-    EXPECT_GT(lit, size_t(img.width) * size_t(img.height) / 50) << name << ": (almost) nothing but background";
+    EXPECT_GT(lit, size_t(img.width) * size_t(img.height) / 50)
+        << name << ": (almost) nothing but background";
     EXPECT_GT(r->result.stats.triangles, 0u);
 }
 
@@ -132,7 +138,8 @@ INSTANTIATE_TEST_SUITE_P(Examples, ExampleScene, ::testing::ValuesIn(scene_names
 TEST(Examples, TheDocumentedScenesExist) {
     std::vector<std::string> names = scene_names();
     std::set<std::string> have(names.begin(), names.end());
-    for (const char* n : {"shading_rates", "phong_vs_blinn", "three_lights", "lambert_sky", "obj_mesh", "materials"})
+    for (const char* n :
+         {"shading_rates", "phong_vs_blinn", "three_lights", "lambert_sky", "obj_mesh", "materials"})
         EXPECT_TRUE(have.count(n)) << "examples/scenes/" << n << ".json is missing";
 }
 
@@ -148,11 +155,15 @@ TEST(Examples, ShadingRatesGouraudMissesTheHighlight) {
     ASSERT_EQ(r.scene.shading_of(objs[1]), Shading::Gouraud);
     ASSERT_EQ(r.scene.shading_of(objs[2]), Shading::Phong);
     const auto& res = r.result;
-    float flat = max_luminance(pixels_in(res, disc_of(r.scene, objs[0], res.image.width, res.image.height), 1.0f));
-    float gouraud = max_luminance(pixels_in(res, disc_of(r.scene, objs[1], res.image.width, res.image.height), 1.0f));
-    float phong = max_luminance(pixels_in(res, disc_of(r.scene, objs[2], res.image.width, res.image.height), 1.0f));
+    float flat =
+        max_luminance(pixels_in(res, disc_of(r.scene, objs[0], res.image.width, res.image.height), 1.0f));
+    float gouraud =
+        max_luminance(pixels_in(res, disc_of(r.scene, objs[1], res.image.width, res.image.height), 1.0f));
+    float phong =
+        max_luminance(pixels_in(res, disc_of(r.scene, objs[2], res.image.width, res.image.height), 1.0f));
     EXPECT_GT(phong, 2.0f * gouraud) << "phong " << phong << ", gouraud " << gouraud;
-    EXPECT_GT(flat, 2.0f * gouraud) << "flat " << flat << ", gouraud " << gouraud;  // the facet's face normal is near H
+    EXPECT_GT(flat, 2.0f * gouraud) << "flat " << flat << ", gouraud "
+                                    << gouraud; // the facet's face normal is near H
 }
 
 // Blinn-Phong with Phong's exponent has a much larger highlight than with 4x the exponent; with 4x it
@@ -166,14 +177,16 @@ TEST(Examples, PhongVsBlinnHighlightSizes) {
         if (objs.empty()) return 0;
         int n = 0;
         for (auto c : pixels_in(res, disc_of(r.scene, *objs[0], res.image.width, res.image.height), 1.0f))
-            n += c.y > 0.15f;  // the diffuse green is at most 0.12/pi * 3 = 0.115
+            n += c.y > 0.15f; // the diffuse green is at most 0.12/pi * 3 = 0.115
         return n;
     };
-    int phong = highlight_pixels("phong_32"), blinn_4x = highlight_pixels("blinn_128"), blinn_1x = highlight_pixels("blinn_32");
+    int phong = highlight_pixels("phong_32"), blinn_4x = highlight_pixels("blinn_128"),
+        blinn_1x = highlight_pixels("blinn_32");
     EXPECT_GT(blinn_4x, 0);
     EXPECT_GT(blinn_1x, 2 * blinn_4x) << "blinn n=32 " << blinn_1x << ", blinn n=128 " << blinn_4x;
     EXPECT_GT(blinn_1x, phong) << "blinn n=32 " << blinn_1x << ", phong n=32 " << phong;
-    EXPECT_LT(std::abs(phong - blinn_4x), std::max(phong, blinn_4x)) << "phong " << phong << ", blinn n=128 " << blinn_4x;
+    EXPECT_LT(std::abs(phong - blinn_4x), std::max(phong, blinn_4x))
+        << "phong " << phong << ", blinn n=128 " << blinn_4x;
 }
 
 // Left sphere: uniform sky only, exactly rho * L_env everywhere; right: the same plus a spot, whose
@@ -183,8 +196,10 @@ TEST(Examples, LambertSkyIsUniform) {
     const auto& res = r.result;
     ASSERT_EQ(r.scene.objects.size(), 2u);
     glm::vec3 expected(0.8f * 0.3f, 0.8f * 0.4f, 0.8f * 0.55f);
-    auto left = pixels_in(res, disc_of(r.scene, r.scene.objects[0], res.image.width, res.image.height), 0.85f);
-    auto right = pixels_in(res, disc_of(r.scene, r.scene.objects[1], res.image.width, res.image.height), 0.85f);
+    auto left =
+        pixels_in(res, disc_of(r.scene, r.scene.objects[0], res.image.width, res.image.height), 0.85f);
+    auto right =
+        pixels_in(res, disc_of(r.scene, r.scene.objects[1], res.image.width, res.image.height), 0.85f);
     ASSERT_GT(left.size(), 50u);
     ASSERT_GT(right.size(), 50u);
     for (auto c : left) {
@@ -248,8 +263,8 @@ TEST(Examples, MaterialsRowShowsEveryMaterial) {
         for (auto c : px) s += c;
         return px.empty() ? s : s / float(px.size());
     };
-    glm::vec3 plastic = mean_of("plastic"), metal = mean_of("metal"), toon = mean_of("toon"), gooch = mean_of("gooch"),
-              steel = mean_of("steel");
+    glm::vec3 plastic = mean_of("plastic"), metal = mean_of("metal"), toon = mean_of("toon"),
+              gooch = mean_of("gooch"), steel = mean_of("steel");
     EXPECT_GT(plastic.x, 3.0f * plastic.y) << "red plastic";
     EXPECT_GT(metal.x, metal.z * 1.5f) << "gold";
     EXPECT_GT(metal.y, metal.z) << "gold";
@@ -259,5 +274,5 @@ TEST(Examples, MaterialsRowShowsEveryMaterial) {
     EXPECT_GT(steel.x + steel.y + steel.z, 0.0f);
 }
 
-}  // namespace
-}  // namespace lobe
+} // namespace
+} // namespace lobe

@@ -32,7 +32,7 @@ TEST(Analytic, LambertSphereShowsTheCosineAtEveryPixelCentre) {
         write_image(exr, rendered.image.width, rendered.image.height, rendered.image.rgb.data());
         ImageData back = read_image(exr);
         std::filesystem::remove(exr);
-        ASSERT_EQ(back.rgb, rendered.image.rgb);  // EXR keeps the floats
+        ASSERT_EQ(back.rgb, rendered.image.rgb); // EXR keeps the floats
         const raster::Framebuffer& img = rendered.image;
         int checked = 0;
         double worst = 0;
@@ -41,7 +41,7 @@ TEST(Analytic, LambertSphereShowsTheCosineAtEveryPixelCentre) {
                 double px, py;
                 pixel_to_plane(x, y, size, height, px, py);
                 double r2 = px * px + py * py;
-                if (r2 > 0.5) continue;  // the tessellated silhouette differs from the sphere's
+                if (r2 > 0.5) continue; // the tessellated silhouette differs from the sphere's
                 double nz = std::sqrt(1.0 - r2);
                 double want = std::max(0.0, px * std::sin(g) + nz * std::cos(g));
                 worst = std::max(worst, std::fabs(img.at(x, y).x - want));
@@ -74,7 +74,7 @@ TEST(Analytic, UniformEnvironmentGivesAlbedoTimesRadiance) {
     for (int y = 0; y < 64; ++y)
         for (int x = 0; x < 64; ++x) {
             glm::vec3 c = r.image.at(x, y);
-            if (c == glm::vec3(0.0f)) continue;  // background
+            if (c == glm::vec3(0.0f)) continue; // background
             ++covered;
             EXPECT_NEAR(c.x, 0.7 * 2.0, 2e-6);
             EXPECT_NEAR(c.y, 0.7 * 1.0, 2e-6);
@@ -89,7 +89,8 @@ TEST(Analytic, PointLightFollowsTheInverseSquareLaw) {
         std::ostringstream s;
         s << R"({ "image": { "width": 9, "height": 9 },
   "camera": { "type": "orthographic", "eye": [0, 0, 5], "target": [0, 0, 0], "height": 2 },
-  "lights": [ { "type": "point", "position": [0, 0, )" << d << R"(], "intensity": 10 } ],
+  "lights": [ { "type": "point", "position": [0, 0, )"
+          << d << R"(], "intensity": 10 } ],
   "materials": { "m": { "shader": "lambert", "params": { "kd": [1, 1, 1] } } },
   "objects": [ { "mesh": "plane", "size": 4, "material": "m", "transform": { "rotate": [90, 0, 0] } } ] })";
         RenderResult r = test::render_json(s.str());
@@ -97,5 +98,5 @@ TEST(Analytic, PointLightFollowsTheInverseSquareLaw) {
     }
 }
 
-}  // namespace
-}  // namespace lobe
+} // namespace
+} // namespace lobe

@@ -34,8 +34,9 @@ TEST(ShadingRates, FlatGivesOneColourPerFace) {
     flat.shading = Shading::Flat;
     RenderResult r = test::render_json(kGlossy, flat);
     std::set<std::tuple<float, float, float>> colours;
-    for (size_t i = 0; i < r.image.rgb.size(); i += 3) colours.insert({r.image.rgb[i], r.image.rgb[i + 1], r.image.rgb[i + 2]});
-    EXPECT_LE(colours.size(), 10u * 5u * 2u + 1u);  // at most one per triangle, plus the background
+    for (size_t i = 0; i < r.image.rgb.size(); i += 3)
+        colours.insert({r.image.rgb[i], r.image.rgb[i + 1], r.image.rgb[i + 2]});
+    EXPECT_LE(colours.size(), 10u * 5u * 2u + 1u); // at most one per triangle, plus the background
     EXPECT_GT(colours.size(), 10u);
 }
 
@@ -76,8 +77,10 @@ TEST(Determinism, ImagesAreBitIdenticalForAnyThreadCount) {
         Scene sc = parse_scene(scene, std::string(LOBE_SOURCE_DIR) + "/examples", "t.json");
         std::ostringstream diag;
         RenderResult r = render_scene(sc, "t.json", o, diag);
-        if (first.empty()) first = r.image.rgb;
-        else EXPECT_TRUE(r.image.rgb == first) << t << " threads";
+        if (first.empty())
+            first = r.image.rgb;
+        else
+            EXPECT_TRUE(r.image.rgb == first) << t << " threads";
         for (float v : r.image.rgb) ASSERT_TRUE(std::isfinite(v));
     }
 }
@@ -89,14 +92,15 @@ TEST(Lights, SpotIsDarkOutsideItsCone) {
   "materials": { "m": { "shader": "lambert", "params": { "kd": [1, 1, 1] } } },
   "objects": [ { "mesh": "plane", "size": 8, "material": "m" } ] })";
     RenderResult r = test::render_json(scene);
-    EXPECT_NEAR(r.image.at(32, 32).x, 4.0 / 4.0 / 3.14159265, 1e-4);  // below the light: I / d^2 / pi
-    EXPECT_EQ(r.image.at(2, 32).x, 0.0f);                               // far outside the cone
+    EXPECT_NEAR(r.image.at(32, 32).x, 4.0 / 4.0 / 3.14159265, 1e-4); // below the light: I / d^2 / pi
+    EXPECT_EQ(r.image.at(2, 32).x, 0.0f);                            // far outside the cone
 }
 
 TEST(Materials, SceneParametersAreCheckedAgainstTheMaterial) {
     auto error_of = [](const std::string& params, const std::string& shader = "blinn_phong") {
-        std::string json = R"({ "camera": { "eye": [0, 0, 5] }, "lights": [], "materials": { "m": { "shader": ")" + shader + R"(", "params": )" + params +
-                           R"( } }, "objects": [ { "mesh": "sphere", "material": "m" } ] })";
+        std::string json =
+            R"({ "camera": { "eye": [0, 0, 5] }, "lights": [], "materials": { "m": { "shader": ")" + shader +
+            R"(", "params": )" + params + R"( } }, "objects": [ { "mesh": "sphere", "material": "m" } ] })";
         try {
             Scene s = parse_scene(json, LOBE_SOURCE_DIR, "s.json");
             std::ostringstream diag;
@@ -106,18 +110,20 @@ TEST(Materials, SceneParametersAreCheckedAgainstTheMaterial) {
         }
         return std::string("no error");
     };
-    EXPECT_EQ(error_of(R"({ "shinyness": 3 })"),
-              "s.json: error: /materials/m/params/shinyness: material 'blinn_phong' has no parameter 'shinyness'; did you "
-              "mean 'shininess'? (parameters: kd, ks, shininess)");
-    EXPECT_EQ(error_of(R"({ "shininess": 20000 })"),
-              "s.json: error: /materials/m/params/shininess: 20000 is outside the range [1.0, 10000.0] (parameter "
-              "'shininess' of material 'blinn_phong' is float)");
-    EXPECT_EQ(error_of(R"({ "kd": 0.5 })"),
-              "s.json: error: /materials/m/params/kd: expected an array of 3 numbers (write [x, x, x] for a grey) "
-              "(parameter 'kd' of material 'blinn_phong' is vec3)");
-    EXPECT_EQ(error_of(R"({})", "blin_phong"),
-              "s.json: error: /materials/m/shader: no stdlib material named 'blin_phong'; did you mean 'blinn_phong'?");
+    EXPECT_EQ(error_of(R"({ "shinyness": 3 })"), "s.json: error: /materials/m/params/shinyness: material "
+                                                 "'blinn_phong' has no parameter 'shinyness'; did you "
+                                                 "mean 'shininess'? (parameters: kd, ks, shininess)");
+    EXPECT_EQ(
+        error_of(R"({ "shininess": 20000 })"),
+        "s.json: error: /materials/m/params/shininess: 20000 is outside the range [1.0, 10000.0] (parameter "
+        "'shininess' of material 'blinn_phong' is float)");
+    EXPECT_EQ(
+        error_of(R"({ "kd": 0.5 })"),
+        "s.json: error: /materials/m/params/kd: expected an array of 3 numbers (write [x, x, x] for a grey) "
+        "(parameter 'kd' of material 'blinn_phong' is vec3)");
+    EXPECT_EQ(error_of(R"({})", "blin_phong"), "s.json: error: /materials/m/shader: no stdlib material named "
+                                               "'blin_phong'; did you mean 'blinn_phong'?");
 }
 
-}  // namespace
-}  // namespace lobe
+} // namespace
+} // namespace lobe

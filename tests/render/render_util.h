@@ -21,11 +21,14 @@ inline RenderResult render_json(const std::string& json, RenderOptions opts = {}
 // the view `height` world units tall, lit by one directional light of intensity pi coming from
 // angle `gamma` (radians) around the y axis: L = (sin g, 0, cos g).
 inline std::string lambert_sphere_scene(int size, double height, double gamma, int samples, int segments,
-                                        const std::string& extra_lights = "", const std::string& kd = "[1, 1, 1]") {
+                                        const std::string& extra_lights = "",
+                                        const std::string& kd = "[1, 1, 1]") {
     std::ostringstream s;
     s.precision(17);
-    s << R"({ "image": { "width": )" << size << R"(, "height": )" << size << R"(, "samples": )" << samples << R"( },
-  "camera": { "type": "orthographic", "eye": [0, 0, 5], "target": [0, 0, 0], "up": [0, 1, 0], "height": )" << height << R"( },
+    s << R"({ "image": { "width": )" << size << R"(, "height": )" << size << R"(, "samples": )" << samples
+      << R"( },
+  "camera": { "type": "orthographic", "eye": [0, 0, 5], "target": [0, 0, 0], "up": [0, 1, 0], "height": )"
+      << height << R"( },
   "lights": [ )";
     if (extra_lights.empty())
         s << R"({ "type": "directional", "direction": [)" << -std::sin(gamma) << ", 0, " << -std::cos(gamma)
@@ -33,9 +36,11 @@ inline std::string lambert_sphere_scene(int size, double height, double gamma, i
     else
         s << extra_lights;
     s << R"( ],
-  "materials": { "m": { "shader": "lambert", "params": { "kd": )" << kd << R"( } } },
-  "objects": [ { "mesh": "sphere", "segments": )" << segments << R"(, "rings": )" << segments / 2 << R"(, "material": "m" } ] })";
+  "materials": { "m": { "shader": "lambert", "params": { "kd": )"
+      << kd << R"( } } },
+  "objects": [ { "mesh": "sphere", "segments": )"
+      << segments << R"(, "rings": )" << segments / 2 << R"(, "material": "m" } ] })";
     return s.str();
 }
 
-}  // namespace lobe::test
+} // namespace lobe::test

@@ -11,7 +11,8 @@ namespace {
 
 bool has_op(const Module& m, Op op) {
     bool found = false;
-    for (const auto& f : m.functions) for_each_inst(f.body, [&](const Inst& i) { found = found || i.op == op; });
+    for (const auto& f : m.functions)
+        for_each_inst(f.body, [&](const Inst& i) { found = found || i.op == op; });
     return found;
 }
 
@@ -24,8 +25,8 @@ CompiledMaterial compile_in(const std::string& json, const std::string& key = "m
 }
 
 std::string scene_with(const std::string& lights, const std::string& material) {
-    return R"({ "camera": { "eye": [0, 0, 4] }, "lights": [ )" + lights + R"( ], "materials": { "m": )" + material +
-           R"( }, "objects": [ { "mesh": "sphere", "material": "m" } ] })";
+    return R"({ "camera": { "eye": [0, 0, 4] }, "lights": [ )" + lights + R"( ], "materials": { "m": )" +
+           material + R"( }, "objects": [ { "mesh": "sphere", "material": "m" } ] })";
 }
 
 TEST(Specialize, ZeroSpecularAndOneDirectionalLightLeaveOnlyLambert) {
@@ -39,30 +40,35 @@ TEST(Specialize, ZeroSpecularAndOneDirectionalLightLeaveOnlyLambert) {
 }
 
 TEST(Specialize, NoDirectLightsRemoveTheLightLoop) {
-    auto m = compile_in(scene_with(R"({ "type": "ambient", "color": [0.1, 0.2, 0.3] })", R"({ "shader": "phong_classic" })"));
+    auto m = compile_in(
+        scene_with(R"({ "type": "ambient", "color": [0.1, 0.2, 0.3] })", R"({ "shader": "phong_classic" })"));
     EXPECT_FALSE(has_op(m.module, Op::ForeachLight));
     EXPECT_FALSE(has_op(m.module, Op::LightField));
-    EXPECT_TRUE(globals_read(m.module).empty()) << print_module(m.module);  // ka * ambient is a constant
+    EXPECT_TRUE(globals_read(m.module).empty()) << print_module(m.module); // ka * ambient is a constant
 }
 
 TEST(Specialize, EnvironmentOnlyKeepsTheIntegralAndNothingElse) {
-    auto m = compile_in(scene_with(R"({ "type": "environment", "intensity": 1 })", R"({ "shader": "lambert" })"));
+    auto m =
+        compile_in(scene_with(R"({ "type": "environment", "intensity": 1 })", R"({ "shader": "lambert" })"));
     EXPECT_TRUE(has_op(m.module, Op::Loop));
     EXPECT_FALSE(has_op(m.module, Op::ForeachLight));
 }
 
 TEST(Specialize, PointAndSpotLightsComputeOnlyWhatTheyNeed) {
-    auto m = compile_in(scene_with(R"({ "type": "directional", "direction": [0, 0, -1] })", R"({ "shader": "lambert" })"));
-    EXPECT_FALSE(has_op(m.module, Op::Length));  // a directional light has no distance to compute
+    auto m = compile_in(
+        scene_with(R"({ "type": "directional", "direction": [0, 0, -1] })", R"({ "shader": "lambert" })"));
+    EXPECT_FALSE(has_op(m.module, Op::Length)); // a directional light has no distance to compute
     EXPECT_FALSE(has_op(m.module, Op::Smoothstep));
-    auto s = compile_in(scene_with(R"({ "type": "spot", "position": [0, 3, 0], "direction": [0, -1, 0] })", R"({ "shader": "lambert" })"));
+    auto s = compile_in(scene_with(R"({ "type": "spot", "position": [0, 3, 0], "direction": [0, -1, 0] })",
+                                   R"({ "shader": "lambert" })"));
     EXPECT_TRUE(has_op(s.module, Op::Smoothstep));
 }
 
 // Every example scene: the specialized render equals the generic one bit for bit.
 TEST(Specialize, ExampleScenesRenderIdenticallyWithAndWithout) {
     int scenes = 0;
-    for (const auto& e : std::filesystem::directory_iterator(std::filesystem::path(LOBE_SOURCE_DIR) / "examples" / "scenes")) {
+    for (const auto& e : std::filesystem::directory_iterator(std::filesystem::path(LOBE_SOURCE_DIR) /
+                                                             "examples" / "scenes")) {
         if (e.path().extension() != ".json") continue;
         SCOPED_TRACE(e.path().filename().string());
         Scene scene = load_scene(e.path());
@@ -78,5 +84,5 @@ TEST(Specialize, ExampleScenesRenderIdenticallyWithAndWithout) {
     EXPECT_GE(scenes, 1);
 }
 
-}  // namespace
-}  // namespace lobe
+} // namespace
+} // namespace lobe

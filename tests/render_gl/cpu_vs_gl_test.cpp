@@ -12,7 +12,9 @@
 namespace lobe {
 namespace {
 
-ImageData to_image(const raster::Framebuffer& f) { return {f.width, f.height, f.rgb}; }
+ImageData to_image(const raster::Framebuffer& f) {
+    return {f.width, f.height, f.rgb};
+}
 
 void expect_same_picture(const Scene& scene, const std::string& name, RenderOptions o) {
     std::ostringstream diag;
@@ -30,7 +32,8 @@ void expect_same_picture(const Scene& scene, const std::string& name, RenderOpti
 
 TEST(CpuVsGl, EveryExampleScene) {
     int n = 0;
-    for (const auto& e : std::filesystem::directory_iterator(std::filesystem::path(LOBE_SOURCE_DIR) / "examples" / "scenes")) {
+    for (const auto& e : std::filesystem::directory_iterator(std::filesystem::path(LOBE_SOURCE_DIR) /
+                                                             "examples" / "scenes")) {
         if (e.path().extension() != ".json") continue;
         SCOPED_TRACE(e.path().filename().string());
         Scene scene = load_scene(e.path());
@@ -44,21 +47,25 @@ TEST(CpuVsGl, EveryExampleScene) {
     EXPECT_GE(n, 5);
 }
 
-std::string test_scene(const std::string& material, const std::string& params = "{}", const std::string& shading = "phong") {
+std::string test_scene(const std::string& material, const std::string& params = "{}",
+                       const std::string& shading = "phong") {
     return R"({ "image": { "width": 128, "height": 96, "samples": 4, "background": [0.1, 0.1, 0.1] },
   "camera": { "eye": [0, 0.5, 3.5], "target": [0, 0, 0], "fov": 40 },
-  "shading": ")" + shading + R"(",
+  "shading": ")" +
+           shading + R"(",
   "lights": [ { "type": "directional", "direction": [-1, -0.5, -1], "intensity": 2 },
               { "type": "point", "position": [2, 2, 2], "color": [1, 0.8, 0.6], "intensity": 15 },
               { "type": "spot", "position": [-2, 3, 1], "direction": [1, -1.5, -0.5], "angle": 35, "intensity": 20 },
               { "type": "ambient", "color": [0.03, 0.03, 0.03] } ],
-  "materials": { "m": { "shader": ")" + material + R"(", "params": )" + params + R"( } },
+  "materials": { "m": { "shader": ")" +
+           material + R"(", "params": )" + params + R"( } },
   "objects": [ { "mesh": "sphere", "segments": 48, "rings": 24, "material": "m" },
                { "mesh": "torus", "material": "m", "transform": { "translate": [0, -0.9, 0], "scale": 1.2 } } ] })";
 }
 
 TEST(CpuVsGl, EveryStdlibMaterialAtEveryRate) {
-    for (const char* m : {"lambert", "phong", "phong_normalized", "blinn_phong", "blinn_phong_exact", "phong_classic"})
+    for (const char* m :
+         {"lambert", "phong", "phong_normalized", "blinn_phong", "blinn_phong_exact", "phong_classic"})
         for (const char* rate : {"phong", "gouraud", "flat"}) {
             SCOPED_TRACE(std::string(m) + " " + rate);
             Scene s = parse_scene(test_scene(m, "{}", rate), LOBE_SOURCE_DIR, "t.json");
@@ -68,7 +75,8 @@ TEST(CpuVsGl, EveryStdlibMaterialAtEveryRate) {
 
 TEST(CpuVsGl, GenericShadersToo) {
     // --no-specialize: parameters as uniforms and the light loop over the uniform array
-    Scene s = parse_scene(test_scene("phong_classic", R"({ "ks": [0.3, 0.3, 0.3], "n": 20 })"), LOBE_SOURCE_DIR, "t.json");
+    Scene s = parse_scene(test_scene("phong_classic", R"({ "ks": [0.3, 0.3, 0.3], "n": 20 })"),
+                          LOBE_SOURCE_DIR, "t.json");
     RenderOptions o;
     o.specialize = false;
     expect_same_picture(s, "phong_classic generic", o);
@@ -88,5 +96,5 @@ TEST(CpuVsGl, HardCasesAtRunTime) {
     expect_same_picture(s, "hard cases", {});
 }
 
-}  // namespace
-}  // namespace lobe
+} // namespace
+} // namespace lobe
