@@ -88,7 +88,8 @@ void shade_lanes(interp::Frame& f, const FrameConsts& fc, const Lanes& in, float
     }
     auto put = [&](GlobalId g, int comps, const float* const* src) {
         for (int c = 0; c < comps; ++c)
-            if (float* d = f.global(g, c)) std::memcpy(d, src[c], sizeof(float) * n);
+            if (float* d = f.global(g, c); d && src[c]) // src is null when the program does not read it
+                std::memcpy(d, src[c], sizeof(float) * n);
     };
     put(GlobalId::P, 3, in.P);
     put(GlobalId::N, 3, in.N);
@@ -131,7 +132,8 @@ struct Draw {
     std::vector<glm::vec4> clip;
     std::vector<float> vary;
     int nvary = 0;
-    int oP = -1, oN = -1, oUV = -1, oT = -1, oC = -1; // varying offsets
+    int oP = -1, oN = -1, oUV = -1, oT = -1, oC = -1; // varying offsets (-1: not interpolated)
+    bool need_ng = false;                             // the program reads Ng
     std::vector<uint32_t> indices;
     std::vector<glm::vec3> face_normal; // per triangle, unit (zero for degenerate triangles)
     std::vector<glm::vec3> face_color;  // flat shading: per triangle
@@ -221,19 +223,25 @@ RenderResult render_scene(const Scene& scene, const std::string& scene_name, con
         const bool has_uv = !mesh.uvs.empty(), has_tan = !mesh.tangents.empty();
 
         if (d.shading == Shading::Phong) {
-            // varyings: what the program reads (P also for V and lights; N also for T and B)
+            // varyings: only what the program reads (P also for V and lights; N also for T and B)
             bool need_t = needs(GlobalId::T) || needs(GlobalId::B);
+            bool need_p =
+                native || needs(GlobalId::P) || (needs(GlobalId::V) && !fc.ortho) || prog.uses_lights;
+            bool need_n = native || needs(GlobalId::N) || need_t;
+            d.need_ng = !native && needs(GlobalId::Ng);
             int o = 0;
-            d.oP = o, o += 3;
-            d.oN = o, o += 3;
+            if (need_p) d.oP = o, o += 3;
+            if (need_n) d.oN = o, o += 3;
             if (has_uv && needs(GlobalId::UV)) d.oUV = o, o += 2;
             if (has_tan && need_t) d.oT = o, o += 4;
             d.nvary = o;
             d.vary.resize(nv * static_cast<size_t>(o));
             for (size_t v = 0; v < nv; ++v) {
                 float* p = &d.vary[v * static_cast<size_t>(o)];
-                for (int c = 0; c < 3; ++c)
-                    p[d.oP + c] = mesh.positions[v][c], p[d.oN + c] = mesh.normals[v][c];
+                for (int c = 0; c < 3; ++c) {
+                    if (d.oP >= 0) p[d.oP + c] = mesh.positions[v][c];
+                    if (d.oN >= 0) p[d.oN + c] = mesh.normals[v][c];
+                }
                 if (d.oUV >= 0) p[d.oUV] = mesh.uvs[v].x, p[d.oUV + 1] = mesh.uvs[v].y;
                 if (d.oT >= 0)
                     for (int c = 0; c < 4; ++c) p[d.oT + c] = mesh.tangents[v][c];
@@ -305,16 +313,27 @@ RenderResult render_scene(const Scene& scene, const std::string& scene_name, con
                 const int n = b.count;
                 float* N[3] = {s.buf[0], s.buf[1], s.buf[2]};
                 float* Ng[3] = {s.buf[13], s.buf[14], s.buf[15]};
-                for (int i = 0; i < n; ++i) {
-                    float raw[3] = {b.vary[dd.oN][i], b.vary[dd.oN + 1][i], b.vary[dd.oN + 2][i]}, u[3];
-                    sem::normalize(raw, u, 3);
-                    const glm::vec3& fn = dd.face_normal[b.prim[i]];
-                    float sign = b.front_facing[i] ? 1.0f : -1.0f; // two-sided: turn toward the viewer
-                    for (int c = 0; c < 3; ++c) N[c][i] = sign * u[c], Ng[c][i] = sign * fn[c];
-                }
+                // two-sided: N and Ng turned toward the viewer on back faces
+                if (dd.oN >= 0)
+                    for (int i = 0; i < n; ++i) {
+                        float raw[3] = {b.vary[dd.oN][i], b.vary[dd.oN + 1][i], b.vary[dd.oN + 2][i]}, u[3];
+                        sem::normalize(raw, u, 3);
+                        float sign = b.front_facing[i] ? 1.0f : -1.0f;
+                        for (int c = 0; c < 3; ++c) N[c][i] = sign * u[c];
+                    }
+                if (dd.need_ng)
+                    for (int i = 0; i < n; ++i) {
+                        const glm::vec3& fn = dd.face_normal[b.prim[i]];
+                        float sign = b.front_facing[i] ? 1.0f : -1.0f;
+                        for (int c = 0; c < 3; ++c) Ng[c][i] = sign * fn[c];
+                    }
                 Lanes in;
                 in.count = n;
-                for (int c = 0; c < 3; ++c) in.P[c] = b.vary[dd.oP + c], in.N[c] = N[c], in.Ng[c] = Ng[c];
+                for (int c = 0; c < 3; ++c) {
+                    in.P[c] = dd.oP >= 0 ? b.vary[dd.oP + c] : nullptr;
+                    in.N[c] = dd.oN >= 0 ? N[c] : nullptr;
+                    in.Ng[c] = dd.need_ng ? Ng[c] : nullptr;
+                }
                 if (dd.oUV >= 0) in.uv[0] = b.vary[dd.oUV], in.uv[1] = b.vary[dd.oUV + 1];
                 if (dd.oT >= 0)
                     for (int c = 0; c < 4; ++c) in.tangent[c] = b.vary[dd.oT + c];
