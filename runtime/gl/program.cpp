@@ -6,6 +6,7 @@
 #include <EGL/egl.h>
 
 #include <chrono>
+#include <functional>
 #include <utility>
 
 namespace lobe::gl {
@@ -81,19 +82,16 @@ bool Program::compiles(ShaderStage stage, std::string_view source, std::string* 
     return ok == GL_TRUE;
 }
 
-Program Program::from_source(std::string_view vertex, std::string_view fragment) {
-    Program result;
-    if (!Context::get(&result.log_)) return result;
+// Compiles both stages with `load(shader, stage index)` (source text or SPIR-V), collects their logs
+// and links them into `result`.
+void Program::build(Program& result, const std::function<void(unsigned, int)>& load,
+                    const char* silent_failure) {
     const auto start = std::chrono::steady_clock::now();
     bool compiled = true;
     GLuint shaders[2] = {glCreateShader(GL_VERTEX_SHADER), glCreateShader(GL_FRAGMENT_SHADER)};
-    const std::string_view sources[2] = {vertex, fragment};
     const char* titles[2] = {"vertex shader", "fragment shader"};
     for (int i = 0; i < 2; ++i) {
-        const GLchar* text = sources[i].data();
-        const GLint length = GLint(sources[i].size());
-        glShaderSource(shaders[i], 1, &text, &length);
-        glCompileShader(shaders[i]);
+        load(shaders[i], i);
         GLint ok = GL_FALSE;
         glGetShaderiv(shaders[i], GL_COMPILE_STATUS, &ok);
         append_section(result.log_, titles[i], shader_log(shaders[i]));
@@ -102,10 +100,25 @@ Program Program::from_source(std::string_view vertex, std::string_view fragment)
     if (compiled)
         result.id_ = link(shaders[0], shaders[1], result.log_);
     else if (result.log_.empty())
-        result.log_ = "compile failed without a message";
+        result.log_ = silent_failure;
     glDeleteShader(shaders[0]);
     glDeleteShader(shaders[1]);
     result.compile_link_ms_ = elapsed_ms(start);
+}
+
+Program Program::from_source(std::string_view vertex, std::string_view fragment) {
+    Program result;
+    if (!Context::get(&result.log_)) return result;
+    const std::string_view sources[2] = {vertex, fragment};
+    build(
+        result,
+        [&](GLuint shader, int i) {
+            const GLchar* text = sources[i].data();
+            const GLint length = GLint(sources[i].size());
+            glShaderSource(shader, 1, &text, &length);
+            glCompileShader(shader);
+        },
+        "compile failed without a message");
     return result;
 }
 
@@ -120,27 +133,15 @@ Program Program::from_spirv(std::span<const uint32_t> vertex, std::span<const ui
         result.log_ = "GL_ARB_gl_spirv is not available";
         return result;
     }
-    const auto start = std::chrono::steady_clock::now();
-    bool compiled = true;
-    GLuint shaders[2] = {glCreateShader(GL_VERTEX_SHADER), glCreateShader(GL_FRAGMENT_SHADER)};
     const std::span<const uint32_t> modules[2] = {vertex, fragment};
-    const char* titles[2] = {"vertex shader", "fragment shader"};
-    for (int i = 0; i < 2; ++i) {
-        glShaderBinary(1, &shaders[i], GL_SHADER_BINARY_FORMAT_SPIR_V_ARB, modules[i].data(),
-                       GLsizei(modules[i].size_bytes()));
-        specialize(shaders[i], "main", 0, nullptr, nullptr);
-        GLint ok = GL_FALSE;
-        glGetShaderiv(shaders[i], GL_COMPILE_STATUS, &ok);
-        append_section(result.log_, titles[i], shader_log(shaders[i]));
-        compiled = compiled && ok;
-    }
-    if (compiled)
-        result.id_ = link(shaders[0], shaders[1], result.log_);
-    else if (result.log_.empty())
-        result.log_ = "SPIR-V specialization failed without a message";
-    glDeleteShader(shaders[0]);
-    glDeleteShader(shaders[1]);
-    result.compile_link_ms_ = elapsed_ms(start);
+    build(
+        result,
+        [&](GLuint shader, int i) {
+            glShaderBinary(1, &shader, GL_SHADER_BINARY_FORMAT_SPIR_V_ARB, modules[i].data(),
+                           GLsizei(modules[i].size_bytes()));
+            specialize(shader, "main", 0, nullptr, nullptr);
+        },
+        "SPIR-V specialization failed without a message");
     return result;
 }
 

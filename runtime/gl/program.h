@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <span>
+#include <functional>
 #include <string>
 #include <string_view>
 
@@ -43,6 +44,8 @@ class Program {
     void count_draw() const { ++draws_; } // called by draw()
 
   private:
+    static void build(Program& result, const std::function<void(unsigned, int)>& load,
+                      const char* silent_failure);
     uint32_t id_ = 0;
     std::string log_;
     double compile_link_ms_ = 0.0;
