@@ -40,13 +40,12 @@ int main(int argc, char** argv) {
     std::ostringstream diag;
     RenderOptions opts;
     opts.threads = threads;
-    raster::Rasterizer rasterizer;
-    opts.rasterizer = &rasterizer;
     GlRenderResult gl = render_scene_gl(scene, "bench.json", opts, diag, runs); // first draw + `runs` redraws
     std::vector<double> cpu;
-    render_scene(scene, "bench.json", opts, diag); // warm-up
-    for (int r = 0; r < runs; ++r)
-        cpu.push_back(render_scene(scene, "bench.json", opts, diag).stats.frame.total_ms);
+    SceneRenderer renderer(scene, "bench.json", opts, diag); // prepared once, like the GL program
+    raster::Framebuffer fb;
+    renderer.render(fb); // warm-up
+    for (int r = 0; r < runs; ++r) cpu.push_back(renderer.render(fb).frame.total_ms);
     const std::vector<double>& gl_frames = gl.gl.redraw_ms;
     std::printf(
         "scene: 1920x1080, %zu triangles, 3 lights, blinn_phong; %d threads (LP_NUM_THREADS=%d); %d runs\n",

@@ -81,32 +81,33 @@ int main(int argc, char** argv) {
     Scene scene = parse_scene(scene_json(width, height, segments), LOBE_SOURCE_DIR, "bench.json");
     RenderOptions opts;
     opts.threads = threads;
-    raster::Rasterizer rasterizer; // reused: frames after the first pay no allocation
-    opts.rasterizer = &rasterizer;
     std::ostringstream diag;
     NativeShader native = [&](const ShadingGlobals& g, float* const rgb[3]) {
         blinn_phong_cpp(scene, g, rgb);
     };
 
     // warm-up (page faults, first allocations), then interleaved runs
-    RenderResult a = render_scene(scene, "bench.json", opts, diag);
-    RenderResult b = render_scene(scene, "bench.json", opts, diag, &native);
+    // each prepared once, then frames drawn into reused framebuffers
+    SceneRenderer ri(scene, "bench.json", opts, diag), rc(scene, "bench.json", opts, diag, &native);
+    raster::Framebuffer fi, fc;
+    RenderStats a = ri.render(fi);
+    rc.render(fc);
     double max_diff = 0;
-    for (size_t k = 0; k < a.image.rgb.size(); ++k)
-        max_diff = std::max<double>(max_diff, std::fabs(a.image.rgb[k] - b.image.rgb[k]));
+    for (size_t k = 0; k < fi.rgb.size(); ++k)
+        max_diff = std::max<double>(max_diff, std::fabs(fi.rgb[k] - fc.rgb[k]));
     std::vector<double> t_interp, t_cpp, s_interp, s_cpp;
     for (int r = 0; r < runs; ++r) {
-        RenderResult ri = render_scene(scene, "bench.json", opts, diag);
-        RenderResult rc = render_scene(scene, "bench.json", opts, diag, &native);
-        t_interp.push_back(ri.stats.frame.total_ms);
-        t_cpp.push_back(rc.stats.frame.total_ms);
-        s_interp.push_back(ri.stats.frame.shade_ms);
-        s_cpp.push_back(rc.stats.frame.shade_ms);
+        RenderStats si = ri.render(fi);
+        RenderStats sc = rc.render(fc);
+        t_interp.push_back(si.frame.total_ms);
+        t_cpp.push_back(sc.frame.total_ms);
+        s_interp.push_back(si.frame.shade_ms);
+        s_cpp.push_back(sc.frame.shade_ms);
     }
     std::printf("scene: %dx%d, %zu triangles, 3 point lights, blinn_phong; %llu samples shaded; %d threads; "
                 "%d runs\n",
-                width, height, a.stats.triangles,
-                static_cast<unsigned long long>(a.stats.frame.samples_shaded), a.stats.frame.threads, runs);
+                width, height, a.triangles, static_cast<unsigned long long>(a.frame.samples_shaded),
+                a.frame.threads, runs);
     std::printf("max |interpreted - C++| over the image: %g\n", max_diff);
     std::printf("frame (raster + shade + resolve), median: interpreted %.1f ms, C++ %.1f ms, ratio %.3f\n",
                 median(t_interp), median(t_cpp), median(t_interp) / median(t_cpp));

@@ -19,10 +19,12 @@ static double median(std::vector<double> v) {
 
 int main(int argc, char** argv) {
     int runs = 7, threads = 0;
+    std::string only; // "specialized" or "generic": draw only those frames (for profiling)
     for (int i = 1; i + 1 < argc; i += 2) {
         std::string a = argv[i];
         if (a == "--runs") runs = std::atoi(argv[i + 1]);
         if (a == "--threads") threads = std::atoi(argv[i + 1]);
+        if (a == "--only") only = argv[i + 1];
     }
     const std::string json = R"({ "image": { "width": 1920, "height": 1080 },
   "camera": { "eye": [0, 0.6, 3.2], "target": [0, 0, 0], "fov": 45 },
@@ -34,24 +36,24 @@ int main(int argc, char** argv) {
     std::ostringstream diag;
     RenderOptions spec, gen;
     spec.threads = gen.threads = threads;
-    raster::Rasterizer rs, rg; // one each, reused: frames after the first pay no allocation
-    spec.rasterizer = &rs;
-    gen.rasterizer = &rg;
     gen.specialize = false;
-    RenderResult a = render_scene(scene, "bench.json", spec, diag);
-    RenderResult b = render_scene(scene, "bench.json", gen, diag);
-    bool same = a.image.rgb == b.image.rgb;
+    // prepared once each, then frames drawn into reused framebuffers (as an interactive viewer would)
+    SceneRenderer rs(scene, "bench.json", spec, diag), rg(scene, "bench.json", gen, diag);
+    raster::Framebuffer fs, fg;
+    RenderStats a = rs.render(fs); // warm-up
+    rg.render(fg);
+    bool same = fs.rgb == fg.rgb;
     std::vector<double> ts, tg, ss, sg;
     for (int r = 0; r < runs; ++r) {
-        RenderResult x = render_scene(scene, "bench.json", spec, diag);
-        RenderResult y = render_scene(scene, "bench.json", gen, diag);
-        ts.push_back(x.stats.frame.total_ms), tg.push_back(y.stats.frame.total_ms);
-        ss.push_back(x.stats.frame.shade_ms), sg.push_back(y.stats.frame.shade_ms);
+        RenderStats x = only == "generic" ? a : rs.render(fs);
+        RenderStats y = only == "specialized" ? a : rg.render(fg);
+        ts.push_back(x.frame.total_ms), tg.push_back(y.frame.total_ms);
+        ss.push_back(x.frame.shade_ms), sg.push_back(y.frame.shade_ms);
     }
     std::printf(
         "phong_classic, ks = 0, one directional light, 1920x1080, %llu samples, %d threads, %d runs\n",
-        static_cast<unsigned long long>(a.stats.frame.samples_shaded), a.stats.frame.threads, runs);
-    for (const auto& line : a.stats.explain) std::printf("  %s\n", line.c_str());
+        static_cast<unsigned long long>(a.frame.samples_shaded), a.frame.threads, runs);
+    for (const auto& line : a.explain) std::printf("  %s\n", line.c_str());
     std::printf("pixels identical: %s\n", same ? "yes" : "NO");
     std::printf("frame, median: generic %.1f ms, specialized %.1f ms, speedup %.2fx\n", median(tg),
                 median(ts), median(tg) / median(ts));

@@ -153,20 +153,29 @@ void Frame::exec(uint32_t begin, uint32_t end, uint32_t* mask, int depth, LoopSt
 
 namespace {
 
-// Per-lane geometric ops on N-component vectors, through the shared semantics.
+// Per-lane geometric ops on N-component vectors, through the shared semantics. Absent operands
+// read zeros and absent outputs go to a scratch lane array, so the loop has no branches and
+// vectorizes.
+alignas(64) const float kZeroLanes[kLanes] = {};
+alignas(64) thread_local float tDiscard[kLanes];
+
 template <int N, class F>
-void lanes_vec(int n, const std::array<const float*, 4>& a, const std::array<const float*, 4>& b,
+void lanes_vec(int count, const std::array<const float*, 4>& a, const std::array<const float*, 4>& b,
                const std::array<const float*, 4>& c, const std::array<float*, 4>& o, F f) {
+    const float *A[4], *B[4], *C[4];
+    float* O[4];
+    for (int k = 0; k < 4; ++k) {
+        A[k] = a[k] ? a[k] : kZeroLanes;
+        B[k] = b[k] ? b[k] : kZeroLanes;
+        C[k] = c[k] ? c[k] : kZeroLanes;
+        O[k] = o[k] ? o[k] : tDiscard;
+    }
+    const int n = count; // a local copy: the stores below cannot alias it
     for (int i = 0; i < n; ++i) {
         float x[4] = {}, y[4] = {}, z[4] = {}, r[4] = {};
-        for (int k = 0; k < N; ++k) {
-            x[k] = a[k] ? a[k][i] : 0.0f;
-            y[k] = b[k] ? b[k][i] : 0.0f;
-            z[k] = c[k] ? c[k][i] : 0.0f;
-        }
+        for (int k = 0; k < N; ++k) x[k] = A[k][i], y[k] = B[k][i], z[k] = C[k][i];
         f(x, y, z, r);
-        for (int k = 0; k < 4; ++k)
-            if (o[k]) o[k][i] = r[k];
+        for (int k = 0; k < 4; ++k) O[k][i] = r[k];
     }
 }
 
@@ -181,7 +190,10 @@ void Frame::compute(const Instr& in) {
     auto dst = [&](int c) -> float* { return S(in.dst[c]); };
 
     // componentwise float ops: one loop per component
+    // Each kernel copies n into a local: with -fno-strict-aliasing a store through o[] could otherwise
+    // alias the captured count, which would keep the loop from vectorizing.
     auto cw1 = [&](auto f) {
+        const int n = n_;
         for (int c = 0; c < w; ++c) {
             float* o = dst(c);
             const float* a = src(0, c);
@@ -189,6 +201,7 @@ void Frame::compute(const Instr& in) {
         }
     };
     auto cw2 = [&](auto f) {
+        const int n = n_;
         for (int c = 0; c < w; ++c) {
             float* o = dst(c);
             const float *a = src(0, c), *b = src(1, c);
@@ -196,6 +209,7 @@ void Frame::compute(const Instr& in) {
         }
     };
     auto cw3 = [&](auto f) {
+        const int n = n_;
         for (int c = 0; c < w; ++c) {
             float* o = dst(c);
             const float *a = src(0, c), *b = src(1, c), *d = src(2, c);
@@ -203,11 +217,13 @@ void Frame::compute(const Instr& in) {
         }
     };
     auto int2 = [&](auto f) {
+        const int n = n_;
         int32_t* o = as_i(dst(0));
         const int32_t *a = as_i(src(0, 0)), *b = as_i(src(1, 0));
         for (int i = 0; i < n; ++i) o[i] = f(a[i], b[i]);
     };
     auto mask_out = [&](auto f) { // f(i) -> bool
+        const int n = n_;
         uint32_t* o = as_u(dst(0));
         for (int i = 0; i < n; ++i) o[i] = f(i) ? kTrue : 0u;
     };

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <new>
 
 namespace lobe::raster::detail {
@@ -25,8 +26,9 @@ TileWorker::~TileWorker() {
 void TileWorker::prepare(const Frame& frame) {
     frame_ = &frame;
     size_t n = size_t(frame.tile) * size_t(frame.tile);
-    if (depth_.size() < n) depth_.resize(n), vis_.resize(n), color_.resize(3 * n);
-    order_.reserve(n);
+    if (depth_.size() < n) depth_.resize(n), vis_.resize(n);
+    if (frame.k > 1 && color_.size() < 3 * n) color_.resize(3 * n);
+    visible_.reserve(n), order_.reserve(n);
     int max_vary = 0;
     for (const DrawCall& d : frame.draws) max_vary = std::max(max_vary, d.nvary);
     size_t arrays = size_t(max_vary) + 3 + 3 + 3;
@@ -81,74 +83,168 @@ void TileWorker::rasterize(const SetupTri& t, int sx0, int sy0, int tw, int th, 
     // Depth is linear in window coordinates: z = z0 + lambda_1 dz1 + lambda_2 dz2 = zx * x + zy * y + zc.
     const double zx = t.l[0][0] * dz1 + t.l[1][0] * dz2, zy = t.l[0][1] * dz1 + t.l[1][1] * dz2;
     const double zc = double(t.z[0]) + t.l[0][2] * dz1 + t.l[1][2] * dz2;
+    const int n = x1 - x0 + 1;
     uint64_t covered = 0;
     for (int y = y0; y <= y1; ++y) {
         int64_t X = int64_t(x0) * kSubpixelOne, Y = int64_t(y) * kSubpixelOne;
-        int64_t e[3];
-        for (int i = 0; i < 3; ++i) e[i] = t.a[i] * X + t.b[i] * Y + t.c[i] + t.bias[i];
-        size_t row = size_t(y - sy0) * size_t(tw);
-        for (int x = x0; x <= x1; ++x) {
-            if ((e[0] | e[1] | e[2]) >= 0) { // all three >= 0: inside, or on an edge that owns the sample
-                ++covered;
-                double zs = zx * (double(x) + 0.5) + zy * (double(y) + 0.5) + zc;
-                float z = std::clamp(float(zs), 0.0f, 1.0f); // glDepthRange(0, 1) clamps
-                size_t s = row + size_t(x - sx0);
-                if (z < depth_[s]) depth_[s] = z, vis_[s] = &t; // GL_LESS: on a tie the earlier draw stays
-            }
-            for (int i = 0; i < 3; ++i) e[i] += step[i];
+        const int64_t e0 = t.a[0] * X + t.b[0] * Y + t.c[0] + t.bias[0];
+        const int64_t e1 = t.a[1] * X + t.b[1] * Y + t.c[1] + t.bias[1];
+        const int64_t e2 = t.a[2] * X + t.b[2] * Y + t.c[2] + t.bias[2];
+        const double zrow = zy * (double(y) + 0.5);
+        const size_t row = size_t(y - sy0) * size_t(tw) + size_t(x0 - sx0);
+        float* depth = depth_.data() + row;
+        const SetupTri** vis = vis_.data() + row;
+        // Branch-free so that it vectorizes: every sample of the span is tested, the depth and visibility
+        // buffers are rewritten with their own value where the sample is outside or hidden.
+        for (int i = 0; i < n; ++i) {
+            const int64_t f0 = e0 + i * step[0], f1 = e1 + i * step[1], f2 = e2 + i * step[2];
+            const bool inside = (f0 | f1 | f2) >= 0; // all three >= 0: inside, or on an owned edge
+            covered += inside;
+            const double zs = zx * (double(x0 + i) + 0.5) + zrow + zc;
+            const float z = std::clamp(float(zs), 0.0f, 1.0f); // glDepthRange(0, 1) clamps
+            const bool wins = inside && z < depth[i];          // GL_LESS: on a tie the earlier draw stays
+            depth[i] = wins ? z : depth[i];
+            vis[i] = wins ? &t : vis[i];
         }
     }
     stats.covered += covered;
 }
 
+// Orders the tile's visible samples by draw call, keeping sample order within each (a stable counting
+// sort: the draw calls are few per tile). Entries are (y << 16 | x) in tile coordinates.
+void TileWorker::group_by_draw(int tw, int th) {
+    visible_.clear();
+    draws_seen_.clear();
+    if (draw_count_.size() < frame_->draws.size()) draw_count_.assign(frame_->draws.size(), 0);
+    for (int y = 0; y < th; ++y) {
+        const SetupTri* const* row = vis_.data() + size_t(y) * size_t(tw);
+        for (int x = 0; x < tw; ++x) {
+            const SetupTri* t = row[x];
+            if (!t) continue;
+            visible_.push_back(uint32_t(y) << 16 | uint32_t(x));
+            if (draw_count_[t->draw]++ == 0) draws_seen_.push_back(t->draw);
+        }
+    }
+    if (draws_seen_.size() <= 1) {
+        order_.swap(visible_);
+        for (uint32_t d : draws_seen_) draw_count_[d] = 0;
+        return;
+    }
+    std::sort(draws_seen_.begin(), draws_seen_.end());
+    uint32_t start = 0;
+    for (uint32_t d : draws_seen_) {
+        uint32_t c = draw_count_[d];
+        draw_count_[d] = start; // now: where the draw's next sample goes
+        start += c;
+    }
+    order_.resize(visible_.size());
+    for (uint32_t e : visible_) {
+        size_t s = size_t(e >> 16) * size_t(tw) + (e & 0xffff);
+        order_[draw_count_[vis_[s]->draw]++] = e;
+    }
+    for (uint32_t d : draws_seen_) draw_count_[d] = 0;
+}
+
 void TileWorker::shade(int sx0, int sy0, int tw, int th, TileStats& stats) {
-    size_t n = size_t(tw) * size_t(th);
-    order_.clear();
-    for (size_t s = 0; s < n; ++s)
-        if (vis_[s]) order_.push_back(uint64_t(vis_[s]->draw) << 32 | s);
-    std::sort(order_.begin(), order_.end()); // group by draw call, samples in order within each
-    const float inv_k = 1.0f / float(frame_->k);
+    group_by_draw(tw, th);
+    const bool direct = frame_->k == 1; // one sample per pixel: colours go straight to the framebuffer
     size_t i = 0;
     while (i < order_.size()) {
-        uint32_t d = uint32_t(order_[i] >> 32);
+        auto sample = [&](uint32_t e) { return size_t(e >> 16) * size_t(tw) + (e & 0xffff); };
+        const uint32_t d = vis_[sample(order_[i])]->draw;
         const DrawCall& draw = frame_->draws[d];
-        bool perspective = draw.interpolation == Interpolation::Perspective;
-        int f = 0;
-        for (; i < order_.size() && uint32_t(order_[i] >> 32) == d; ++i) {
-            uint32_t s = uint32_t(order_[i]);
-            const SetupTri& t = *vis_[s];
-            int sx = sx0 + int(s % uint32_t(tw)), sy = sy0 + int(s / uint32_t(tw));
-            // Screen-space barycentrics at the sample centre; perspective: divided by w, renormalized.
-            double cx = double(sx) + 0.5, cy = double(sy) + 0.5;
-            double b[3];
-            b[1] = t.l[0][0] * cx + t.l[0][1] * cy + t.l[0][2];
-            b[2] = t.l[1][0] * cx + t.l[1][1] * cy + t.l[1][2];
-            b[0] = 1.0 - b[1] - b[2];
-            if (perspective)
-                for (int j = 0; j < 3; ++j) b[j] *= double(t.inv_w[j]);
-            double sum = b[0] + b[1] + b[2];
-            if (!(sum > 0.0) || !std::isfinite(sum)) {
-                // Extrapolating far outside a sliver went wrong: use the exact, non-negative barycentrics of
-                // the snapped triangle instead (sum > 0 since the sample is covered).
-                int64_t X = int64_t(sx) * kSubpixelOne, Y = int64_t(sy) * kSubpixelOne;
+        const bool perspective = draw.interpolation == Interpolation::Perspective;
+        while (i < order_.size() && vis_[sample(order_[i])]->draw == d) {
+            // Gather up to a batch of the draw's fragments: the triangle's planes into SoA arrays.
+            int f = 0;
+            for (; f < kMaxBatch && i < order_.size(); ++f, ++i) {
+                const size_t s = sample(order_[i]);
+                const SetupTri* t = vis_[s];
+                if (t->draw != d) break;
+                const int sx = sx0 + int(order_[i] & 0xffff), sy = sy0 + int(order_[i] >> 16);
+                tri_[f] = t;
+                cx_[f] = double(sx) + 0.5, cy_[f] = double(sy) + 0.5;
                 for (int j = 0; j < 3; ++j) {
-                    b[j] = double(t.a[j] * X + t.b[j] * Y + t.c[j]);
-                    if (perspective) b[j] *= double(t.inv_w[j]);
+                    plane_[j][f] = t->l[0][j], plane_[3 + j][f] = t->l[1][j];
+                    inv_w_[j][f] = perspective ? double(t->inv_w[j]) : 1.0;
                 }
-                sum = b[0] + b[1] + b[2];
+                swapped_[f] = t->src[1] == 2;
+                prim_[f] = t->prim;
+                front_[f] = t->front;
+                depth_b_[f] = depth_[s];
+                dst_[f] = direct
+                              ? frame_->out +
+                                    3 * (size_t(frame_->height - 1 - sy) * size_t(frame_->width) + size_t(sx))
+                              : &color_[3 * size_t(s)];
             }
-            glm::dvec3 w(0.0);
-            for (int j = 0; j < 3; ++j) w += (b[j] / sum) * glm::dvec3(t.bary[j]);
-            for (int j = 0; j < 3; ++j) bary_[j][f] = float(w[j]);
-            prim_[f] = t.prim;
-            front_[f] = t.front;
-            x_[f] = (float(sx) + 0.5f) * inv_k;
-            y_[f] = (float(frame_->vp.height - sy) - 0.5f) * inv_k; // image rows go down
-            depth_b_[f] = depth_[s];
-            sample_of_[f] = s;
-            if (++f == kMaxBatch) flush(draw, int(d), f, stats), f = 0;
+            barycentrics(f, perspective);
+            flush(draw, int(d), f, stats);
         }
-        if (f > 0) flush(draw, int(d), f, stats);
+    }
+}
+
+// Perspective-correct barycentrics of the gathered fragments at their sample centres: screen-space
+// weights from the planes, divided by w and renormalized; weights of the source triangle's vertices.
+// The common case runs branch-free over the batch; clipped triangles and samples where extrapolating
+// far outside a sliver went wrong are redone one by one.
+void TileWorker::barycentrics(int n, bool perspective) {
+    const float inv_k = 1.0f / float(frame_->k);
+    const float height = float(frame_->vp.height);
+    // Local restrict pointers: the output arrays live in the arena, which the compiler cannot tell apart
+    // from this object's members otherwise (and would not vectorize).
+    const double* __restrict cxs = cx_;
+    const double* __restrict cys = cy_;
+    const double* __restrict p0 = plane_[0], * __restrict p1 = plane_[1], * __restrict p2 = plane_[2];
+    const double* __restrict p3 = plane_[3], * __restrict p4 = plane_[4], * __restrict p5 = plane_[5];
+    const double* __restrict iw0 = inv_w_[0], * __restrict iw1 = inv_w_[1], * __restrict iw2 = inv_w_[2];
+    const int64_t* __restrict swapped = swapped_;
+    float* __restrict out0 = bary_[0];
+    float* __restrict out1 = bary_[1];
+    float* __restrict out2 = bary_[2];
+    float* __restrict xs = x_;
+    float* __restrict ys = y_;
+    int64_t odd = 0;
+    for (int f = 0; f < n; ++f) {
+        const double cx = cxs[f], cy = cys[f];
+        double b1 = p0[f] * cx + p1[f] * cy + p2[f];
+        double b2 = p3[f] * cx + p4[f] * cy + p5[f];
+        double b0 = 1.0 - b1 - b2;
+        b0 *= iw0[f], b1 *= iw1[f], b2 *= iw2[f];
+        const double sum = b0 + b1 + b2;
+        odd |= int64_t(!(sum > 0.0)) | int64_t(!(sum <= std::numeric_limits<double>::max()));
+        const float w0 = float(b0 / sum), w1 = float(b1 / sum), w2 = float(b2 / sum);
+        const bool sw = swapped[f] != 0; // back faces were set up with vertices 1 and 2 swapped
+        out0[f] = w0;
+        out1[f] = sw ? w2 : w1;
+        out2[f] = sw ? w1 : w2;
+        xs[f] = float(cx) * inv_k;            // exact: cx = sx + 0.5 < 2^14
+        ys[f] = (height - float(cy)) * inv_k; // image rows go down
+    }
+    for (int f = 0; f < n; ++f) odd |= int64_t(!tri_[f]->unit_bary);
+    if (!odd) return;
+    for (int f = 0; f < n; ++f) {
+        const SetupTri& t = *tri_[f];
+        const double cx = cx_[f], cy = cy_[f];
+        double b[3];
+        b[1] = t.l[0][0] * cx + t.l[0][1] * cy + t.l[0][2];
+        b[2] = t.l[1][0] * cx + t.l[1][1] * cy + t.l[1][2];
+        b[0] = 1.0 - b[1] - b[2];
+        for (int j = 0; j < 3; ++j) b[j] *= inv_w_[j][f];
+        double sum = b[0] + b[1] + b[2];
+        const bool ok = sum > 0.0 && sum <= std::numeric_limits<double>::max();
+        if (ok && t.unit_bary) continue;
+        if (!ok) {
+            // The exact, non-negative barycentrics of the snapped triangle (sum > 0: the sample is covered).
+            int64_t X = int64_t(cx) * kSubpixelOne, Y = int64_t(cy) * kSubpixelOne; // truncates the +0.5
+            for (int j = 0; j < 3; ++j) {
+                b[j] = double(t.a[j] * X + t.b[j] * Y + t.c[j]);
+                if (perspective) b[j] *= double(t.inv_w[j]);
+            }
+            sum = b[0] + b[1] + b[2];
+        }
+        glm::dvec3 w(0.0);
+        for (int j = 0; j < 3; ++j) w += (b[j] / sum) * glm::dvec3(t.bary[j]);
+        for (int j = 0; j < 3; ++j) bary_[j][f] = float(w[j]);
     }
 }
 
@@ -176,7 +272,7 @@ void TileWorker::flush(const DrawCall& draw, int draw_index, int n, TileStats& s
     batch.depth = depth_b_;
     draw.shade(batch);
     for (int f = 0; f < n; ++f) {
-        float* c = &color_[3 * size_t(sample_of_[f])];
+        float* c = dst_[f];
         c[0] = rgb_[0][f], c[1] = rgb_[1][f], c[2] = rgb_[2][f];
     }
     stats.shaded += uint64_t(n);
@@ -184,15 +280,25 @@ void TileWorker::flush(const DrawCall& draw, int draw_index, int n, TileStats& s
 }
 
 void TileWorker::resolve(int sx0, int sy0, int tw, int th) {
-    size_t n = size_t(tw) * size_t(th);
+    const size_t n = size_t(tw) * size_t(th);
     const glm::vec3 bg = frame_->background;
+    const int k = frame_->k;
+    if (k == 1) { // shaded samples are in the framebuffer already: only the background is left
+        for (int y = 0; y < th; ++y) {
+            const SetupTri* const* vis = vis_.data() + size_t(y) * size_t(tw);
+            float* out = frame_->out +
+                         3 * (size_t(frame_->height - 1 - (sy0 + y)) * size_t(frame_->width) + size_t(sx0));
+            for (int x = 0; x < tw; ++x)
+                if (!vis[x]) out[3 * x] = bg.r, out[3 * x + 1] = bg.g, out[3 * x + 2] = bg.b;
+        }
+        return;
+    }
     for (size_t s = 0; s < n; ++s) {
         if (vis_[s]) continue;
         color_[3 * s] = bg.r;
         color_[3 * s + 1] = bg.g;
         color_[3 * s + 2] = bg.b;
     }
-    const int k = frame_->k;
     const std::ptrdiff_t row = std::ptrdiff_t(3) * tw;
     for (int py = 0; py < th / k; ++py) {
         // The tile stores rows bottom-up (GL window order); the pixel's top sample row is its last one.

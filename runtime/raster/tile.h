@@ -49,7 +49,9 @@ class TileWorker {
 
   private:
     void rasterize(const SetupTri& t, int sx0, int sy0, int tw, int th, TileStats& stats);
+    void group_by_draw(int tw, int th);
     void shade(int sx0, int sy0, int tw, int th, TileStats& stats);
+    void barycentrics(int n, bool perspective);
     void flush(const DrawCall& draw, int draw_index, int n, TileStats& stats);
     void resolve(int sx0, int sy0, int tw, int th);
 
@@ -57,9 +59,12 @@ class TileWorker {
     int thread_;
     std::vector<float> depth_;
     std::vector<const SetupTri*> vis_;
-    std::vector<float> color_;      // 3 floats per sample
-    std::vector<uint64_t> order_;   // (draw << 32 | sample) of the visible samples
-    uint32_t sample_of_[kMaxBatch]; // batch fragment -> tile sample
+    std::vector<float> color_;         // 3 floats per sample (supersampled frames only)
+    std::vector<uint32_t> visible_;    // the visible samples in sample order
+    std::vector<uint32_t> order_;      // the same grouped by draw call (stable)
+    std::vector<uint32_t> draw_count_; // per draw call: its visible samples in this tile
+    std::vector<uint32_t> draws_seen_; // the draw calls with visible samples in this tile
+    float* dst_[kMaxBatch];            // batch fragment -> where its colour goes
     // Batch arrays (64-byte aligned, kMaxBatch floats each): vary[max_vary], bary[3], x, y, depth, rgb[3].
     float* arena_ = nullptr;
     size_t arena_arrays_ = 0;
@@ -67,6 +72,12 @@ class TileWorker {
     float *bary_[3] = {}, *x_ = nullptr, *y_ = nullptr, *depth_b_ = nullptr, *rgb_[3] = {};
     uint32_t prim_[kMaxBatch];
     uint8_t front_[kMaxBatch];
+    // Per fragment of a batch being set up: its triangle, sample centre, barycentric planes (SetupTri::l),
+    // 1/w per vertex (1 for linear interpolation), and whether vertices 1 and 2 were swapped.
+    const SetupTri* tri_[kMaxBatch];
+    alignas(64) double cx_[kMaxBatch], cy_[kMaxBatch]; // sample centre in window coordinates
+    alignas(64) double plane_[6][kMaxBatch], inv_w_[3][kMaxBatch];
+    alignas(64) int64_t swapped_[kMaxBatch];
 };
 
 } // namespace lobe::raster::detail

@@ -4,6 +4,7 @@
 #pragma once
 #include <functional>
 #include <iosfwd>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -20,8 +21,7 @@ struct RenderOptions {
     int threads = 0;      // 0: all cores
     int env_samples = 64; // directions for an environment light
     bool cull_back = false;
-    bool specialize = true;                   // compile each material against the scene (--no-specialize)
-    raster::Rasterizer* rasterizer = nullptr; // reuse one across frames (benchmarks); null: a fresh one
+    bool specialize = true; // compile each material against the scene (--no-specialize)
     std::function<void(int done, int total)> progress; // tiles done (called from worker threads)
 };
 
@@ -30,7 +30,7 @@ struct RenderStats {
     size_t triangles = 0;
     size_t vertices_shaded = 0; // Gouraud
     size_t faces_shaded = 0;    // flat
-    double compile_ms = 0, mesh_ms = 0, vertex_ms = 0, total_ms = 0;
+    double compile_ms = 0, mesh_ms = 0, total_ms = 0;
     std::vector<std::string> materials; // "key (shader): ops before -> after"
     std::vector<std::string> explain;   // per material: what was simulated and what was not
 };
@@ -50,7 +50,29 @@ struct ShadingGlobals {
 };
 using NativeShader = std::function<void(const ShadingGlobals&, float* const rgb[3])>;
 
-// Throws SceneError for bad scenes (messages start with `scene_name`), ImageError never.
+// A scene prepared once (materials compiled and specialized, meshes built, Gouraud/flat colours shaded,
+// interpreter frames allocated) and then drawn any number of times; every frame after the first reuses
+// the rasterizer's working memory and, when the caller passes the same framebuffer, the image's. The
+// scene and `native` need not outlive the constructor, except that `native` is called by render().
+// Throws SceneError for bad scenes (messages start with `scene_name`).
+class SceneRenderer {
+  public:
+    SceneRenderer(const Scene& scene, const std::string& scene_name, const RenderOptions& opts,
+                  std::ostream& diag, const NativeShader* native = nullptr);
+    ~SceneRenderer();
+    SceneRenderer(const SceneRenderer&) = delete;
+    SceneRenderer& operator=(const SceneRenderer&) = delete;
+
+    // Draws one frame into `out` (resized if its size differs). The stats are the preparation's
+    // (compile_ms, mesh_ms, counts, explain) plus this frame's (frame, total_ms = this frame).
+    RenderStats render(raster::Framebuffer& out);
+
+  private:
+    struct State;
+    std::unique_ptr<State> s_;
+};
+
+// Prepares and draws the scene once. total_ms covers both. Throws SceneError for bad scenes.
 RenderResult render_scene(const Scene& scene, const std::string& scene_name, const RenderOptions& opts,
                           std::ostream& diag, const NativeShader* native = nullptr);
 

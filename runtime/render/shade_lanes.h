@@ -1,0 +1,49 @@
+// Per-batch shading with the interpreter: the frame-constant inputs, the SoA lane inputs, and the
+// one function that fills the globals a program reads, runs it and writes the colours. Used per
+// fragment batch (Phong), per vertex (Gouraud) and per face (flat).
+#pragma once
+#include <glm/glm.hpp>
+#include <vector>
+
+#include "lang/light_model.h"
+#include "runtime/interp/interpreter.h"
+#include "runtime/render/render.h"
+
+namespace lobe {
+
+// What is constant over a frame.
+struct FrameConsts {
+    glm::vec3 ambient{0.0f}, environment{0.0f};
+    std::vector<LightDesc> lights;
+    bool ortho = false;
+    glm::vec3 eye{0.0f}, view_dir{0.0f}; // view_dir: unit, toward the camera (orthographic V)
+};
+FrameConsts frame_consts(const Scene& scene);
+
+// Per-lane shading inputs, SoA; N and Ng are unit and already turned toward the viewer. A null array
+// is one the program does not read.
+struct Lanes {
+    int count = 0;
+    const float* P[3] = {};
+    const float* N[3] = {};
+    const float* Ng[3] = {};
+    const float* uv[2] = {};
+    const float* tangent[4] = {}; // null when the mesh has no tangents
+};
+
+// Per-thread scratch lane arrays.
+struct Scratch {
+    alignas(64) float buf[16][interp::kLanes];
+};
+
+// Fills the globals the program reads (V, T, B derived here), runs it (or `native`), writes out[0..2].
+void shade_lanes(interp::Frame& f, const FrameConsts& fc, const Lanes& in, float* const out[3],
+                 const NativeShader* native, Scratch& s);
+
+// Shades points given as arrays of structures (vertices or face centroids) in batches.
+void shade_points(const CompiledMaterial& mat, const FrameConsts& fc, const std::vector<glm::vec3>& P,
+                  const std::vector<glm::vec3>& N, const std::vector<glm::vec3>& Ng,
+                  const std::vector<glm::vec2>* uv, const std::vector<glm::vec4>* tangent,
+                  std::vector<glm::vec3>& out, const NativeShader* native);
+
+} // namespace lobe
