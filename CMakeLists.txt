@@ -21,7 +21,10 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   add_compile_options(-Wno-restrict)  # GCC 12 false positives in std::string concatenation (GCC bug 105329)
 endif()
 # Identical float results in the constant folder and the interpreter need no FMA contraction.
-add_compile_options(-ffp-contract=off)
+# -fno-math-errno and -fno-trapping-math change no value (lobe reads neither errno after math calls
+# nor the floating-point exception flags); they let the per-lane loops with the hard-case selects
+# (normalize(0), x/0, sqrt) vectorize.
+add_compile_options(-ffp-contract=off -fno-math-errno -fno-trapping-math)
 
 # --- Dependencies (Debian 12 packages; see ../shared/NOTES.md for the quirks handled here) ---
 find_package(Threads REQUIRED)                 # must precede glslang 12.0.0 (its OSDependent target needs it)

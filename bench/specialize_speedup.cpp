@@ -43,12 +43,15 @@ int main(int argc, char** argv) {
     RenderStats a = rs.render(fs); // warm-up
     rg.render(fg);
     bool same = fs.rgb == fg.rgb;
-    std::vector<double> ts, tg, ss, sg;
+    std::vector<double> ts, tg, ss, sg, ms, mg;
+    std::vector<raster::FrameStats> fsx, fsy;
     for (int r = 0; r < runs; ++r) {
         RenderStats x = only == "generic" ? a : rs.render(fs);
         RenderStats y = only == "specialized" ? a : rg.render(fg);
         ts.push_back(x.frame.total_ms), tg.push_back(y.frame.total_ms);
         ss.push_back(x.frame.shade_ms), sg.push_back(y.frame.shade_ms);
+        fsx.push_back(x.frame), fsy.push_back(y.frame);
+        ms.push_back(x.material_ms), mg.push_back(y.material_ms);
     }
     std::printf(
         "phong_classic, ks = 0, one directional light, 1920x1080, %llu samples, %d threads, %d runs\n",
@@ -59,5 +62,18 @@ int main(int argc, char** argv) {
                 median(ts), median(tg) / median(ts));
     std::printf("shading, median: generic %.1f ms, specialized %.1f ms, speedup %.2fx\n", median(sg),
                 median(ss), median(sg) / median(ss));
+    std::printf("material evaluation (of shading), median: generic %.1f ms, specialized %.1f ms, speedup "
+                "%.2fx\n",
+                median(mg), median(ms), median(mg) / median(ms));
+    auto stages = [&](const char* what, const std::vector<raster::FrameStats>& v) {
+        std::vector<double> su, ra, re;
+        for (const auto& f : v)
+            su.push_back(f.setup_ms), ra.push_back(f.raster_ms), re.push_back(f.resolve_ms);
+        std::printf("  %s: geometry %.1f ms (wall), visibility %.1f ms, resolve %.1f ms (summed)\n", what,
+                    median(su), median(ra), median(re));
+    };
+    std::printf("stages, median:\n");
+    stages("generic", fsy);
+    stages("specialized", fsx);
     return same ? 0 : 1;
 }

@@ -93,10 +93,12 @@ void add_render_command(CLI::App& app, const CommonOptions& common, int& exit_co
                 std::fprintf(stderr,
                              "lobe: %s: %dx%d, %zu triangles, %llu samples shaded, %d threads; compile %.1f "
                              "ms, meshes %.1f ms, "
-                             "raster %.1f ms, shade %.1f ms (both summed over threads), total %.1f ms\n",
+                             "raster %.1f ms, shade %.1f ms (material %.1f ms; all summed over threads), "
+                             "total %.1f ms\n",
                              out_path.c_str(), r.image.width, r.image.height, s.triangles,
                              static_cast<unsigned long long>(s.frame.samples_shaded), s.frame.threads,
-                             s.compile_ms, s.mesh_ms, s.frame.raster_ms, s.frame.shade_ms, s.total_ms);
+                             s.compile_ms, s.mesh_ms, s.frame.raster_ms, s.frame.shade_ms, s.material_ms,
+                             s.total_ms);
             }
             exit_code = kExitOk;
         } catch (const SceneError& e) {

@@ -1,10 +1,10 @@
 # The batched IR interpreter. Slots are reinterpreted as float/int/mask lanes, hence
 # -fno-strict-aliasing; -O3 so the per-op loops vectorize. No FMA contraction (set globally), so
-# the results stay bit-identical to the constant folder's. -fno-trapping-math lets the selects of
-# the hard-case rules (normalize(0), x/0, ...) vectorize; it changes no value.
+# the results stay bit-identical to the constant folder's. See CMakeLists.txt for the
+# math flags that let the hard-case selects vectorize.
 add_library(lobe_interp STATIC program.cpp interpreter.cpp)
 target_link_libraries(lobe_interp PUBLIC lobe_lang glm::glm)
-target_compile_options(lobe_interp PRIVATE -O3 -fno-strict-aliasing -fno-trapping-math)
+target_compile_options(lobe_interp PRIVATE -O3 -fno-strict-aliasing)
 if(LOBE_NATIVE)
   target_compile_options(lobe_interp PRIVATE -march=native)
 endif()

@@ -10,9 +10,6 @@ target_include_directories(lobe_raster PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_features(lobe_raster PUBLIC cxx_std_20)
 target_link_libraries(lobe_raster PUBLIC glm::glm Threads::Threads)
 # The span loops (coverage, depth) and the per-fragment set-up vectorize for the host's vector width.
-# -fno-trapping-math lets selects of computed values vectorize; it changes no result (lobe never
-# reads the floating-point exception flags).
-target_compile_options(lobe_raster PRIVATE -fno-trapping-math)
 if(LOBE_NATIVE)
   target_compile_options(lobe_raster PRIVATE -march=native)
 endif()

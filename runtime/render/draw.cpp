@@ -1,5 +1,7 @@
 #include "runtime/render/draw.h"
 
+#include <chrono>
+
 #include "lang/ir/semantics.h"
 #include "runtime/render/face.h"
 
@@ -119,7 +121,9 @@ void shade_fragments(const Draw& d, const FrameConsts& fc, interp::Frame& frame,
     if (d.oUV >= 0) in.uv[0] = b.vary[d.oUV], in.uv[1] = b.vary[d.oUV + 1];
     if (d.oT >= 0)
         for (int c = 0; c < 4; ++c) in.tangent[c] = b.vary[d.oT + c];
+    auto t0 = std::chrono::steady_clock::now();
     shade_lanes(frame, fc, in, b.rgb, native, s);
+    s.material_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
 } // namespace lobe

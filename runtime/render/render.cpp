@@ -114,8 +114,10 @@ SceneRenderer::~SceneRenderer() = default;
 
 RenderStats SceneRenderer::render(raster::Framebuffer& out) {
     RenderStats st = s_->prepared;
+    for (auto& s : s_->scratch) s->material_ms = 0;
     st.frame = s_->rasterizer.render(out, s_->calls, s_->ro);
     st.total_ms = st.frame.total_ms;
+    for (const auto& s : s_->scratch) st.material_ms += s->material_ms;
     return st;
 }
 

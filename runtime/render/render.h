@@ -31,6 +31,9 @@ struct RenderStats {
     size_t vertices_shaded = 0; // Gouraud
     size_t faces_shaded = 0;    // flat
     double compile_ms = 0, mesh_ms = 0, total_ms = 0;
+    // Of frame.shade_ms: the per-pixel material evaluation (globals the program reads, the program),
+    // summed over threads; the rest of shade_ms is barycentrics and varying interpolation.
+    double material_ms = 0;
     std::vector<std::string> materials; // "key (shader): ops before -> after"
     std::vector<std::string> explain;   // per material: what was simulated and what was not
 };

@@ -31,9 +31,10 @@ struct Lanes {
     const float* tangent[4] = {}; // null when the mesh has no tangents
 };
 
-// Per-thread scratch lane arrays.
+// Per-thread scratch lane arrays, and the time this thread spent in shade_lanes during a frame.
 struct Scratch {
     alignas(64) float buf[16][interp::kLanes];
+    double material_ms = 0;
 };
 
 // Fills the globals the program reads (V, T, B derived here), runs it (or `native`), writes out[0..2].

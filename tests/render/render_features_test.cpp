@@ -1,4 +1,5 @@
 // Shading rates, light types, determinism and bad material bindings of the CPU renderer.
+#include <cstring>
 #include <set>
 #include <tuple>
 
@@ -123,6 +124,38 @@ TEST(Materials, SceneParametersAreCheckedAgainstTheMaterial) {
         "(parameter 'kd' of material 'blinn_phong' is vec3)");
     EXPECT_EQ(error_of(R"({})", "blin_phong"), "s.json: error: /materials/m/shader: no stdlib material named "
                                                "'blin_phong'; did you mean 'blinn_phong'?");
+}
+
+// A prepared scene drawn again and again into one framebuffer: every frame writes every pixel (shaded
+// or background) and equals the one-shot render, for every shading rate and for supersampling.
+TEST(SceneRenderer, FramesIntoAReusedFramebufferEqualAFreshRender) {
+    const char* json = R"({ "image": { "width": 70, "height": 50, "background": [0.1, 0.2, 0.3] },
+  "camera": { "type": "perspective", "eye": [0, 0, 4], "target": [0, 0, 0], "fov": 35 },
+  "lights": [ { "type": "point", "position": [2, 2, 3], "intensity": 10 } ],
+  "materials": { "m": { "shader": "phong_classic" } },
+  "objects": [ { "mesh": "sphere", "segments": 12, "rings": 6, "material": "m" } ] })";
+    Scene scene = parse_scene(json, LOBE_SOURCE_DIR, "t.json");
+    for (int samples : {1, 4})
+        for (Shading shading : {Shading::Phong, Shading::Gouraud, Shading::Flat}) {
+            RenderOptions o;
+            o.samples = samples;
+            o.shading = shading;
+            std::ostringstream diag;
+            RenderResult fresh = render_scene(scene, "t.json", o, diag);
+            SceneRenderer renderer(scene, "t.json", o, diag);
+            raster::Framebuffer fb;
+            fb.width = 70, fb.height = 50;
+            fb.rgb.assign(70 * 50 * 3, std::nanf("")); // whatever the last user left there
+            for (int frame = 0; frame < 3; ++frame) {
+                RenderStats st = renderer.render(fb);
+                EXPECT_EQ(st.frame.samples_shaded, fresh.stats.frame.samples_shaded);
+                ASSERT_EQ(fb.rgb.size(), fresh.image.rgb.size());
+                EXPECT_EQ(std::memcmp(fb.rgb.data(), fresh.image.rgb.data(), fb.rgb.size() * sizeof(float)),
+                          0)
+                    << "samples " << samples << ", frame " << frame;
+            }
+            EXPECT_EQ(fb.at(0, 0), glm::vec3(0.1f, 0.2f, 0.3f));
+        }
 }
 
 } // namespace
