@@ -2,6 +2,7 @@
 add_library(lobe_raster STATIC
   clip.cpp
   parallel.cpp
+  planes.cpp
   render.cpp
   resolve.cpp
   setup.cpp

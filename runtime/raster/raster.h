@@ -29,7 +29,8 @@ struct FragmentBatch {
     int draw = 0;                          // index of the draw call in the span given to render()
     int thread = 0;                        // 0 .. threads-1: the calling worker, for per-thread scratch
     const float* const* vary = nullptr;    // vary[k][i]: varying k of fragment i (nvary arrays)
-    const float* bary[3] = {};             // weights of the triangle's vertices indices[3*prim + j] (sum 1)
+    const float* bary[3] = {};             // weights of the triangle's vertices indices[3*prim + j] (sum 1);
+                                           // null unless DrawCall::barycentrics
     const uint32_t* prim = nullptr;        // triangle index within the draw (into indices / 3)
     const uint8_t* front_facing = nullptr; // 1 if the triangle is front-facing (CCW)
     const float* x = nullptr;              // fragment position in image pixels: x right,
@@ -48,6 +49,7 @@ struct DrawCall {
     std::span<const uint32_t> indices; // 3 per triangle
     Cull cull = Cull::None;
     Interpolation interpolation = Interpolation::Perspective;
+    bool barycentrics = true; // the shade callback reads FragmentBatch::bary (3 more planes per triangle)
     ShadeFn shade;
 };
 

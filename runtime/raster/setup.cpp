@@ -97,13 +97,7 @@ SetupResult setup_triangle(const ClipVertex& c0, const ClipVertex& c1, const Cli
     t.draw = draw;
     t.prim = prim;
     t.front = front ? 1 : 0;
-    t.unit_bary = true;
-    for (int i = 0; i < 3; ++i) {
-        const glm::vec3& b = t.bary[i];
-        int j = b.x == 1.0f ? 0 : b.y == 1.0f ? 1 : 2;
-        t.src[i] = uint8_t(j);
-        t.unit_bary = t.unit_bary && b[j] == 1.0f && b[(j + 1) % 3] == 0.0f && b[(j + 2) % 3] == 0.0f;
-    }
+    t.planes = nullptr;
     return SetupResult::Ok;
 }
 

@@ -33,10 +33,7 @@ struct SetupTri {
     glm::vec3 bary[3];        // weights of the source triangle's vertices at each setup vertex
     uint32_t draw, prim;
     uint8_t front;
-    // Unclipped triangles: bary[j] is the unit vector e_src[j] (a permutation), so interpolation weights
-    // need no mapping.
-    bool unit_bary;
-    uint8_t src[3];
+    const double* planes; // attribute planes (planes.h), filled after set-up by the geometry stage
 };
 
 enum class SetupResult { Ok, Culled, Degenerate };

@@ -1,5 +1,6 @@
 #include "runtime/raster/tile.h"
 
+#include "runtime/raster/planes.h"
 #include "runtime/raster/resolve.h"
 
 #include <algorithm>
@@ -148,123 +149,64 @@ void TileWorker::group_by_draw(int tw, int th) {
 void TileWorker::shade(int sx0, int sy0, int tw, int th, TileStats& stats) {
     group_by_draw(tw, th);
     const bool direct = frame_->k == 1; // one sample per pixel: colours go straight to the framebuffer
+    const float inv_k = 1.0f / float(frame_->k);
+    const float height = float(frame_->vp.height);
     size_t i = 0;
     while (i < order_.size()) {
         auto sample = [&](uint32_t e) { return size_t(e >> 16) * size_t(tw) + (e & 0xffff); };
         const uint32_t d = vis_[sample(order_[i])]->draw;
         const DrawCall& draw = frame_->draws[d];
-        const bool perspective = draw.interpolation == Interpolation::Perspective;
-        while (i < order_.size() && vis_[sample(order_[i])]->draw == d) {
-            // Gather up to a batch of the draw's fragments: the triangle's planes into SoA arrays.
-            int f = 0;
-            for (; f < kMaxBatch && i < order_.size(); ++f, ++i) {
-                const size_t s = sample(order_[i]);
-                const SetupTri* t = vis_[s];
-                if (t->draw != d) break;
-                const int sx = sx0 + int(order_[i] & 0xffff), sy = sy0 + int(order_[i] >> 16);
-                tri_[f] = t;
-                cx_[f] = double(sx) + 0.5, cy_[f] = double(sy) + 0.5;
-                for (int j = 0; j < 3; ++j) {
-                    plane_[j][f] = t->l[0][j], plane_[3 + j][f] = t->l[1][j];
-                    inv_w_[j][f] = perspective ? double(t->inv_w[j]) : 1.0;
+        const int nv = draw.nvary;
+        float* const* bary = draw.barycentrics ? bary_ : nullptr;
+        const int nplanes = nv + (bary ? 3 : 0);
+        float* const* vary = vary_.data();
+        int f = 0;
+        for (; i < order_.size(); ++i) {
+            const size_t s = sample(order_[i]);
+            const SetupTri& t = *vis_[s];
+            if (t.draw != d) break;
+            const int sx = sx0 + int(order_[i] & 0xffff), sy = sy0 + int(order_[i] >> 16);
+            const double cx = double(sx) + 0.5, cy = double(sy) + 0.5; // the sample centre
+            // Interpolation (planes.h): each attribute's plane over the denominator's plane.
+            const double* P = t.planes;
+            const double den = P[0] * cx + P[1] * cy + P[2];
+            if (den > 0.0 && den <= std::numeric_limits<double>::max()) [[likely]] {
+                const double r = 1.0 / den;
+                for (int k = 0; k < nv; ++k) {
+                    const double* q = P + 3 * (1 + k);
+                    vary[k][f] = float((q[0] * cx + q[1] * cy + q[2]) * r);
                 }
-                swapped_[f] = t->src[1] == 2;
-                prim_[f] = t->prim;
-                front_[f] = t->front;
-                depth_b_[f] = depth_[s];
-                dst_[f] = direct
-                              ? frame_->out +
-                                    3 * (size_t(frame_->height - 1 - sy) * size_t(frame_->width) + size_t(sx))
-                              : &color_[3 * size_t(s)];
+                for (int k = nv; k < nplanes; ++k) {
+                    const double* q = P + 3 * (1 + k);
+                    bary[k - nv][f] = float((q[0] * cx + q[1] * cy + q[2]) * r);
+                }
+            } else {
+                interpolate_exact(t, draw, sx, sy, vary, bary, f);
             }
-            barycentrics(f, perspective);
-            flush(draw, int(d), f, stats);
+            prim_[f] = t.prim;
+            front_[f] = t.front;
+            x_[f] = float(cx) * inv_k;            // exact: cx = sx + 0.5 < 2^14
+            y_[f] = (height - float(cy)) * inv_k; // image rows go down
+            depth_b_[f] = depth_[s];
+            dst_[f] = direct ? frame_->out +
+                                   3 * (size_t(frame_->height - 1 - sy) * size_t(frame_->width) + size_t(sx))
+                             : &color_[3 * size_t(s)];
+            if (++f == kMaxBatch) flush(draw, int(d), f, stats), f = 0;
         }
-    }
-}
-
-// Perspective-correct barycentrics of the gathered fragments at their sample centres: screen-space
-// weights from the planes, divided by w and renormalized; weights of the source triangle's vertices.
-// The common case runs branch-free over the batch; clipped triangles and samples where extrapolating
-// far outside a sliver went wrong are redone one by one.
-void TileWorker::barycentrics(int n, bool perspective) {
-    const float inv_k = 1.0f / float(frame_->k);
-    const float height = float(frame_->vp.height);
-    // Local restrict pointers: the output arrays live in the arena, which the compiler cannot tell apart
-    // from this object's members otherwise (and would not vectorize).
-    const double* __restrict cxs = cx_;
-    const double* __restrict cys = cy_;
-    const double* __restrict p0 = plane_[0], * __restrict p1 = plane_[1], * __restrict p2 = plane_[2];
-    const double* __restrict p3 = plane_[3], * __restrict p4 = plane_[4], * __restrict p5 = plane_[5];
-    const double* __restrict iw0 = inv_w_[0], * __restrict iw1 = inv_w_[1], * __restrict iw2 = inv_w_[2];
-    const int64_t* __restrict swapped = swapped_;
-    float* __restrict out0 = bary_[0];
-    float* __restrict out1 = bary_[1];
-    float* __restrict out2 = bary_[2];
-    float* __restrict xs = x_;
-    float* __restrict ys = y_;
-    int64_t odd = 0;
-    for (int f = 0; f < n; ++f) {
-        const double cx = cxs[f], cy = cys[f];
-        double b1 = p0[f] * cx + p1[f] * cy + p2[f];
-        double b2 = p3[f] * cx + p4[f] * cy + p5[f];
-        double b0 = 1.0 - b1 - b2;
-        b0 *= iw0[f], b1 *= iw1[f], b2 *= iw2[f];
-        const double sum = b0 + b1 + b2;
-        odd |= int64_t(!(sum > 0.0)) | int64_t(!(sum <= std::numeric_limits<double>::max()));
-        const float w0 = float(b0 / sum), w1 = float(b1 / sum), w2 = float(b2 / sum);
-        const bool sw = swapped[f] != 0; // back faces were set up with vertices 1 and 2 swapped
-        out0[f] = w0;
-        out1[f] = sw ? w2 : w1;
-        out2[f] = sw ? w1 : w2;
-        xs[f] = float(cx) * inv_k;            // exact: cx = sx + 0.5 < 2^14
-        ys[f] = (height - float(cy)) * inv_k; // image rows go down
-    }
-    for (int f = 0; f < n; ++f) odd |= int64_t(!tri_[f]->unit_bary);
-    if (!odd) return;
-    for (int f = 0; f < n; ++f) {
-        const SetupTri& t = *tri_[f];
-        const double cx = cx_[f], cy = cy_[f];
-        double b[3];
-        b[1] = t.l[0][0] * cx + t.l[0][1] * cy + t.l[0][2];
-        b[2] = t.l[1][0] * cx + t.l[1][1] * cy + t.l[1][2];
-        b[0] = 1.0 - b[1] - b[2];
-        for (int j = 0; j < 3; ++j) b[j] *= inv_w_[j][f];
-        double sum = b[0] + b[1] + b[2];
-        const bool ok = sum > 0.0 && sum <= std::numeric_limits<double>::max();
-        if (ok && t.unit_bary) continue;
-        if (!ok) {
-            // The exact, non-negative barycentrics of the snapped triangle (sum > 0: the sample is covered).
-            int64_t X = int64_t(cx) * kSubpixelOne, Y = int64_t(cy) * kSubpixelOne; // truncates the +0.5
-            for (int j = 0; j < 3; ++j) {
-                b[j] = double(t.a[j] * X + t.b[j] * Y + t.c[j]);
-                if (perspective) b[j] *= double(t.inv_w[j]);
-            }
-            sum = b[0] + b[1] + b[2];
-        }
-        glm::dvec3 w(0.0);
-        for (int j = 0; j < 3; ++j) w += (b[j] / sum) * glm::dvec3(t.bary[j]);
-        for (int j = 0; j < 3; ++j) bary_[j][f] = float(w[j]);
+        if (f > 0) flush(draw, int(d), f, stats);
     }
 }
 
 void TileWorker::flush(const DrawCall& draw, int draw_index, int n, TileStats& stats) {
-    const int nv = draw.nvary;
-    const float* vary = draw.varyings.data();
-    for (int f = 0; f < n; ++f) {
-        const uint32_t* idx = &draw.indices[3 * size_t(prim_[f])];
-        const float* v0 = vary + size_t(idx[0]) * size_t(nv);
-        const float* v1 = vary + size_t(idx[1]) * size_t(nv);
-        const float* v2 = vary + size_t(idx[2]) * size_t(nv);
-        float w0 = bary_[0][f], w1 = bary_[1][f], w2 = bary_[2][f];
-        for (int k = 0; k < nv; ++k) vary_[size_t(k)][f] = w0 * v0[k] + w1 * v1[k] + w2 * v2[k];
-    }
     FragmentBatch batch;
     batch.count = n;
     batch.draw = draw_index;
     batch.thread = thread_;
     batch.vary = vary_.data();
-    for (int j = 0; j < 3; ++j) batch.bary[j] = bary_[j], batch.rgb[j] = rgb_[j];
+    for (int j = 0; j < 3; ++j) {
+        batch.bary[j] = draw.barycentrics ? bary_[j] : nullptr;
+        batch.rgb[j] = rgb_[j];
+    }
     batch.prim = prim_;
     batch.front_facing = front_;
     batch.x = x_;

@@ -13,6 +13,7 @@ namespace lobe::raster::detail {
 // The triangles set up by one chunk of the input, and for each tile the ones whose bounding box touches it.
 struct Chunk {
     std::vector<SetupTri> tris;
+    std::vector<double> planes;              // SetupTri::planes point into it
     std::vector<std::vector<uint32_t>> bins; // per tile: indices into tris, in submission order
     uint64_t rejected = 0, clipped = 0, culled = 0, degenerate = 0;
 };
@@ -51,7 +52,6 @@ class TileWorker {
     void rasterize(const SetupTri& t, int sx0, int sy0, int tw, int th, TileStats& stats);
     void group_by_draw(int tw, int th);
     void shade(int sx0, int sy0, int tw, int th, TileStats& stats);
-    void barycentrics(int n, bool perspective);
     void flush(const DrawCall& draw, int draw_index, int n, TileStats& stats);
     void resolve(int sx0, int sy0, int tw, int th);
 
@@ -72,12 +72,6 @@ class TileWorker {
     float *bary_[3] = {}, *x_ = nullptr, *y_ = nullptr, *depth_b_ = nullptr, *rgb_[3] = {};
     uint32_t prim_[kMaxBatch];
     uint8_t front_[kMaxBatch];
-    // Per fragment of a batch being set up: its triangle, sample centre, barycentric planes (SetupTri::l),
-    // 1/w per vertex (1 for linear interpolation), and whether vertices 1 and 2 were swapped.
-    const SetupTri* tri_[kMaxBatch];
-    alignas(64) double cx_[kMaxBatch], cy_[kMaxBatch]; // sample centre in window coordinates
-    alignas(64) double plane_[6][kMaxBatch], inv_w_[3][kMaxBatch];
-    alignas(64) int64_t swapped_[kMaxBatch];
 };
 
 } // namespace lobe::raster::detail

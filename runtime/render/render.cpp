@@ -82,6 +82,7 @@ SceneRenderer::SceneRenderer(const Scene& scene, const std::string& scene_name, 
         call.nvary = d.nvary;
         call.indices = d.indices;
         call.cull = opts.cull_back ? raster::Cull::Back : raster::Cull::None;
+        call.barycentrics = false; // the shade callbacks read varyings, prim and facing only
         if (d.shading == Shading::Phong) {
             State* sp = s_.get();
             call.shade = [sp, k, nat](const raster::FragmentBatch& b) {

@@ -238,5 +238,63 @@ TEST(RasterDegenerate, ThinSliversGiveFiniteVaryings) {
     EXPECT_EQ(bad, 0);
 }
 
+TEST(RasterDegenerate, PerspectiveSliversFallBackToExactWeights) {
+    // Needles thinner than the 1/256-pixel snapping, off the sub-pixel grid, with the apex 1000x nearer
+    // the camera (w = 1e-3, same window position). A sample the snapped needle covers but the exact one
+    // does not extrapolates the perspective-correct weights; where that puts the point behind the eye
+    // (sum of lambda_j / w_j <= 0, computed here from the exact vertices), the weights must be the exact,
+    // non-negative ones of the snapped triangle. Everywhere: finite, summing to 1.
+    struct Needle {
+        glm::dvec2 p[3];
+        double inv_w[3];
+    };
+    std::vector<Needle> needles;
+    test::Geometry g;
+    g.nvary = 1;
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<float> u(0.0f, 1.0f);
+    for (int i = 0; i < 400; ++i) {
+        float y = 0.5f + float(i % 32) + (u(rng) - 0.5f) / 128.0f; // near a row of sample centres
+        float h = (u(rng) - 0.5f) / 128.0f;                        // apex within 1/256 px of the base
+        glm::vec2 p[3] = {{0.3f + u(rng), y},
+                          {30.7f + u(rng), y + (u(rng) - 0.5f) / 64.0f},
+                          {4.0f + 24.0f * u(rng), y + h}};
+        float w[3] = {1.0f, 1.0f, 1e-3f};
+        uint32_t base = uint32_t(g.clip.size());
+        Needle n;
+        for (int j = 0; j < 3; ++j) {
+            g.clip.push_back(clip_at(p[j].x, p[j].y, W, H) * w[j]);
+            n.p[j] = glm::dvec2(p[j]);
+            n.inv_w[j] = 1.0 / double(w[j]);
+        }
+        needles.push_back(n);
+        g.vary.insert(g.vary.end(), {0.0f, 1.0f, 2.0f});
+        g.indices.insert(g.indices.end(), {base, base + 1, base + 2});
+    }
+    int bad = 0, shaded = 0, behind = 0;
+    auto check = [&](const FragmentBatch& b) {
+        for (int i = 0; i < b.count; ++i) {
+            ++shaded;
+            const Needle& n = needles[b.prim[i]];
+            glm::dvec2 q(b.x[i], b.y[i]), e1 = n.p[1] - n.p[0], e2 = n.p[2] - n.p[0], d = q - n.p[0];
+            double area = e1.x * e2.y - e2.x * e1.y;
+            double l1 = (d.x * e2.y - e2.x * d.y) / area, l2 = (e1.x * d.y - d.x * e1.y) / area;
+            double den = (1.0 - l1 - l2) * n.inv_w[0] + l1 * n.inv_w[1] + l2 * n.inv_w[2];
+            float w0 = b.bary[0][i], w1 = b.bary[1][i], w2 = b.bary[2][i];
+            float mag = std::max(1.0f, std::abs(w0) + std::abs(w1) + std::abs(w2));
+            bad += !std::isfinite(b.vary[0][i]) || std::abs(w0 + w1 + w2 - 1.0f) > 1e-5f * mag;
+            if (den < -0.01) {
+                ++behind;
+                bad += w0 < 0.0f || w1 < 0.0f || w2 < 0.0f || b.vary[0][i] < 0.0f || b.vary[0][i] > 2.0f;
+            }
+            b.rgb[0][i] = b.rgb[1][i] = b.rgb[2][i] = 1.0f;
+        }
+    };
+    raster::Framebuffer fb;
+    raster::render(fb, std::vector{g.draw(check)}, test::options(W, H));
+    EXPECT_GT(behind, 0); // the case this test is about does occur
+    EXPECT_EQ(bad, 0) << "of " << shaded << " samples, " << behind << " behind the eye";
+}
+
 } // namespace
 } // namespace lobe
