@@ -27,7 +27,7 @@ TileWorker::~TileWorker() {
 void TileWorker::prepare(const Frame& frame) {
     frame_ = &frame;
     size_t n = size_t(frame.tile) * size_t(frame.tile);
-    if (depth_.size() < n) depth_.resize(n), vis_.resize(n);
+    if (depth_.size() < n + 8) depth_.resize(n + 8), vis_.resize(n + 8); // + padding for rasterize()
     if (frame.k > 1 && color_.size() < 3 * n) color_.resize(3 * n);
     visible_.reserve(n), order_.reserve(n);
     int max_vary = 0;
@@ -95,17 +95,22 @@ void TileWorker::rasterize(const SetupTri& t, int sx0, int sy0, int tw, int th, 
         const size_t row = size_t(y - sy0) * size_t(tw) + size_t(x0 - sx0);
         float* depth = depth_.data() + row;
         const SetupTri** vis = vis_.data() + row;
-        // Branch-free so that it vectorizes: every sample of the span is tested, the depth and visibility
-        // buffers are rewritten with their own value where the sample is outside or hidden.
-        for (int i = 0; i < n; ++i) {
-            const int64_t f0 = e0 + i * step[0], f1 = e1 + i * step[1], f2 = e2 + i * step[2];
-            const bool inside = (f0 | f1 | f2) >= 0; // all three >= 0: inside, or on an owned edge
-            covered += inside;
-            const double zs = zx * (double(x0 + i) + 0.5) + zrow + zc;
-            const float z = std::clamp(float(zs), 0.0f, 1.0f); // glDepthRange(0, 1) clamps
-            const bool wins = inside && z < depth[i];          // GL_LESS: on a tie the earlier draw stays
-            depth[i] = wins ? z : depth[i];
-            vis[i] = wins ? &t : vis[i];
+        // Branch-free blocks of 8 samples (one vector each way), so that short spans vectorize too: every
+        // sample is tested, the buffers rewritten with their own value where the sample is outside the
+        // triangle or the span, or hidden. The buffers have 8 samples of padding past the tile's end.
+        for (int b = 0; b < n; b += 8) {
+            for (int j = 0; j < 8; ++j) {
+                const int i = b + j;
+                const int64_t f0 = e0 + i * step[0], f1 = e1 + i * step[1], f2 = e2 + i * step[2];
+                // all three >= 0: inside, or on an edge that owns the sample
+                const bool inside = ((f0 | f1 | f2) >= 0) & (i < n);
+                covered += inside;
+                const double zs = zx * (double(x0 + i) + 0.5) + zrow + zc;
+                const float z = std::clamp(float(zs), 0.0f, 1.0f); // glDepthRange(0, 1) clamps
+                const bool wins = inside & (z < depth[i]);         // GL_LESS: on a tie the earlier draw stays
+                depth[i] = wins ? z : depth[i];
+                vis[i] = wins ? &t : vis[i];
+            }
         }
     }
     stats.covered += covered;
