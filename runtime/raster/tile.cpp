@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <limits>
 #include <new>
+#include <type_traits>
 
 namespace lobe::raster::detail {
 
@@ -156,49 +157,60 @@ void TileWorker::shade(int sx0, int sy0, int tw, int th, TileStats& stats) {
     const bool direct = frame_->k == 1; // one sample per pixel: colours go straight to the framebuffer
     const float inv_k = 1.0f / float(frame_->k);
     const float height = float(frame_->vp.height);
+    auto sample = [&](uint32_t e) { return size_t(e >> 16) * size_t(tw) + (e & 0xffff); };
     size_t i = 0;
     while (i < order_.size()) {
-        auto sample = [&](uint32_t e) { return size_t(e >> 16) * size_t(tw) + (e & 0xffff); };
         const uint32_t d = vis_[sample(order_[i])]->draw;
         const DrawCall& draw = frame_->draws[d];
-        const int nv = draw.nvary;
         float* const* bary = draw.barycentrics ? bary_ : nullptr;
-        const int nplanes = nv + (bary ? 3 : 0);
         float* const* vary = vary_.data();
-        int f = 0;
-        for (; i < order_.size(); ++i) {
-            const size_t s = sample(order_[i]);
-            const SetupTri& t = *vis_[s];
-            if (t.draw != d) break;
-            const int sx = sx0 + int(order_[i] & 0xffff), sy = sy0 + int(order_[i] >> 16);
-            const double cx = double(sx) + 0.5, cy = double(sy) + 0.5; // the sample centre
-            // Interpolation (planes.h): each attribute's plane over the denominator's plane.
-            const double* P = t.planes;
-            const double den = P[0] * cx + P[1] * cy + P[2];
-            if (den > 0.0 && den <= std::numeric_limits<double>::max()) [[likely]] {
-                const double r = 1.0 / den;
-                for (int k = 0; k < nv; ++k) {
-                    const double* q = P + 3 * (1 + k);
-                    vary[k][f] = float((q[0] * cx + q[1] * cy + q[2]) * r);
+        // The draw's fragments, with the varying count a compile-time constant for the usual counts.
+        auto run = [&](auto nv_tag) {
+            constexpr int kNv = decltype(nv_tag)::value; // < 0: not a constant
+            const int nv = kNv >= 0 ? kNv : draw.nvary;
+            const int nplanes = nv + (bary ? 3 : 0);
+            int f = 0;
+            for (; i < order_.size(); ++i) {
+                const size_t s = sample(order_[i]);
+                const SetupTri& t = *vis_[s];
+                if (t.draw != d) break;
+                const int sx = sx0 + int(order_[i] & 0xffff), sy = sy0 + int(order_[i] >> 16);
+                const double cx = double(sx) + 0.5, cy = double(sy) + 0.5; // the sample centre
+                // Interpolation (planes.h): each attribute's plane over the denominator's plane.
+                const double* P = t.planes;
+                const double den = P[0] * cx + P[1] * cy + P[2];
+                if (den > 0.0 && den <= std::numeric_limits<double>::max()) [[likely]] {
+                    const double r = 1.0 / den;
+                    for (int k = 0; k < nv; ++k) {
+                        const double* q = P + 3 * (1 + k);
+                        vary[k][f] = float((q[0] * cx + q[1] * cy + q[2]) * r);
+                    }
+                    for (int k = nv; k < nplanes; ++k) {
+                        const double* q = P + 3 * (1 + k);
+                        bary[k - nv][f] = float((q[0] * cx + q[1] * cy + q[2]) * r);
+                    }
+                } else {
+                    interpolate_exact(t, draw, sx, sy, vary, bary, f);
                 }
-                for (int k = nv; k < nplanes; ++k) {
-                    const double* q = P + 3 * (1 + k);
-                    bary[k - nv][f] = float((q[0] * cx + q[1] * cy + q[2]) * r);
-                }
-            } else {
-                interpolate_exact(t, draw, sx, sy, vary, bary, f);
+                prim_[f] = t.prim;
+                front_[f] = t.front;
+                x_[f] = float(cx) * inv_k;            // exact: cx = sx + 0.5 < 2^14
+                y_[f] = (height - float(cy)) * inv_k; // image rows go down
+                depth_b_[f] = depth_[s];
+                dst_[f] = direct
+                              ? frame_->out +
+                                    3 * (size_t(frame_->height - 1 - sy) * size_t(frame_->width) + size_t(sx))
+                              : &color_[3 * size_t(s)];
+                if (++f == kMaxBatch) flush(draw, int(d), f, stats), f = 0;
             }
-            prim_[f] = t.prim;
-            front_[f] = t.front;
-            x_[f] = float(cx) * inv_k;            // exact: cx = sx + 0.5 < 2^14
-            y_[f] = (height - float(cy)) * inv_k; // image rows go down
-            depth_b_[f] = depth_[s];
-            dst_[f] = direct ? frame_->out +
-                                   3 * (size_t(frame_->height - 1 - sy) * size_t(frame_->width) + size_t(sx))
-                             : &color_[3 * size_t(s)];
-            if (++f == kMaxBatch) flush(draw, int(d), f, stats), f = 0;
+            if (f > 0) flush(draw, int(d), f, stats);
+        };
+        switch (draw.nvary) {
+        case 0: run(std::integral_constant<int, 0>{}); break;
+        case 3: run(std::integral_constant<int, 3>{}); break;
+        case 6: run(std::integral_constant<int, 6>{}); break;
+        default: run(std::integral_constant<int, -1>{}); break;
         }
-        if (f > 0) flush(draw, int(d), f, stats);
     }
 }
 
