@@ -119,19 +119,38 @@ void TileWorker::rasterize(const SetupTri& t, int sx0, int sy0, int tw, int th, 
 
 // Orders the tile's visible samples by draw call, keeping sample order within each (a stable counting
 // sort: the draw calls are few per tile). Entries are (y << 16 | x) in tile coordinates.
-void TileWorker::group_by_draw(int tw, int th) {
-    visible_.clear();
+void TileWorker::group_by_draw(int sx0, int sy0, int tw, int th) {
+    visible_.resize(size_t(tw) * size_t(th));
     draws_seen_.clear();
     if (draw_count_.size() < frame_->draws.size()) draw_count_.assign(frame_->draws.size(), 0);
+    // With one sample per pixel the background goes straight to the framebuffer in this same pass.
+    const bool direct = frame_->k == 1;
+    const glm::vec3 bg = frame_->background;
+    size_t count = 0;
+    uint32_t run_draw = 0, run = 0; // consecutive samples of one draw, counted locally
     for (int y = 0; y < th; ++y) {
         const SetupTri* const* row = vis_.data() + size_t(y) * size_t(tw);
+        float* out =
+            direct ? frame_->out +
+                         3 * (size_t(frame_->height - 1 - (sy0 + y)) * size_t(frame_->width) + size_t(sx0))
+                   : nullptr;
         for (int x = 0; x < tw; ++x) {
             const SetupTri* t = row[x];
-            if (!t) continue;
-            visible_.push_back(uint32_t(y) << 16 | uint32_t(x));
-            if (draw_count_[t->draw]++ == 0) draws_seen_.push_back(t->draw);
+            if (!t) {
+                if (direct) out[3 * x] = bg.r, out[3 * x + 1] = bg.g, out[3 * x + 2] = bg.b;
+                continue;
+            }
+            visible_[count++] = uint32_t(y) << 16 | uint32_t(x);
+            if (t->draw != run_draw || run == 0) {
+                if (run > 0) draw_count_[run_draw] += run;
+                run_draw = t->draw, run = 0;
+                if (draw_count_[run_draw] == 0) draws_seen_.push_back(run_draw);
+            }
+            ++run;
         }
     }
+    if (run > 0) draw_count_[run_draw] += run;
+    visible_.resize(count);
     if (draws_seen_.size() <= 1) {
         order_.swap(visible_);
         for (uint32_t d : draws_seen_) draw_count_[d] = 0;
@@ -153,7 +172,7 @@ void TileWorker::group_by_draw(int tw, int th) {
 }
 
 void TileWorker::shade(int sx0, int sy0, int tw, int th, TileStats& stats) {
-    group_by_draw(tw, th);
+    group_by_draw(sx0, sy0, tw, th);
     const bool direct = frame_->k == 1; // one sample per pixel: colours go straight to the framebuffer
     const float inv_k = 1.0f / float(frame_->k);
     const float height = float(frame_->vp.height);
@@ -242,16 +261,7 @@ void TileWorker::resolve(int sx0, int sy0, int tw, int th) {
     const size_t n = size_t(tw) * size_t(th);
     const glm::vec3 bg = frame_->background;
     const int k = frame_->k;
-    if (k == 1) { // shaded samples are in the framebuffer already: only the background is left
-        for (int y = 0; y < th; ++y) {
-            const SetupTri* const* vis = vis_.data() + size_t(y) * size_t(tw);
-            float* out = frame_->out +
-                         3 * (size_t(frame_->height - 1 - (sy0 + y)) * size_t(frame_->width) + size_t(sx0));
-            for (int x = 0; x < tw; ++x)
-                if (!vis[x]) out[3 * x] = bg.r, out[3 * x + 1] = bg.g, out[3 * x + 2] = bg.b;
-        }
-        return;
-    }
+    if (k == 1) return; // shaded samples and the background are in the framebuffer already (shade())
     for (size_t s = 0; s < n; ++s) {
         if (vis_[s]) continue;
         color_[3 * s] = bg.r;

@@ -50,7 +50,7 @@ class TileWorker {
 
   private:
     void rasterize(const SetupTri& t, int sx0, int sy0, int tw, int th, TileStats& stats);
-    void group_by_draw(int tw, int th);
+    void group_by_draw(int sx0, int sy0, int tw, int th);
     void shade(int sx0, int sy0, int tw, int th, TileStats& stats);
     void flush(const DrawCall& draw, int draw_index, int n, TileStats& stats);
     void resolve(int sx0, int sy0, int tw, int th);
