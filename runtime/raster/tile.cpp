@@ -62,9 +62,13 @@ void TileWorker::run(int tile, TileStats& stats) {
 
     auto t0 = std::chrono::steady_clock::now();
     std::fill_n(depth_.begin(), n, 1.0f); // glClearDepth(1) with GL_LESS
-    std::fill_n(vis_.begin(), n, nullptr);
+    std::fill_n(vis_.begin(), n, 0u);
+    tris_.clear();
     for (const Chunk& chunk : frame_->chunks)
-        for (uint32_t i : chunk.bins[size_t(tile)]) rasterize(chunk.tris[i], sx0, sy0, tw, th, stats);
+        for (uint32_t i : chunk.bins[size_t(tile)]) {
+            tris_.push_back(&chunk.tris[i]);
+            rasterize(chunk.tris[i], uint32_t(tris_.size()), sx0, sy0, tw, th, stats);
+        }
     stats.raster_ms += ms_since(t0);
 
     auto t1 = std::chrono::steady_clock::now();
@@ -76,7 +80,8 @@ void TileWorker::run(int tile, TileStats& stats) {
     stats.resolve_ms += ms_since(t2);
 }
 
-void TileWorker::rasterize(const SetupTri& t, int sx0, int sy0, int tw, int th, TileStats& stats) {
+void TileWorker::rasterize(const SetupTri& t, uint32_t id, int sx0, int sy0, int tw, int th,
+                           TileStats& stats) {
     int x0 = std::max(t.x0, sx0), x1 = std::min(t.x1, sx0 + tw - 1);
     int y0 = std::max(t.y0, sy0), y1 = std::min(t.y1, sy0 + th - 1);
     if (x0 > x1 || y0 > y1) return;
@@ -95,7 +100,7 @@ void TileWorker::rasterize(const SetupTri& t, int sx0, int sy0, int tw, int th, 
         const double zrow = zy * (double(y) + 0.5);
         const size_t row = size_t(y - sy0) * size_t(tw) + size_t(x0 - sx0);
         float* depth = depth_.data() + row;
-        const SetupTri** vis = vis_.data() + row;
+        uint32_t* vis = vis_.data() + row;
         // Branch-free blocks of 8 samples (one vector each way), so that short spans vectorize too: every
         // sample is tested, the buffers rewritten with their own value where the sample is outside the
         // triangle or the span, or hidden. The buffers have 8 samples of padding past the tile's end.
@@ -110,7 +115,7 @@ void TileWorker::rasterize(const SetupTri& t, int sx0, int sy0, int tw, int th, 
                 const float z = std::clamp(float(zs), 0.0f, 1.0f); // glDepthRange(0, 1) clamps
                 const bool wins = inside & (z < depth[i]);         // GL_LESS: on a tie the earlier draw stays
                 depth[i] = wins ? z : depth[i];
-                vis[i] = wins ? &t : vis[i];
+                vis[i] = wins ? id : vis[i];
             }
         }
     }
@@ -129,17 +134,17 @@ void TileWorker::group_by_draw(int sx0, int sy0, int tw, int th) {
     size_t count = 0;
     uint32_t run_draw = 0, run = 0; // consecutive samples of one draw, counted locally
     for (int y = 0; y < th; ++y) {
-        const SetupTri* const* row = vis_.data() + size_t(y) * size_t(tw);
+        const uint32_t* row = vis_.data() + size_t(y) * size_t(tw);
         float* out =
             direct ? frame_->out +
                          3 * (size_t(frame_->height - 1 - (sy0 + y)) * size_t(frame_->width) + size_t(sx0))
                    : nullptr;
         for (int x = 0; x < tw; ++x) {
-            const SetupTri* t = row[x];
-            if (!t) {
+            if (!row[x]) {
                 if (direct) out[3 * x] = bg.r, out[3 * x + 1] = bg.g, out[3 * x + 2] = bg.b;
                 continue;
             }
+            const SetupTri* t = tris_[row[x] - 1];
             visible_[count++] = uint32_t(y) << 16 | uint32_t(x);
             if (t->draw != run_draw || run == 0) {
                 if (run > 0) draw_count_[run_draw] += run;
@@ -166,7 +171,7 @@ void TileWorker::group_by_draw(int sx0, int sy0, int tw, int th) {
     order_.resize(visible_.size());
     for (uint32_t e : visible_) {
         size_t s = size_t(e >> 16) * size_t(tw) + (e & 0xffff);
-        order_[draw_count_[vis_[s]->draw]++] = e;
+        order_[draw_count_[tri_at(s)->draw]++] = e;
     }
     for (uint32_t d : draws_seen_) draw_count_[d] = 0;
 }
@@ -179,7 +184,7 @@ void TileWorker::shade(int sx0, int sy0, int tw, int th, TileStats& stats) {
     auto sample = [&](uint32_t e) { return size_t(e >> 16) * size_t(tw) + (e & 0xffff); };
     size_t i = 0;
     while (i < order_.size()) {
-        const uint32_t d = vis_[sample(order_[i])]->draw;
+        const uint32_t d = tri_at(sample(order_[i]))->draw;
         const DrawCall& draw = frame_->draws[d];
         float* const* bary = draw.barycentrics ? bary_ : nullptr;
         float* const* vary = vary_.data();
@@ -191,7 +196,7 @@ void TileWorker::shade(int sx0, int sy0, int tw, int th, TileStats& stats) {
             int f = 0;
             for (; i < order_.size(); ++i) {
                 const size_t s = sample(order_[i]);
-                const SetupTri& t = *vis_[s];
+                const SetupTri& t = *tri_at(s);
                 if (t.draw != d) break;
                 const int sx = sx0 + int(order_[i] & 0xffff), sy = sy0 + int(order_[i] >> 16);
                 const double cx = double(sx) + 0.5, cy = double(sy) + 0.5; // the sample centre

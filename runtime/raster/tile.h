@@ -49,7 +49,7 @@ class TileWorker {
     void run(int tile, TileStats& stats);
 
   private:
-    void rasterize(const SetupTri& t, int sx0, int sy0, int tw, int th, TileStats& stats);
+    void rasterize(const SetupTri& t, uint32_t id, int sx0, int sy0, int tw, int th, TileStats& stats);
     void group_by_draw(int sx0, int sy0, int tw, int th);
     void shade(int sx0, int sy0, int tw, int th, TileStats& stats);
     void flush(const DrawCall& draw, int draw_index, int n, TileStats& stats);
@@ -58,7 +58,9 @@ class TileWorker {
     const Frame* frame_ = nullptr;
     int thread_;
     std::vector<float> depth_;
-    std::vector<const SetupTri*> vis_;
+    std::vector<uint32_t> vis_;         // per sample: 1 + index into tris_ of the visible triangle, 0: none
+    std::vector<const SetupTri*> tris_; // the triangles binned to the current tile, in submission order
+    const SetupTri* tri_at(size_t sample) const { return tris_[vis_[sample] - 1]; }
     std::vector<float> color_;         // 3 floats per sample (supersampled frames only)
     std::vector<uint32_t> visible_;    // the visible samples in sample order
     std::vector<uint32_t> order_;      // the same grouped by draw call (stable)
