@@ -40,8 +40,8 @@ Draw prepare_draw(const Object& obj, const Scene& scene, const CompiledMaterial&
         if (has_tan && need_t) d.oT = o, o += 4;
         d.nvary = o;
         d.vary.resize(nv * static_cast<size_t>(o));
-        for (size_t v = 0; v < nv; ++v) {
-            float* p = &d.vary[v * static_cast<size_t>(o)];
+        for (size_t v = 0; o > 0 && v < nv; ++v) { // o = 0: the program reads no varying
+            float* p = d.vary.data() + v * static_cast<size_t>(o);
             for (int c = 0; c < 3; ++c) {
                 if (d.oP >= 0) p[d.oP + c] = mesh.positions[v][c];
                 if (d.oN >= 0) p[d.oN + c] = mesh.normals[v][c];
