@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -64,14 +65,34 @@ bool finite(const glm::vec4& v) {
     return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z) && std::isfinite(v.w);
 }
 
+// False when one edge function is negative at all four corner samples of the tile's part of the
+// triangle's bounding box: edge functions are linear, so then no sample there is covered (exact, not a
+// heuristic: a large triangle's bounding box spans many tiles it never touches).
+bool touches_tile(const SetupTri& t, int sx0, int sy0, const Frame& f) {
+    const int x0 = std::max(sx0, t.x0), x1 = std::min(sx0 + f.tile - 1, t.x1);
+    const int y0 = std::max(sy0, t.y0), y1 = std::min(sy0 + f.tile - 1, t.y1);
+    for (int e = 0; e < 3; ++e) {
+        int64_t best = std::numeric_limits<int64_t>::min();
+        for (int x : {x0, x1})
+            for (int y : {y0, y1})
+                best = std::max(best, t.a[e] * (int64_t(x) * kSubpixelOne) +
+                                          t.b[e] * (int64_t(y) * kSubpixelOne) + t.c[e] + t.bias[e]);
+        if (best < 0) return false;
+    }
+    return true;
+}
+
 void bin(Chunk& chunk, const Frame& f) {
     chunk.bins.resize(size_t(f.tiles_x) * size_t(f.tiles_y));
     for (auto& b : chunk.bins) b.clear(); // keeps the capacity for the next frame
     for (uint32_t i = 0; i < chunk.tris.size(); ++i) {
         const SetupTri& t = chunk.tris[i];
-        for (int ty = t.y0 / f.tile; ty <= t.y1 / f.tile; ++ty)
-            for (int tx = t.x0 / f.tile; tx <= t.x1 / f.tile; ++tx)
-                chunk.bins[size_t(ty) * size_t(f.tiles_x) + size_t(tx)].push_back(i);
+        const int tx0 = t.x0 / f.tile, tx1 = t.x1 / f.tile, ty0 = t.y0 / f.tile, ty1 = t.y1 / f.tile;
+        const bool one_tile = tx0 == tx1 && ty0 == ty1;
+        for (int ty = ty0; ty <= ty1; ++ty)
+            for (int tx = tx0; tx <= tx1; ++tx)
+                if (one_tile || touches_tile(t, tx * f.tile, ty * f.tile, f))
+                    chunk.bins[size_t(ty) * size_t(f.tiles_x) + size_t(tx)].push_back(i);
     }
 }
 
