@@ -50,7 +50,7 @@ test: build
 
 bench: build
 	@MESA_SHADER_CACHE_DISABLE=true $(BUILD)/bench/bench_interp_vs_cpp --runs 7
-	@$(BUILD)/bench/bench_specialize --runs 7
+	@$(BUILD)/bench/bench_specialize --runs 21
 	@$(BUILD)/bench/bench_cpu_vs_gl --runs 7
 
 format:
