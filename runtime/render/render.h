@@ -56,7 +56,8 @@ using NativeShader = std::function<void(const ShadingGlobals&, float* const rgb[
 // A scene prepared once (materials compiled and specialized, meshes built, Gouraud/flat colours shaded,
 // interpreter frames allocated) and then drawn any number of times; every frame after the first reuses
 // the rasterizer's working memory and, when the caller passes the same framebuffer, the image's. The
-// scene and `native` need not outlive the constructor, except that `native` is called by render().
+// scene need not outlive the constructor; `native` and `opts.progress` are copied (whatever they
+// capture must live while render() runs).
 // Throws SceneError for bad scenes (messages start with `scene_name`).
 class SceneRenderer {
   public:
