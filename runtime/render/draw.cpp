@@ -74,12 +74,12 @@ Draw prepare_draw(const Object& obj, const Scene& scene, const CompiledMaterial&
         std::vector<glm::vec2> uv(has_uv ? nt : 0);
         std::vector<glm::vec4> tan(has_tan ? nt : 0);
         for (size_t t = 0; t < nt; ++t) {
-            uint32_t i0 = mesh.indices[3 * t], i1 = mesh.indices[3 * t + 1], i2 = mesh.indices[3 * t + 2];
-            P[t] = centroid(mesh.positions[i0], mesh.positions[i1], mesh.positions[i2]);
-            glm::vec3 view = fc.ortho ? fc.view_dir : unit_or_zero(fc.eye - P[t]);
-            N[t] = glm::dot(d.face_normal[t], view) < 0.0f ? -d.face_normal[t] : d.face_normal[t];
-            if (has_uv) uv[t] = (mesh.uvs[i0] + mesh.uvs[i1] + mesh.uvs[i2]) / 3.0f; // as centroid()
-            if (has_tan) tan[t] = mesh.tangents[i0];
+            const FaceInputs f = face_inputs(mesh, t);
+            P[t] = f.P;
+            glm::vec3 view = fc.ortho ? fc.view_dir : unit_or_zero(fc.eye - f.P);
+            N[t] = glm::dot(f.Ng, view) < 0.0f ? -f.Ng : f.Ng;
+            if (has_uv) uv[t] = f.uv;
+            if (has_tan) tan[t] = f.tangent;
         }
         shade_points(*d.mat, fc, P, N, N, has_uv ? &uv : nullptr, has_tan ? &tan : nullptr, d.face_color,
                      native);

@@ -81,7 +81,7 @@ std::vector<gl::Uniform> scene_uniforms(const Scene& scene, const glm::mat4& vp)
 }
 
 // Flat shading: an un-indexed mesh whose three vertices of a face all carry the face's shading
-// inputs (centroid, normal, centroid uv, first vertex's tangent: as runtime/render/render.cpp).
+// inputs (centroid, normal, centroid uv, first vertex's tangent: face_inputs(), as the CPU renderer).
 gl::Mesh gl_flat_mesh(const Mesh& m) {
     gl::Mesh g;
     g.stride_floats = 18;
@@ -92,12 +92,11 @@ gl::Mesh gl_flat_mesh(const Mesh& m) {
                 {glsl::kShadePositionLocation, 3, 12},
                 {glsl::kShadeNormalLocation, 3, 15}};
     for (size_t t = 0; t < m.triangle_count(); ++t) {
-        uint32_t i0 = m.indices[3 * t], i1 = m.indices[3 * t + 1], i2 = m.indices[3 * t + 2];
-        glm::vec3 c = centroid(m.positions[i0], m.positions[i1], m.positions[i2]);
-        glm::vec3 fn = face_normal(m.positions[i0], m.positions[i1], m.positions[i2]);
-        glm::vec2 uv = m.uvs.empty() ? glm::vec2(0.0f) : (m.uvs[i0] + m.uvs[i1] + m.uvs[i2]) / 3.0f;
-        glm::vec4 tan = m.tangents.empty() ? glm::vec4(0.0f) : m.tangents[i0];
-        for (uint32_t i : {i0, i1, i2}) {
+        const FaceInputs f = face_inputs(m, t);
+        const glm::vec3 &c = f.P, &fn = f.Ng;
+        const glm::vec2& uv = f.uv;
+        const glm::vec4& tan = f.tangent;
+        for (uint32_t i : {m.indices[3 * t], m.indices[3 * t + 1], m.indices[3 * t + 2]}) {
             const glm::vec3 &p = m.positions[i], &n = m.normals[i];
             for (float x : {p.x, p.y, p.z, n.x, n.y, n.z, uv.x, uv.y, tan.x, tan.y, tan.z, tan.w, c.x, c.y,
                             c.z, fn.x, fn.y, fn.z})
