@@ -35,7 +35,8 @@ find_package(CLI11 CONFIG REQUIRED)
 find_package(tinyobjloader CONFIG REQUIRED)
 find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)  # the CMake config hard-codes /usr/include/opencv4
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+pkg_check_modules(SLEEF REQUIRED IMPORTED_TARGET sleef)  # the fast policy's elementary functions  # the CMake config hard-codes /usr/include/opencv4
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 

@@ -5,7 +5,7 @@ file(GLOB LOBE_LANG_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/passes/*.cpp)
 add_library(lobe_lang STATIC ${LOBE_LANG_SOURCES})
 target_include_directories(lobe_lang PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(lobe_lang PUBLIC glm::glm)
+target_link_libraries(lobe_lang PUBLIC glm::glm PRIVATE PkgConfig::SLEEF)
 target_compile_features(lobe_lang PUBLIC cxx_std_20)
 
 # GLSL back end (emitter + in-process glslang validation) in its own library.

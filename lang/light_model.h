@@ -1,7 +1,9 @@
-// What a light delivers to a shading point: the one definition, used by the scene's Light, the
-// interpreter's light loop, the hand-written C++ baseline and (transcribed) the GLSL back end.
+// What a light delivers to a shading point: the one definition, used by the interpreter's light
+// loop (sample_light_batch), by everything that needs one point (sample_light: the same code on one
+// lane), the hand-written C++ baseline and (transcribed) the GLSL back end.
 // Arithmetic goes through lobe's op semantics: a light exactly at the point gives L = 0 and, for
-// inverse-square attenuation, 1/0 = 0 (lobe's division), so never NaN or inf.
+// inverse-square attenuation, 1/0 = 0 (lobe's division), so never NaN or inf. T is the working
+// scalar type of the arithmetic policy (float, or double for the double policy).
 #pragma once
 #include <glm/glm.hpp>
 #include <limits>
@@ -10,9 +12,13 @@
 
 namespace lobe {
 
+// Every kind of light a scene may have. Ambient and environment lights have no direction: the
+// reflection equation takes them as constants; the others are sampled per point.
+enum class LightType : uint8_t { Directional, Point, Spot, Ambient, Environment };
+
+// A directional, point or spot light as shading sees it (the scene's Light::desc() derives it).
 struct LightDesc {
-    enum class Kind : uint8_t { Directional, Point, Spot };
-    Kind kind = Kind::Directional;
+    LightType type = LightType::Directional;
     glm::vec3 position{0.0f};
     glm::vec3 direction{0.0f, -1.0f, 0.0f};     // unit; the direction light travels
     glm::vec3 radiance{1.0f};                   // colour x intensity
@@ -20,61 +26,58 @@ struct LightDesc {
     float cos_outer = -1.0f, cos_inner = -1.0f; // spot cone: full beyond inner, zero beyond outer
 };
 
+// Spot falloff: smoothstep between the outer and inner cone cosines.
+template <class T> inline T spot_falloff(const LightDesc& l, T cos_angle) {
+    return sem::smoothstep(T(l.cos_outer), T(l.cos_inner), cos_angle);
+}
+
+// The light at `n` points (SoA), the light's kind decided once, not per point: L (unit vector to
+// the light), the radiance arriving there and the distance. Any output pointer may be null.
+template <class T>
+inline void sample_light_batch(const LightDesc& l, int n, const T* px, const T* py, const T* pz,
+                               T* const L[3], T* const color[3], T* dist) {
+    if (l.type == LightType::Directional) {
+        for (int c = 0; c < 3; ++c) {
+            if (L[c])
+                for (int i = 0; i < n; ++i) L[c][i] = -T(l.direction[c]);
+            if (color[c])
+                for (int i = 0; i < n; ++i) color[c][i] = T(l.radiance[c]);
+        }
+        if (dist)
+            for (int i = 0; i < n; ++i) dist[i] = std::numeric_limits<T>::infinity();
+        return;
+    }
+    const bool spot = l.type == LightType::Spot;
+    const T pos[3] = {T(l.position.x), T(l.position.y), T(l.position.z)};
+    const T dir[3] = {T(l.direction.x), T(l.direction.y), T(l.direction.z)};
+    for (int i = 0; i < n; ++i) {
+        T d[3] = {pos[0] - px[i], pos[1] - py[i], pos[2] - pz[i]};
+        T len = sem::length(d, 3);
+        T u[3];
+        sem::normalize(d, u, 3);
+        T atten = l.inverse_square ? sem::div(T(1), len * len) : T(1);
+        if (spot) atten *= spot_falloff(l, -(u[0] * dir[0] + u[1] * dir[1] + u[2] * dir[2]));
+        for (int c = 0; c < 3; ++c) {
+            if (L[c]) L[c][i] = u[c];
+            if (color[c]) color[c][i] = T(l.radiance[c]) * atten;
+        }
+        if (dist) dist[i] = len;
+    }
+}
+
 struct LightSample {
     glm::vec3 L;     // unit vector to the light
     glm::vec3 color; // radiance arriving at P
     float distance;
 };
 
-// Spot falloff: smoothstep between the outer and inner cone cosines.
-inline float spot_falloff(const LightDesc& l, float cos_angle) {
-    return sem::smoothstep(l.cos_outer, l.cos_inner, cos_angle);
-}
-
+// The light at one point: sample_light_batch on one lane.
 inline LightSample sample_light(const LightDesc& l, float px, float py, float pz) {
-    if (l.kind == LightDesc::Kind::Directional)
-        return {-l.direction, l.radiance, std::numeric_limits<float>::infinity()};
-    float d[3] = {l.position.x - px, l.position.y - py, l.position.z - pz};
-    float dist = sem::length(d, 3);
-    float L[3];
-    sem::normalize(d, L, 3);
-    float atten = l.inverse_square ? sem::div(1.0f, dist * dist) : 1.0f;
-    if (l.kind == LightDesc::Kind::Spot)
-        atten *= spot_falloff(l, -(L[0] * l.direction.x + L[1] * l.direction.y + L[2] * l.direction.z));
-    return {{L[0], L[1], L[2]}, l.radiance * atten, dist};
-}
-
-// sample_light for `n` points at once (SoA), with the light's kind decided once, not per point.
-// Lane by lane it performs exactly the operations of sample_light, so the results are identical.
-// Any output pointer may be null.
-inline void sample_light_batch(const LightDesc& l, int n, const float* px, const float* py, const float* pz,
-                               float* const L[3], float* const color[3], float* dist) {
-    if (l.kind == LightDesc::Kind::Directional) {
-        for (int c = 0; c < 3; ++c) {
-            if (L[c])
-                for (int i = 0; i < n; ++i) L[c][i] = -l.direction[c];
-            if (color[c])
-                for (int i = 0; i < n; ++i) color[c][i] = l.radiance[c];
-        }
-        if (dist)
-            for (int i = 0; i < n; ++i) dist[i] = std::numeric_limits<float>::infinity();
-        return;
-    }
-    const bool spot = l.kind == LightDesc::Kind::Spot;
-    for (int i = 0; i < n; ++i) {
-        float d[3] = {l.position.x - px[i], l.position.y - py[i], l.position.z - pz[i]};
-        float len = sem::length(d, 3);
-        float u[3];
-        sem::normalize(d, u, 3);
-        float atten = l.inverse_square ? sem::div(1.0f, len * len) : 1.0f;
-        if (spot)
-            atten *= spot_falloff(l, -(u[0] * l.direction.x + u[1] * l.direction.y + u[2] * l.direction.z));
-        for (int c = 0; c < 3; ++c) {
-            if (L[c]) L[c][i] = u[c];
-            if (color[c]) color[c][i] = l.radiance[c] * atten;
-        }
-        if (dist) dist[i] = len;
-    }
+    LightSample s;
+    float* L[3] = {&s.L.x, &s.L.y, &s.L.z};
+    float* col[3] = {&s.color.x, &s.color.y, &s.color.z};
+    sample_light_batch(l, 1, &px, &py, &pz, L, col, &s.distance);
+    return s;
 }
 
 } // namespace lobe

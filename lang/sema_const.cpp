@@ -66,13 +66,13 @@ std::optional<Constant> Sema::eval_const(const Expr& e, bool report) {
     auto op_on = [&](Op op, int imm = 0) { return eval_pure_op(op, imm, e.type, args); };
     switch (e.kind) {
     case ExprKind::IntLit: return Constant::i(e.ival);
-    case ExprKind::FloatLit: return round_to(Constant::f(e.fval), Precision::Float);
+    case ExprKind::FloatLit: return round_to(Constant::f(e.fval), MathPolicy::Exact);
     case ExprKind::BoolLit: return Constant::b(e.bval);
     case ExprKind::Name:
         switch (e.ref) {
         case RefKind::Const: return const_value(*const_cast<ConstDecl*>(e.konst));
         case RefKind::BuiltinConst:
-            return round_to(Constant::f(kBuiltinConstValues[e.index]), Precision::Float);
+            return round_to(Constant::f(kBuiltinConstValues[e.index]), MathPolicy::Exact);
         case RefKind::Local:
             if (e.local->is_const && e.local->init) return eval_const(*e.local->init, report);
             return fail(e, "'" + e.name + "' is not a constant");

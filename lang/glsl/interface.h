@@ -26,7 +26,7 @@ inline constexpr int kParamsBinding = 0;   // <material>_params: the material's 
 inline constexpr int kLightingBinding = 1; // LobeLighting: ambient, environment, lights
 inline constexpr int kViewBinding = 2;     // LobeView: camera (program form)
 
-// Light kinds in u_light_kind, as lang/light_model.h LightDesc::Kind.
+// Light kinds in u_light_kind, in the order of lang/light_model.h LightType.
 inline constexpr int kLightDirectional = 0, kLightPoint = 1, kLightSpot = 2;
 
 // Declarations of the lighting uniforms: u_ambient, u_environment, u_light_count and the u_light_* arrays.

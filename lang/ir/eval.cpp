@@ -20,7 +20,7 @@ struct Frame {
 
 class Evaluator {
   public:
-    Evaluator(const Module& m, const EvalInputs& in, Precision p) : m_(m), in_(in), p_(p) {}
+    Evaluator(const Module& m, const EvalInputs& in, MathPolicy p) : m_(m), in_(in), p_(p) {}
 
     Constant call(const Function& f, const std::vector<Constant>& args) {
         if (++depth_ > 64) throw std::runtime_error("call depth exceeded (recursion?)");
@@ -110,14 +110,14 @@ class Evaluator {
 
     const Module& m_;
     const EvalInputs& in_;
-    Precision p_;
+    MathPolicy p_;
     const EvalLight* light_ = nullptr;
     int depth_ = 0;
 };
 
 } // namespace
 
-EvalResult evaluate(const Module& m, const EvalInputs& in, Precision p) {
+EvalResult evaluate(const Module& m, const EvalInputs& in, MathPolicy p) {
     EvalResult r;
     try {
         std::vector<Constant> args;

@@ -35,6 +35,6 @@ struct EvalResult {
     std::string error; // a broken module (the verifier should have caught it) or a loop past its bound
 };
 
-EvalResult evaluate(const Module& m, const EvalInputs& in, Precision p = Precision::Float);
+EvalResult evaluate(const Module& m, const EvalInputs& in, MathPolicy p = MathPolicy::Exact);
 
 } // namespace lobe

@@ -34,8 +34,8 @@ class Lowerer {
         for (const auto& p : mat_.params) {
             mod_.params.push_back(
                 {p->name, p->type, p->def, p->lo, p->hi, p->doc, p->name_span, p->is_color});
-            if (p->lo && p->type != Type::Int) mod_.params.back().lo = round_to(*p->lo, Precision::Float);
-            if (p->hi && p->type != Type::Int) mod_.params.back().hi = round_to(*p->hi, Precision::Float);
+            if (p->lo && p->type != Type::Int) mod_.params.back().lo = round_to(*p->lo, MathPolicy::Exact);
+            if (p->hi && p->type != Type::Int) mod_.params.back().hi = round_to(*p->hi, MathPolicy::Exact);
         }
         const FuncDecl* entry = nullptr;
         for (const auto& f : mat_.funcs)
@@ -81,7 +81,7 @@ class Lowerer {
         return cur_->insts.back().result;
     }
     ValueId konst(Constant c, Span loc = {}) {
-        c = round_to(c, Precision::Float);
+        c = round_to(c, MathPolicy::Exact);
         Inst i;
         i.op = Op::Const;
         i.type = c.type;

@@ -1,6 +1,9 @@
 // The semantics of every pure IR op, defined once. The constant folder, the reference evaluator
 // and the batched interpreter all call these functions; the GLSL back end reproduces them with
-// helper functions. T is the working scalar type (float by default; double for the reference mode).
+// helper functions. T is the working scalar type (float for the exact and fast policies, double for
+// the double policy) and L the library of elementary functions (Libm: the C library; the fast
+// policy's SLEEF approximations live in ir/fast_math.h). lang/ir/op_table.h maps every op to these
+// functions, and lang/ir/policy.h defines the policies.
 //
 // Where GLSL leaves a case undefined, lobe defines it (docs/language.md, "Hard cases"):
 //   a / b (float)       non-finite quotient -> 0 (so x/0 = 0, 0/0 = 0)
@@ -24,6 +27,44 @@
 #include <limits>
 
 namespace lobe::sem {
+
+// The elementary functions a policy may implement differently. Each is called only through the
+// hard-case wrappers below (its argument already made safe, its special results replaced after).
+enum class LibFn : uint8_t { Exp, Exp2, Log, Log2, Sin, Cos, Tan, Asin, Acos, Atan, Atan2, Pow };
+
+// The C library: correctly rounded or within 1 ulp (glibc's float and double functions).
+struct Libm {
+    template <LibFn F, class T> static T call(T a, T b = T(0)) {
+        if constexpr (F == LibFn::Exp)
+            return std::exp(a);
+        else if constexpr (F == LibFn::Exp2)
+            return std::exp2(a);
+        else if constexpr (F == LibFn::Log)
+            return std::log(a);
+        else if constexpr (F == LibFn::Log2)
+            return std::log2(a);
+        else if constexpr (F == LibFn::Sin)
+            return std::sin(a);
+        else if constexpr (F == LibFn::Cos)
+            return std::cos(a);
+        else if constexpr (F == LibFn::Tan)
+            return std::tan(a);
+        else if constexpr (F == LibFn::Asin)
+            return std::asin(a);
+        else if constexpr (F == LibFn::Acos)
+            return std::acos(a);
+        else if constexpr (F == LibFn::Atan)
+            return std::atan(a);
+        else if constexpr (F == LibFn::Atan2)
+            return std::atan2(a, b);
+        else
+            return std::pow(a, b);
+    }
+    // o[i] = call(a[i], b[i]) for i < n (b may be null for one-argument functions).
+    template <LibFn F, class T> static void call_n(const T* a, const T* b, T* o, int n) {
+        for (int i = 0; i < n; ++i) o[i] = call<F>(a[i], b ? b[i] : T(0));
+    }
+};
 
 template <class T> inline T div(T a, T b) {
     T q = a / b;
@@ -82,41 +123,56 @@ template <class T> inline T sqrt(T x) {
 template <class T> inline T inversesqrt(T x) {
     return x > T(0) ? T(1) / std::sqrt(x) : T(0);
 }
-template <class T> inline T exp(T x) {
-    return std::exp(x);
+// ---- the elementary functions with lobe's hard cases: result = post(args, L(pre(args))) ----
+// The batched interpreter runs pre, L's batch call and post as three loops; everything else calls
+// the composed scalar functions. Both give the same value for every input.
+template <class T> inline T log_arg(T x) { // log, log2 of x <= 0: log of the smallest normal
+    return x > T(0) ? x : std::numeric_limits<T>::min();
 }
-template <class T> inline T exp2(T x) {
-    return std::exp2(x);
-}
-template <class T> inline T log(T x) {
-    return std::log(x > T(0) ? x : std::numeric_limits<T>::min());
-}
-template <class T> inline T log2(T x) {
-    return std::log2(x > T(0) ? x : std::numeric_limits<T>::min());
-}
-template <class T> inline T sin(T x) {
-    return std::sin(x);
-}
-template <class T> inline T cos(T x) {
-    return std::cos(x);
-}
-template <class T> inline T tan(T x) {
-    return std::tan(x);
-}
-template <class T> inline T clamp_unit(T x) {
+template <class T> inline T clamp_unit(T x) { // asin, acos
     return x < T(-1) ? T(-1) : x > T(1) ? T(1) : x;
 }
-template <class T> inline T asin(T x) {
-    return std::asin(clamp_unit(x));
+template <class T> inline T atan2_post(T y, T x, T r) { // atan(0, 0) = 0 for either sign of zero
+    return (y == T(0) && x == T(0)) ? T(0) : r;
 }
-template <class T> inline T acos(T x) {
-    return std::acos(clamp_unit(x));
+template <class T> inline T pow_post(T x, T y, T r) {
+    if (y == T(0)) return T(1);
+    if (x == T(0)) return T(0);
+    if (x < T(0) && std::trunc(y) != y) return T(0);
+    return r;
 }
-template <class T> inline T atan(T x) {
-    return std::atan(x);
+template <class T, class L = Libm> inline T exp(T x) {
+    return L::template call<LibFn::Exp>(x);
 }
-template <class T> inline T atan2(T y, T x) {
-    return (y == T(0) && x == T(0)) ? T(0) : std::atan2(y, x);
+template <class T, class L = Libm> inline T exp2(T x) {
+    return L::template call<LibFn::Exp2>(x);
+}
+template <class T, class L = Libm> inline T log(T x) {
+    return L::template call<LibFn::Log>(log_arg(x));
+}
+template <class T, class L = Libm> inline T log2(T x) {
+    return L::template call<LibFn::Log2>(log_arg(x));
+}
+template <class T, class L = Libm> inline T sin(T x) {
+    return L::template call<LibFn::Sin>(x);
+}
+template <class T, class L = Libm> inline T cos(T x) {
+    return L::template call<LibFn::Cos>(x);
+}
+template <class T, class L = Libm> inline T tan(T x) {
+    return L::template call<LibFn::Tan>(x);
+}
+template <class T, class L = Libm> inline T asin(T x) {
+    return L::template call<LibFn::Asin>(clamp_unit(x));
+}
+template <class T, class L = Libm> inline T acos(T x) {
+    return L::template call<LibFn::Acos>(clamp_unit(x));
+}
+template <class T, class L = Libm> inline T atan(T x) {
+    return L::template call<LibFn::Atan>(x);
+}
+template <class T, class L = Libm> inline T atan2(T y, T x) {
+    return atan2_post(y, x, L::template call<LibFn::Atan2>(y, x));
 }
 template <class T> inline T radians(T x) {
     return x * T(0.017453292519943295769);
@@ -124,11 +180,8 @@ template <class T> inline T radians(T x) {
 template <class T> inline T degrees(T x) {
     return x * T(57.295779513082320877);
 }
-template <class T> inline T pow(T x, T y) {
-    if (y == T(0)) return T(1);
-    if (x == T(0)) return T(0);
-    if (x < T(0) && std::trunc(y) != y) return T(0);
-    return std::pow(x, y);
+template <class T, class L = Libm> inline T pow(T x, T y) {
+    return pow_post(x, y, L::template call<LibFn::Pow>(x, y));
 }
 template <class T> inline T mod(T x, T y) {
     if (y == T(0)) return T(0);
@@ -155,6 +208,33 @@ template <class T> inline T smoothstep(T e0, T e1, T x) {
     if (d == T(0)) return step(e0, x);
     T t = clamp((x - e0) / d, T(0), T(1));
     return t * t * (T(3) - T(2) * t);
+}
+
+// ---- conversions, dynamic indexing, equality ----
+template <class T> inline bool to_bool(T x) { // NaN -> true, as C++ and GLSL's bool(NaN)
+    return x != T(0);
+}
+template <class T> inline T bool_to_float(bool b) {
+    return b ? T(1) : T(0);
+}
+inline int32_t bool_to_int(bool b) {
+    return b ? 1 : 0;
+}
+inline bool int_to_bool(int32_t i) {
+    return i != 0;
+}
+template <class T> inline T int_to_float(int32_t i) {
+    return static_cast<T>(i);
+}
+// v[i] and insert v[i] = x for a dynamic index: i clamped to [0, n - 1].
+inline int clamp_index(int32_t i, int n) {
+    return i < 0 ? 0 : i > n - 1 ? n - 1 : i;
+}
+// Vector ==: true when every component is equal (float: IEEE ==, so -0 == 0 and NaN != NaN).
+template <class T> inline bool all_equal(const T* a, const T* b, int n) {
+    bool eq = true;
+    for (int k = 0; k < n; ++k) eq = eq && a[k] == b[k];
+    return eq;
 }
 
 // ---- geometric ops on n-component vectors (arrays), components in order x, y, z, w ----

@@ -25,7 +25,7 @@ struct LightFields {
 
 LightFields emit_light(Builder& b, const LightDesc& l, ValueId P) {
     LightFields f;
-    if (l.kind == LightDesc::Kind::Directional) {
+    if (l.type == LightType::Directional) {
         f.L = b.konst(vec3c(-l.direction));
         f.color = b.konst(vec3c(l.radiance));
         f.distance = b.konst(Constant::f(std::numeric_limits<float>::infinity()));
@@ -36,7 +36,7 @@ LightFields emit_light(Builder& b, const LightDesc& l, ValueId P) {
     f.L = b.op(Op::Normalize, {d});
     ValueId atten =
         l.inverse_square ? b.op(Op::Div, {b.f(1.0), b.op(Op::Mul, {f.distance, f.distance})}) : b.f(1.0);
-    if (l.kind == LightDesc::Kind::Spot) {
+    if (l.type == LightType::Spot) {
         ValueId cosang = b.op(Op::Neg, {b.op(Op::Dot, {f.L, b.konst(vec3c(l.direction))})});
         ValueId fall = b.op(Op::Smoothstep, {b.f(l.cos_outer), b.f(l.cos_inner), cosang});
         atten = b.op(Op::Mul, {atten, fall});
@@ -96,18 +96,18 @@ struct Specializer {
             if (in.op == Op::Param && static_cast<size_t>(in.imm) < facts.params.size() &&
                 facts.params[in.imm]) {
                 in.op = Op::Const;
-                in.konst = round_to(*facts.params[in.imm], Precision::Float);
+                in.konst = round_to(*facts.params[in.imm], MathPolicy::Exact);
                 in.konst.type = in.type;
                 in.imm = 0;
             } else if (in.op == Op::Global && in.imm == static_cast<int>(GlobalId::Ambient) &&
                        facts.ambient) {
                 in.op = Op::Const;
-                in.konst = round_to(*facts.ambient, Precision::Float);
+                in.konst = round_to(*facts.ambient, MathPolicy::Exact);
                 in.imm = 0;
             } else if (in.op == Op::Global && in.imm == static_cast<int>(GlobalId::Environment) &&
                        facts.environment) {
                 in.op = Op::Const;
-                in.konst = round_to(*facts.environment, Precision::Float);
+                in.konst = round_to(*facts.environment, MathPolicy::Exact);
                 in.imm = 0;
             } else if (in.op == Op::ForeachLight && facts.lights_known) {
                 unroll(in, out);
@@ -192,8 +192,8 @@ void specialize(Module& m, const SceneFacts& facts, std::vector<std::string>* no
     if (s.unrolled) {
         int dir = 0, point = 0, spot = 0;
         for (const auto& l : facts.lights)
-            (l.kind == LightDesc::Kind::Directional ? dir
-             : l.kind == LightDesc::Kind::Point     ? point
+            (l.type == LightType::Directional ? dir
+             : l.type == LightType::Point     ? point
                                                     : spot)++;
         std::string kinds = std::to_string(dir) + " directional, " + std::to_string(point) + " point, " +
                             std::to_string(spot) + " spot";

@@ -1,47 +1,42 @@
-// Runs a compiled Program over a batch of up to kLanes shading points. One Frame per thread:
-// the caller fills the global slots it needs (Program::globals_needed), calls run(), and reads
-// the result slots. Inactive lanes are computed too (every op is defined for every input) and
-// masked only where it matters: stores to variables and the light loop's early exits.
+// Runs a compiled Program over a batch of up to kLanes shading points in an arithmetic policy
+// (lang/ir/policy.h). One Frame per thread: the caller fills the global lanes it needs
+// (Program::globals_needed), calls run(), and reads the result lanes. Inputs and results are
+// float lanes in every policy; under `double` the frame widens the inputs, computes everything in
+// double and rounds the results once. Inactive lanes are computed too (every op is defined for
+// every input) and masked only where it matters: stores to variables and the light loop's exits.
 #pragma once
+#include <array>
+#include <memory>
 #include <span>
-#include <vector>
 
+#include "lang/ir/policy.h"
 #include "lang/light_model.h"
 #include "runtime/interp/program.h"
 
 namespace lobe::interp {
 
+// The policy-specific engine behind a Frame (interpreter.cpp instantiates one per policy).
+class Engine {
+  public:
+    virtual ~Engine() = default;
+    virtual void run(int count, std::span<const LightDesc> lights) = 0;
+    std::array<std::array<float*, 4>, kGlobalCount> globals{}; // input lanes (null: not read)
+    std::array<const float*, 4> results{};
+};
+
 class Frame {
   public:
-    explicit Frame(const Program& p);
+    explicit Frame(const Program& p, MathPolicy m = MathPolicy::Exact);
     // Lane array of a global's component, to be filled for lanes [0, count); nullptr if unused.
-    float* global(GlobalId g, int comp);
+    float* global(GlobalId g, int comp) { return e_->globals[static_cast<int>(g)][comp]; }
     // Runs the program for lanes [0, count), count <= kLanes.
-    void run(int count, std::span<const LightDesc> lights);
-    const float* result(int comp) const { return slot(p_.result[comp]); }
+    void run(int count, std::span<const LightDesc> lights) { e_->run(count, lights); }
+    const float* result(int comp) const { return e_->results[comp]; }
+    MathPolicy policy() const { return policy_; }
 
   private:
-    float* slot(SlotId s) { return reinterpret_cast<float*>(storage_ + static_cast<size_t>(s) * kLanes); }
-    const float* slot(SlotId s) const {
-        return reinterpret_cast<const float*>(storage_ + static_cast<size_t>(s) * kLanes);
-    }
-    uint32_t* mask_at(int k) { return masks_.data() + static_cast<size_t>(k) * kLanes; }
-
-    struct LoopState {
-        uint32_t* brk;  // lanes that left the loop
-        uint32_t* cont; // lanes that left this iteration
-    };
-    // Executes code[begin, end) for the lanes in `mask`; returns false when no lane is left.
-    void exec(uint32_t begin, uint32_t end, uint32_t* mask, int depth, LoopState* loop);
-    void compute(const struct Instr& in);
-
-    const Program& p_;
-    std::vector<uint32_t> buffer_;
-    uint32_t* storage_ = nullptr;
-    std::vector<uint32_t> masks_;
-    int n_ = 0; // lanes computed: count rounded up to a multiple of 8
-    int count_ = 0;
-    std::span<const LightDesc> lights_;
+    std::unique_ptr<Engine> e_;
+    MathPolicy policy_;
 };
 
 } // namespace lobe::interp

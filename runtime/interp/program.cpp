@@ -18,11 +18,12 @@ struct VSlot {
     uint32_t last_use = 0; // position of the last use (extended over loops)
 };
 
-uint32_t const_bits(const Constant& c, int k) {
+// One component of a constant: its scalar type and exact value (the Frame converts it to lanes).
+std::pair<Type, double> const_comp(const Constant& c, int k) {
     switch (c.type) {
-    case Type::Bool: return c.v[0] != 0 ? 0xFFFFFFFFu : 0u;
-    case Type::Int: return std::bit_cast<uint32_t>(static_cast<int32_t>(c.v[0]));
-    default: return std::bit_cast<uint32_t>(static_cast<float>(c.v[k]));
+    case Type::Bool: return {Type::Bool, c.v[0] != 0 ? 1.0 : 0.0};
+    case Type::Int: return {Type::Int, c.v[0]};
+    default: return {Type::Float, c.v[k]};
     }
 }
 
@@ -63,11 +64,13 @@ class Compiler {
         vslots_.push_back({VSlot::Permanent, 0, 0});
         return static_cast<uint32_t>(vslots_.size() - 1);
     }
-    uint32_t constant_slot(uint32_t bits) {
-        auto it = const_vslots_.find(bits);
+    uint32_t constant_slot(std::pair<Type, double> c) { // one slot per distinct (type, bits)
+        const std::pair<Type, uint64_t> key{c.first, std::bit_cast<uint64_t>(c.second)};
+        auto it = const_vslots_.find(key);
         if (it != const_vslots_.end()) return it->second;
         uint32_t v = permanent();
-        const_vslots_[bits] = v;
+        const_vslots_[key] = v;
+        const_values_[v] = c;
         return v;
     }
     void use(ValueId v, uint32_t pos) {
@@ -119,12 +122,12 @@ class Compiler {
         auto src = [&](size_t k) -> const Comps& { return comps_[i.args[k]]; };
         switch (i.op) {
         case Op::Const:
-            for (int c = 0; c < w; ++c) out[c] = constant_slot(const_bits(i.konst, c));
+            for (int c = 0; c < w; ++c) out[c] = constant_slot(const_comp(i.konst, c));
             return;
         case Op::Param: {
             Constant v = static_cast<size_t>(i.imm) < params_.size() ? params_[i.imm] : m_.params[i.imm].def;
-            v = round_to(v, Precision::Float);
-            for (int c = 0; c < w; ++c) out[c] = constant_slot(const_bits(v, c));
+            v = round_to(v, MathPolicy::Exact);
+            for (int c = 0; c < w; ++c) out[c] = constant_slot(const_comp(v, c));
             return;
         }
         case Op::Global: {
@@ -195,7 +198,7 @@ class Compiler {
             phys_[s] = p;
             busy.emplace(vs.last_use, p);
         }
-        for (const auto& [bits, v] : const_vslots_) p_.constants.push_back({phys_[v], bits});
+        for (const auto& [v, c] : const_values_) p_.constants.push_back({phys_[v], c.first, c.second});
         for (int g = 0; g < kGlobalCount; ++g)
             for (int c = 0; c < 4; ++c) {
                 p_.global_slots[g][c] = global_vslots_[g][c] == kNone ? kNoSlot : phys_[global_vslots_[g][c]];
@@ -287,7 +290,8 @@ class Compiler {
     std::vector<VSlot> vslots_;
     std::vector<Comps> comps_;
     std::vector<Comps> var_slots_;
-    std::map<uint32_t, uint32_t> const_vslots_;
+    std::map<std::pair<Type, uint64_t>, uint32_t> const_vslots_;
+    std::map<uint32_t, std::pair<Type, double>> const_values_; // virtual slot -> constant
     std::array<Comps, kGlobalCount> global_vslots_ = [] {
         std::array<Comps, kGlobalCount> a;
         for (auto& c : a) c.fill(kNone);

@@ -54,8 +54,14 @@ struct Program {
     bool uses_lights = false;
     std::array<SlotId, 3> light_L{}, light_color{};
     SlotId light_distance = kNoSlot;
-    // constants (and bound parameters): slot <- value, filled once per frame
-    std::vector<std::pair<SlotId, uint32_t>> constants;
+    // constants (and bound parameters): slot <- value, filled when a Frame is made; `type` is the
+    // component's scalar type (Bool, Int or Float), `value` its exact value
+    struct SlotConstant {
+        SlotId slot;
+        Type type;
+        double value;
+    };
+    std::vector<SlotConstant> constants;
     std::array<SlotId, 4> result{};
     Type result_type = Type::Vec3;
 

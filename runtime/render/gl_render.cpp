@@ -56,8 +56,8 @@ std::vector<gl::Uniform> scene_uniforms(const Scene& scene, const glm::mat4& vp)
             throw std::runtime_error("--backend gl draws at most " + std::to_string(glsl::kMaxLights) +
                                      " direct lights");
         LightDesc d = l.desc();
-        kind.push_back(d.kind == LightDesc::Kind::Directional ? glsl::kLightDirectional
-                       : d.kind == LightDesc::Kind::Point     ? glsl::kLightPoint
+        kind.push_back(d.type == LightType::Directional ? glsl::kLightDirectional
+                       : d.type == LightType::Point     ? glsl::kLightPoint
                                                               : glsl::kLightSpot);
         inv_sq.push_back(d.inverse_square ? 1 : 0);
         cos_outer.push_back(d.cos_outer);

@@ -1,5 +1,6 @@
 // Scene lights. Values are stored as written in the scene file (direction not normalized, angles in
-// degrees); the methods derive what a shader needs. docs/scene.md gives the formulas.
+// degrees); desc() derives what shading needs (lang/light_model.h, where sample_light says what a
+// light delivers to a point). docs/scene.md gives the formulas.
 #pragma once
 
 #include <glm/glm.hpp>
@@ -8,7 +9,6 @@
 
 namespace lobe {
 
-enum class LightType { Directional, Point, Spot, Ambient, Environment };
 enum class Attenuation { None, InverseSquare };
 
 struct Light {
@@ -21,22 +21,9 @@ struct Light {
     float angle = 30.0f;                                  // spot: cone half-angle in degrees, (0, 90]
     float inner_angle = 27.0f; // spot: full intensity inside this half-angle, [0, angle]
 
-    // A light sample at a surface point: L points from the point toward the light (unit length).
-    struct Sample {
-        glm::vec3 L{0.0f};
-        glm::vec3 radiance{0.0f}; // color * intensity * attenuation * spot falloff
-        float distance = 0.0f;    // to the light; infinity for directional lights
-    };
-
     glm::vec3 radiance() const { return color * intensity; }
-    // The shading description of a directional, point or spot light (lang/light_model.h).
+    // The shading description of a directional, point or spot light.
     LightDesc desc() const;
-    // Directional, point and spot lights only (ambient/environment have no direction).
-    Sample illuminate(const glm::vec3& p) const;
-    // Smooth spot falloff for the cosine of the angle between the spot axis and the ray to the point.
-    float spot_falloff(float cos_theta) const;
-    // Distance attenuation factor.
-    float attenuate(float distance) const;
 
     bool operator==(const Light&) const = default;
 };

@@ -145,11 +145,11 @@ struct Scene {
 Scene test_scene() {
     Scene s;
     LightDesc d;
-    d.kind = LightDesc::Kind::Directional;
+    d.type = LightType::Directional;
     d.direction = glm::normalize(glm::vec3(-0.3f, -0.5f, -0.8f));
     d.radiance = {1.0f, 0.9f, 0.8f};
     LightDesc p;
-    p.kind = LightDesc::Kind::Point;
+    p.type = LightType::Point;
     p.position = {0.5f, 0.8f, 1.5f};
     p.radiance = {3.0f, 2.0f, 1.0f};
     LightDesc q = p;
@@ -157,7 +157,7 @@ Scene test_scene() {
     q.position = {-2.0f, 0.0f, 0.5f};
     q.radiance = {0.2f, 0.2f, 0.3f};
     LightDesc sp;
-    sp.kind = LightDesc::Kind::Spot;
+    sp.type = LightType::Spot;
     sp.position = {-0.5f, 0.2f, 2.0f};
     sp.direction = glm::normalize(glm::vec3(0.2f, -0.1f, -1.0f));
     sp.radiance = {4.0f, 4.0f, 4.0f};
@@ -178,7 +178,7 @@ std::vector<gl::Uniform> scene_uniforms(const Scene& s, const Module& m, const g
     std::vector<int> kind, inv;
     std::vector<float> co, ci, pos, dir, rad;
     for (const LightDesc& l : s.lights) {
-        kind.push_back(int(l.kind));
+        kind.push_back(int(l.type));
         inv.push_back(l.inverse_square ? 1 : 0);
         co.push_back(l.cos_outer);
         ci.push_back(l.cos_inner);
@@ -384,7 +384,7 @@ TEST(GlEmitProgram, SpirvWithDocumentedBlockLayoutsDrawsTheSame) {
         std::vector<float> co, ci;
         std::vector<glm::vec3> pos, dir, rad;
         for (const LightDesc& l : scene.lights) {
-            kind.push_back(int(l.kind)), inv.push_back(l.inverse_square), co.push_back(l.cos_outer),
+            kind.push_back(int(l.type)), inv.push_back(l.inverse_square), co.push_back(l.cos_outer),
                 ci.push_back(l.cos_inner);
             pos.push_back(l.position), dir.push_back(l.direction), rad.push_back(l.radiance);
         }

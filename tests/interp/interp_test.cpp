@@ -64,13 +64,13 @@ std::vector<Point> make_points(int count, std::mt19937& rng, bool degenerate) {
 
 std::vector<LightDesc> make_lights() {
     std::vector<LightDesc> ls(3);
-    ls[0].kind = LightDesc::Kind::Directional;
+    ls[0].type = LightType::Directional;
     ls[0].direction = glm::normalize(glm::vec3(-1, -1, -1));
     ls[0].radiance = glm::vec3(1.0f, 0.9f, 0.8f);
-    ls[1].kind = LightDesc::Kind::Point;
+    ls[1].type = LightType::Point;
     ls[1].position = glm::vec3(1, 2, 3); // some degenerate points sit exactly here
     ls[1].radiance = glm::vec3(20.0f);
-    ls[2].kind = LightDesc::Kind::Spot;
+    ls[2].type = LightType::Spot;
     ls[2].position = glm::vec3(0, 4, 0);
     ls[2].direction = glm::vec3(0, -1, 0);
     ls[2].radiance = glm::vec3(10.0f);

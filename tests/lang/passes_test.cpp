@@ -37,7 +37,7 @@ EvalInputs random_inputs(const Module& m, std::mt19937& rng) {
             double lo = p.lo ? p.lo->v[0] : 0, hi = p.hi ? std::min(p.hi->v[0], 200.0) : 1;
             if (c.type == Type::Float || is_vector(c.type)) c.v[k] = lo + (hi - lo) * u(rng);
         }
-        in.params.push_back(round_to(c, Precision::Float));
+        in.params.push_back(round_to(c, MathPolicy::Exact));
     }
     auto g = [](GlobalId id) { return static_cast<size_t>(id); };
     in.globals[g(GlobalId::P)] = vec3(u(rng) * 4 - 2, u(rng) * 4 - 2, u(rng) * 4 - 2);

@@ -137,9 +137,9 @@ TYPED_TEST(Semantics, FloatToIntSaturates) {
 TEST(EvalOp, FloatPrecisionRoundsEveryResult) {
     Constant a = Constant::f(1.0), b = Constant::f(3.0);
     Constant args[2] = {a, b};
-    Constant q = eval_pure_op(Op::Div, 0, Type::Float, args, Precision::Float);
+    Constant q = eval_pure_op(Op::Div, 0, Type::Float, args, MathPolicy::Exact);
     EXPECT_EQ(q.v[0], static_cast<double>(1.0f / 3.0f));
-    Constant qd = eval_pure_op(Op::Div, 0, Type::Float, args, Precision::Double);
+    Constant qd = eval_pure_op(Op::Div, 0, Type::Float, args, MathPolicy::Double);
     EXPECT_EQ(qd.v[0], 1.0 / 3.0);
 }
 

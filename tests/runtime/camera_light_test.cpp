@@ -63,10 +63,15 @@ TEST(Camera, ViewVector) {
     EXPECT_EQ(c.view_vector(glm::vec3(5, 5, 5)), -c.forward());
 }
 
+// What a scene light delivers at p: the one light model (lang/light_model.h) on the light's desc().
+LightSample illuminate(const Light& l, const glm::vec3& p) {
+    return sample_light(l.desc(), p.x, p.y, p.z);
+}
+
 TEST(Light, DirectionalAndPoint) {
     Light d;
     d.direction = {0, -2, 0};
-    Light::Sample s = d.illuminate({3, 1, 2});
+    LightSample s = illuminate(d, {3, 1, 2});
     EXPECT_EQ(s.L, glm::vec3(0, 1, 0));
     EXPECT_TRUE(std::isinf(s.distance));
 
@@ -75,14 +80,14 @@ TEST(Light, DirectionalAndPoint) {
     p.position = {0, 4, 0};
     p.intensity = 32.0f;
     p.color = {1.0f, 0.5f, 0.25f};
-    s = p.illuminate({0, 0, 0});
+    s = illuminate(p, {0, 0, 0});
     EXPECT_EQ(s.L, glm::vec3(0, 1, 0));
     EXPECT_EQ(s.distance, 4.0f);
-    EXPECT_EQ(s.radiance, glm::vec3(2.0f, 1.0f, 0.5f)); // 32 / 4^2
+    EXPECT_EQ(s.color, glm::vec3(2.0f, 1.0f, 0.5f)); // 32 / 4^2
     p.attenuation = Attenuation::None;
-    EXPECT_EQ(p.illuminate({0, 0, 0}).radiance, glm::vec3(32.0f, 16.0f, 8.0f));
+    EXPECT_EQ(illuminate(p, {0, 0, 0}).color, glm::vec3(32.0f, 16.0f, 8.0f));
     p.attenuation = Attenuation::InverseSquare;
-    EXPECT_TRUE(std::isfinite(p.illuminate(p.position).radiance.x)); // on the light: finite
+    EXPECT_TRUE(std::isfinite(illuminate(p, p.position).color.x)); // on the light: finite
 }
 
 TEST(Light, SpotFalloffIsSmooth) {
@@ -90,7 +95,7 @@ TEST(Light, SpotFalloffIsSmooth) {
     l.type = LightType::Spot;
     l.angle = 30.0f;
     l.inner_angle = 20.0f;
-    auto at = [&](float deg) { return l.spot_falloff(std::cos(glm::radians(deg))); };
+    auto at = [&](float deg) { return spot_falloff(l.desc(), std::cos(glm::radians(deg))); };
     EXPECT_EQ(at(0.0f), 1.0f);
     EXPECT_EQ(at(19.0f), 1.0f);
     EXPECT_EQ(at(31.0f), 0.0f);
@@ -101,19 +106,19 @@ TEST(Light, SpotFalloffIsSmooth) {
     }
     // smoothstep in cos: half way in cosine gives exactly 1/2.
     float mid = std::acos(0.5f * (std::cos(glm::radians(20.0f)) + std::cos(glm::radians(30.0f))));
-    EXPECT_NEAR(l.spot_falloff(std::cos(mid)), 0.5f, 1e-5f);
+    EXPECT_NEAR(spot_falloff(l.desc(), std::cos(mid)), 0.5f, 1e-5f);
     // A quarter of the way from the outer cone: smoothstep(0.25) = 0.15625 (linear would be 0.25).
     float c_in = std::cos(glm::radians(20.0f)), c_out = std::cos(glm::radians(30.0f));
-    EXPECT_NEAR(l.spot_falloff(c_out + 0.25f * (c_in - c_out)), 0.15625f, 1e-5f);
+    EXPECT_NEAR(spot_falloff(l.desc(), c_out + 0.25f * (c_in - c_out)), 0.15625f, 1e-5f);
     l.inner_angle = 30.0f; // softness 0: a hard edge
     EXPECT_EQ(at(29.9f), 1.0f);
     EXPECT_EQ(at(30.1f), 0.0f);
-    // Through illuminate: along the axis, full inverse-square radiance; outside the cone, none.
+    // Through the light model: along the axis, full inverse-square radiance; outside the cone, none.
     l.inner_angle = 20.0f;
     l.position = {0, 2, 0};
     l.direction = {0, -1, 0};
-    EXPECT_EQ(l.illuminate({0, 0, 0}).radiance, glm::vec3(0.25f));
-    EXPECT_EQ(l.illuminate({2, 0, 0}).radiance, glm::vec3(0.0f));
+    EXPECT_EQ(illuminate(l, {0, 0, 0}).color, glm::vec3(0.25f));
+    EXPECT_EQ(illuminate(l, {2, 0, 0}).color, glm::vec3(0.0f));
 }
 
 } // namespace
