@@ -1,0 +1,10 @@
+# lobe_tradeoff: the report side of `lobe tradeoff` (error metrics, Pareto front, power-law fits, CSV /
+# markdown / SVG / PNG writers). Images come and go through lobe_image; OIIO only draws the PNG's text.
+add_library(lobe_tradeoff STATIC
+  colormap.cpp
+  error_image.cpp
+  metrics.cpp
+  ssim.cpp)
+target_include_directories(lobe_tradeoff PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_features(lobe_tradeoff PUBLIC cxx_std_20)
+target_link_libraries(lobe_tradeoff PUBLIC lobe_image PRIVATE PkgConfig::OIIO)
