@@ -3,7 +3,9 @@
 add_library(lobe_tradeoff STATIC
   colormap.cpp
   error_image.cpp
+  fit.cpp
   metrics.cpp
+  pareto.cpp
   ssim.cpp)
 target_include_directories(lobe_tradeoff PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_features(lobe_tradeoff PUBLIC cxx_std_20)

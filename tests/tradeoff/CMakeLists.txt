@@ -3,7 +3,9 @@ include(GoogleTest)
 
 if(TARGET lobe_tradeoff)
   add_executable(lobe_tradeoff_tests
+    fit_test.cpp
     metrics_test.cpp
+    pareto_test.cpp
     ssim_test.cpp)
   target_link_libraries(lobe_tradeoff_tests PRIVATE lobe_tradeoff GTest::gtest_main PkgConfig::OIIO)
   gtest_discover_tests(lobe_tradeoff_tests TEST_PREFIX "tradeoff." DISCOVERY_TIMEOUT 60)
