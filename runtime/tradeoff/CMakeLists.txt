@@ -6,6 +6,8 @@ add_library(lobe_tradeoff STATIC
   fit.cpp
   metrics.cpp
   pareto.cpp
+  reading.cpp
+  report.cpp
   ssim.cpp)
 target_include_directories(lobe_tradeoff PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_features(lobe_tradeoff PUBLIC cxx_std_20)

@@ -6,6 +6,8 @@ if(TARGET lobe_tradeoff)
     fit_test.cpp
     metrics_test.cpp
     pareto_test.cpp
+    reading_test.cpp
+    report_test.cpp
     ssim_test.cpp)
   target_link_libraries(lobe_tradeoff_tests PRIVATE lobe_tradeoff GTest::gtest_main PkgConfig::OIIO)
   gtest_discover_tests(lobe_tradeoff_tests TEST_PREFIX "tradeoff." DISCOVERY_TIMEOUT 60)
