@@ -1,14 +1,18 @@
 # lobe_tradeoff: the report side of `lobe tradeoff` (error metrics, Pareto front, power-law fits, CSV /
 # markdown / SVG / PNG writers). Images come and go through lobe_image; OIIO only draws the PNG's text.
 add_library(lobe_tradeoff STATIC
+  canvas.cpp
   colormap.cpp
   error_image.cpp
   fit.cpp
   metrics.cpp
   pareto.cpp
+  plot_layout.cpp
+  plot_png.cpp
   reading.cpp
   report.cpp
-  ssim.cpp)
+  ssim.cpp
+  svg.cpp)
 target_include_directories(lobe_tradeoff PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_features(lobe_tradeoff PUBLIC cxx_std_20)
 target_link_libraries(lobe_tradeoff PUBLIC lobe_image PRIVATE PkgConfig::OIIO)

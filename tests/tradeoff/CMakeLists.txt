@@ -6,6 +6,7 @@ if(TARGET lobe_tradeoff)
     fit_test.cpp
     metrics_test.cpp
     pareto_test.cpp
+    plot_test.cpp
     reading_test.cpp
     report_test.cpp
     ssim_test.cpp)
