@@ -4,7 +4,7 @@
 PACKAGES := cmake make g++ pkg-config libglm-dev glslang-dev glslang-tools spirv-tools \
             libopenimageio-dev openimageio-tools libegl-dev libopengl-dev libgl-dev libegl-mesa0 \
             libgl1-mesa-dri libtinyobjloader-dev nlohmann-json3-dev libcli11-dev libgtest-dev \
-            libgmock-dev libbenchmark-dev libsleef-dev
+            libgmock-dev libbenchmark-dev libsleef-dev fonts-dejavu-core
 
 BUILD      ?= build
 BUILD_TYPE ?= Release
