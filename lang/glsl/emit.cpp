@@ -5,7 +5,6 @@
 #include "lang/glsl/interface.h"
 #include "lang/glsl/literal.h"
 #include "lang/ir/verify.h"
-#include "lang/passes/passes.h"
 
 #include <algorithm>
 #include <span>
@@ -435,29 +434,6 @@ ProgramShaders emit_program(const Module& m, const EmitOptions& options, Shading
     fs +=
         sf.text + "\nvoid main() {\n" + main_globals + "    o_color = vec4(" + call_with(sf) + ", 1.0);\n}\n";
     return out;
-}
-
-namespace {
-bool optimize(Module& m, std::string* error) {
-    std::string err = run_passes(m, optimization_pipeline(2), true);
-    if (!err.empty()) {
-        if (error) *error = err;
-        return false;
-    }
-    return true;
-}
-} // namespace
-
-Module program_module(const Module& lowered, const ReflectionOptions& reflection, std::string* error) {
-    Module m = lowered.form == MaterialForm::Brdf ? wrap_brdf(lowered, reflection) : lowered;
-    optimize(m, error);
-    return m;
-}
-
-Module library_module(const Module& lowered, std::string* error) {
-    Module m = lowered;
-    optimize(m, error);
-    return m;
 }
 
 } // namespace lobe::glsl

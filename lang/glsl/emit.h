@@ -47,14 +47,8 @@ struct ProgramShaders {
     std::vector<std::string> param_uniforms;
 };
 
-// `m`: a surface-form module after -O2, for a brdf-form material the output of program_module().
+// `m`: a surface-form module after -O2, for a brdf-form material the output of
+// lobe::program_module() or prepare_material() (lang/pipeline.h), as the CPU renderer runs it.
 ProgramShaders emit_program(const Module& m, const EmitOptions& options, Shading shading = Shading::Phong);
-
-// What both back ends run for a material: a brdf-form module wrapped in the reflection equation
-// (lang/ir/reflection.h), then -O2, as the CPU renderer does (runtime/render/material_setup.cpp).
-// `lowered` straight from Compilation::lower. Returns the verifier's complaint in *error on failure.
-Module program_module(const Module& lowered, const ReflectionOptions& reflection, std::string* error);
-// -O2 only (library form).
-Module library_module(const Module& lowered, std::string* error);
 
 } // namespace lobe::glsl

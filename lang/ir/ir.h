@@ -12,6 +12,7 @@
 
 #include "lang/constant.h"
 #include "lang/ir/ops.h"
+#include "lang/ir/policy.h"
 #include "lang/source.h"
 
 namespace lobe {
@@ -76,6 +77,9 @@ struct Module {
     std::vector<Function> functions; // functions[entry] is brdf/surface; calls name others by index
     int entry = 0;
     Span loc;
+    // The arithmetic the module is to be executed in (lang/ir/policy.h): the folder folds in it and
+    // the back ends run it. Set by the material pipeline (lang/pipeline.h).
+    MathPolicy math = MathPolicy::Exact;
 };
 
 // Walks every instruction of a region tree in program order (pre-order), with the nesting depth.

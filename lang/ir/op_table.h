@@ -197,9 +197,10 @@ LOBE_VEC(Faceforward, sem::faceforward(x, y, z, r, n))
 // Calls v(OpSem<op>{}). Every op of ops.def is a case, so the switch is complete.
 template <class V> decltype(auto) visit_op(Op op, V&& v) {
     switch (op) {
-#define OP(name, text, arity, rule, flags)                                                                   \
-    case Op::name: return v(OpSem<Op::name>{});                                                              \
-        #include "lang/ir/ops.def"
+// clang-format off
+#define OP(name, text, arity, rule, flags) case Op::name: return v(OpSem<Op::name>{});
+#include "lang/ir/ops.def"
+        // clang-format on
     }
     __builtin_unreachable();
 }

@@ -31,6 +31,7 @@ struct Folder {
     std::vector<std::optional<Def>> def;
     std::vector<std::optional<Constant>> konst;
     std::vector<ValueId> replace;
+    MathPolicy math = MathPolicy::Exact; // the module's arithmetic: folding = executing in it
     bool changed = false;
 
     ValueId resolved(ValueId v) const {
@@ -61,7 +62,7 @@ struct Folder {
         if (op_is_pure(in.op) && in.op != Op::Const && all_const) {
             std::vector<Constant> args;
             for (ValueId v : a) args.push_back(*c(v));
-            make_const(in, eval_pure_op(in.op, in.imm, in.type, args));
+            make_const(in, eval_pure_op(in.op, in.imm, in.type, args, math));
             return true;
         }
         bool is_int = in.type == Type::Int;
@@ -180,7 +181,8 @@ bool fold_constants(Module& m) {
         Folder fo{f,
                   std::vector<std::optional<Def>>(f.values.size()),
                   std::vector<std::optional<Constant>>(f.values.size()),
-                  {}};
+                  {},
+                  m.math};
         fo.region(f.body);
         if (!fo.replace.empty()) replace_uses(f, fo.replace);
         changed = changed || fo.changed;

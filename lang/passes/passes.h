@@ -20,10 +20,19 @@ bool remove_zero_terms(Module& m);               // zero: x*0, x+0, max(x,0) whe
 // Shared by promote and dce: drops variables that are never loaded (and their stores).
 bool remove_dead_variables(Function& f);
 
+struct SceneFacts;
+
+// What a pass may need besides the module: the scene (specialize) and a place for its notes.
+struct PassContext {
+    const SceneFacts* scene = nullptr;
+    std::vector<std::string>* notes = nullptr;
+};
+
 struct PassInfo {
     std::string_view name;
     std::string_view description;
-    bool (*run)(Module&);
+    bool (*run)(Module&, const PassContext&); // null: fixpoint
+    bool needs_scene = false;
 };
 
 const std::vector<PassInfo>& pass_registry();
@@ -38,7 +47,8 @@ struct PassTrace {
 
 // Runs the named passes in order, verifying after each one when `verify` is set.
 // Returns an empty string on success, else the verifier's complaint (a compiler bug).
+// A pass that needs a scene (specialize) without ctx.scene is an error.
 std::string run_passes(Module& m, const std::vector<std::string>& names, bool verify,
-                       std::vector<PassTrace>* trace = nullptr);
+                       std::vector<PassTrace>* trace = nullptr, const PassContext& ctx = {});
 
 } // namespace lobe

@@ -19,5 +19,6 @@ struct CommonOptions {
 void add_lang_commands(CLI::App& app, const CommonOptions& common, int& exit_code);
 void add_render_command(CLI::App& app, const CommonOptions& common, int& exit_code);
 void add_compile_command(CLI::App& app, const CommonOptions& common, int& exit_code);
+void add_tradeoff_command(CLI::App& app, const CommonOptions& common, int& exit_code);
 
 } // namespace lobe

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "lang/pipeline.h"
 #include "lang/glsl/check.h"
 #include "lang/glsl/emit.h"
 #include "lang/glsl/spirv_check.h"
@@ -107,7 +108,7 @@ int run_compile(const CompileArgs& a, const CommonOptions& common) {
                 }
                 m = std::move(prep.module);
             } else {
-                m = glsl::program_module(lowered, {true, true, a.env_samples}, &err);
+                m = program_module(lowered, {true, true, a.env_samples}, &err);
                 if (!err.empty()) throw glsl::EmitError(err);
             }
             glsl::ProgramShaders p = glsl::emit_program(m, opts,
@@ -119,7 +120,7 @@ int run_compile(const CompileArgs& a, const CommonOptions& common) {
             outputs.push_back(
                 {to_stdout ? "" : a.out + ".frag", std::move(p.fragment), glsl::Stage::Fragment});
         } else {
-            Module m = glsl::library_module(lowered, &err);
+            Module m = library_module(lowered, &err);
             if (!err.empty()) throw glsl::EmitError(err);
             glsl::LibraryShader lib = glsl::emit_library(m, opts);
             outputs.push_back({a.out == "-" ? "" : a.out, std::move(lib.text), glsl::Stage::Fragment});

@@ -15,8 +15,9 @@ namespace lobe {
 void add_render_command(CLI::App& app, const CommonOptions& common, int& exit_code) {
     auto* cmd =
         app.add_subcommand("render", "Render a scene (JSON) with the CPU renderer and write an image");
-    static std::string scene_path, out_path, shading, backend = "cpu";
-    static int samples = 0, threads = 0, width = 0, height = 0, env_samples = 64;
+    static std::string scene_path, out_path, shading, backend = "cpu", math;
+    static int samples = 0, threads = 0, width = 0, height = 0, env_samples = 0;
+    static double tessellation = 0;
     static bool cull_back = false, quiet = false, explain = false, no_specialize = false;
     cmd->add_option("scene", scene_path, "scene file (docs/scene.md)")->required()->check(CLI::ExistingFile);
     cmd->add_option("-o,--output", out_path,
@@ -24,15 +25,23 @@ void add_render_command(CLI::App& app, const CommonOptions& common, int& exit_co
         ->required();
     cmd->add_option("--shading", shading, "override every object's shading rate")
         ->check(CLI::IsMember({"flat", "gouraud", "phong"}));
-    cmd->add_option("--samples", samples, "samples per pixel (a perfect square: 1, 4, 9, 16, ...)")
-        ->check(CLI::PositiveNumber);
+    cmd->add_option("--samples,--spp", samples, "samples per pixel (a perfect square: 1, 4, 9, 16, ...)")
+        ->check(CLI::Range(1, 256));
     cmd->add_option("--threads", threads,
                     "worker threads (default: all cores); the image does not depend on it")
         ->check(CLI::NonNegativeNumber);
     cmd->add_option("--width", width, "image width (overrides the scene)")->check(CLI::PositiveNumber);
     cmd->add_option("--height", height, "image height (overrides the scene)")->check(CLI::PositiveNumber);
-    cmd->add_option("--env-samples", env_samples, "directions for an environment light's integral")
-        ->check(CLI::Range(1, 4096));
+    cmd->add_option("--env-samples", env_samples,
+                    "directions for an environment light's integral (overrides the scene; default 64)")
+        ->check(CLI::Range(1, 65536));
+    cmd->add_option("--math", math,
+                    "arithmetic policy: exact (float, <= 1 ulp, the default), fast (float, SLEEF "
+                    "approximations), double (the reference; CPU only)")
+        ->check(CLI::IsMember({"exact", "fast", "double"}));
+    cmd->add_option("--tessellation", tessellation,
+                    "factor on built-in meshes' segments, rings and subdivisions (overrides the scene)")
+        ->check(CLI::Range(0.125, 16.0));
     cmd->add_flag("--cull-back", cull_back, "do not draw back faces");
     cmd->add_option("--backend", backend,
                     "cpu: the rasterizer + interpreter; gl: the emitted GLSL on Mesa llvmpipe")
@@ -46,6 +55,7 @@ void add_render_command(CLI::App& app, const CommonOptions& common, int& exit_co
         try {
             check_output_path(out_path); // refuse before rendering, not after
             Scene scene = load_scene(scene_path);
+            if (tessellation > 0) scene.quality.tessellation = tessellation;
             RenderOptions opts;
             if (shading == "flat") opts.shading = Shading::Flat;
             if (shading == "gouraud") opts.shading = Shading::Gouraud;
@@ -54,7 +64,8 @@ void add_render_command(CLI::App& app, const CommonOptions& common, int& exit_co
             if (width > 0) opts.width = width;
             if (height > 0) opts.height = height;
             opts.threads = threads;
-            opts.env_samples = env_samples;
+            if (env_samples > 0) opts.env_samples = env_samples;
+            if (!math.empty()) opts.math = policy_from_name(math);
             opts.cull_back = cull_back;
             opts.specialize = !no_specialize;
             // a progress bar on stderr when it is a terminal (quiet otherwise)

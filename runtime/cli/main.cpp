@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
     lobe::add_lang_commands(app, common, exit_code);
     lobe::add_render_command(app, common, exit_code);
     lobe::add_compile_command(app, common, exit_code);
+    lobe::add_tradeoff_command(app, common, exit_code);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

@@ -149,7 +149,9 @@ GlRenderResult render_scene_gl(const Scene& scene, const std::string& scene_name
                          " is not a perfect square");
 
     MaterialOptions mo;
-    mo.env_samples = opts.env_samples;
+    mo.env_samples = opts.env_samples.value_or(scene.quality.env_samples);
+    if (opts.math.value_or(scene.quality.math) == MathPolicy::Double)
+        throw std::runtime_error("--backend gl has no double policy (math: exact or fast)");
     mo.specialize = opts.specialize;
     std::map<std::string, CompiledMaterial> mats = compile_scene_materials(scene, scene_name, mo, diag);
     // one program per (material, rate)

@@ -7,22 +7,10 @@
 #include <sstream>
 
 #include "lang/driver.h"
-#include "lang/ir/reflection.h"
-#include "lang/passes/passes.h"
-#include "lang/passes/specialize.h"
+#include "lang/pipeline.h"
 #include "stdlib/stdlib_sources.h"
 
 namespace lobe {
-namespace {
-
-int count_ops(const Module& m) {
-    int n = 0;
-    for (const auto& f : m.functions) for_each_inst(f.body, [&](const Inst&) { ++n; });
-    return n;
-}
-
-} // namespace
-
 std::string bind_param(const IrParam& p, const nlohmann::json& value, Constant& out) {
     const int n = width(p.type);
     out = Constant{p.type, {}};
@@ -62,62 +50,30 @@ std::string bind_param(const IrParam& p, const nlohmann::json& value, Constant& 
 
 PreparedModule prepare_for_scene(Module m, const Scene& scene, const std::vector<Constant>& params,
                                  const MaterialOptions& opts) {
-    PreparedModule out;
     // the reflection equation's terms for the light kinds the scene has (the others are zero)
-    bool has_env = false, has_ambient = false, has_lights = false;
+    PipelineOptions po;
+    po.reflection = {false, false, 0};
+    SceneFacts facts;
+    for (const auto& p : params) facts.params.push_back(p);
+    glm::vec3 ambient(0.0f), env(0.0f);
     for (const auto& l : scene.lights) {
-        has_env |= l.type == LightType::Environment;
-        has_ambient |= l.type == LightType::Ambient;
-        has_lights |=
-            l.type == LightType::Directional || l.type == LightType::Point || l.type == LightType::Spot;
-    }
-    if (m.form == MaterialForm::Brdf) {
-        m = wrap_brdf(m, {has_ambient, has_lights, has_env ? opts.env_samples : 0});
-        out.explain.push_back(
-            std::string("reflection equation: ") + (has_lights ? "direct lights" : "no direct lights") +
-            (has_ambient ? ", ambient" : ", no ambient") +
-            (has_env ? ", environment integral (" + std::to_string(opts.env_samples) + " directions)"
-                     : ", no environment integral"));
-    }
-    run_passes(m, {"inline"}, true);
-    {
-        Module generic = m; // the unspecialized, optimized shader: what --no-specialize runs
-        run_passes(generic, optimization_pipeline(opts.opt_level), true);
-        out.ops_before = count_ops(generic);
-        if (!opts.specialize) m = std::move(generic);
-    }
-    if (opts.specialize) {
-        SceneFacts facts;
-        for (const auto& p : params) facts.params.push_back(p);
-        glm::vec3 ambient(0.0f), env(0.0f);
-        for (const auto& l : scene.lights) {
-            if (l.type == LightType::Ambient)
-                ambient += l.radiance();
-            else if (l.type == LightType::Environment)
-                env += l.radiance();
-            else
-                facts.lights.push_back(l.desc());
+        if (l.type == LightType::Ambient) {
+            po.reflection.ambient = true;
+            ambient += l.radiance();
+        } else if (l.type == LightType::Environment) {
+            po.reflection.env_samples = opts.env_samples;
+            env += l.radiance();
+        } else {
+            po.reflection.lights = true;
+            facts.lights.push_back(l.desc());
         }
-        facts.ambient = Constant{Type::Vec3, {ambient.x, ambient.y, ambient.z, 0}};
-        facts.environment = Constant{Type::Vec3, {env.x, env.y, env.z, 0}};
-        specialize(m, facts, &out.explain);
-        std::vector<PassTrace> trace;
-        if (auto err = run_passes(m, {"fixpoint", "zero", "fixpoint"}, true, &trace); !err.empty())
-            throw std::runtime_error("internal error: " + err);
-        for (const auto& t : trace)
-            if (t.pass == "zero" && t.changed)
-                out.explain.push_back(
-                    "zero factors: terms multiplied by a constant 0 removed (proven exact)");
-    } else {
-        out.explain.push_back(
-            "not specialized (--no-specialize): parameters bound at run time, light loop generic");
     }
-    out.ops_after = count_ops(m);
-    std::string globals;
-    for (const auto& g : globals_read(m)) globals += (globals.empty() ? "" : ", ") + g;
-    out.explain.push_back("globals needed: " + (globals.empty() ? std::string("none") : globals));
-    out.module = std::move(m);
-    return out;
+    facts.ambient = Constant{Type::Vec3, {ambient.x, ambient.y, ambient.z, 0}};
+    facts.environment = Constant{Type::Vec3, {env.x, env.y, env.z, 0}};
+    po.opt_level = opts.opt_level;
+    if (opts.specialize) po.scene = std::move(facts);
+    po.math = opts.math;
+    return prepare_material(std::move(m), po);
 }
 
 std::vector<Constant> scene_params_for(const Scene& scene, const std::string& scene_name,
@@ -214,6 +170,7 @@ CompiledMaterial compile_material(const Scene& scene, const std::string& key, co
     out.ops_after = prep.ops_after;
     out.explain = std::move(prep.explain);
     out.program = interp::compile(m, out.params);
+    out.math = opts.math;
     out.module = std::move(m);
     return out;
 }

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "lang/ir/ir.h"
+#include "lang/pipeline.h"
 #include "runtime/interp/program.h"
 #include "runtime/scene/scene.h"
 
@@ -17,7 +18,8 @@ namespace lobe {
 struct MaterialOptions {
     int env_samples = 64; // directions for the environment integral (brdf form)
     int opt_level = 2;
-    bool specialize = true; // compile against the scene (lang/passes/specialize.h)
+    bool specialize = true;              // compile against the scene (lang/passes/specialize.h)
+    MathPolicy math = MathPolicy::Exact; // the arithmetic both the folder and the interpreter use
 };
 
 struct CompiledMaterial {
@@ -26,17 +28,13 @@ struct CompiledMaterial {
     Module module;      // after wrapping and optimization (what both back ends run)
     std::vector<Constant> params;
     interp::Program program;
-    int ops_before = 0, ops_after = 0; // generic (inlined) and final instruction counts
-    std::vector<std::string> explain;  // what was kept and removed, for --explain
+    MathPolicy math = MathPolicy::Exact; // what the program's frames run in
+    int ops_before = 0, ops_after = 0;   // generic (inlined) and final instruction counts
+    std::vector<std::string> explain;    // what was kept and removed, for --explain
 };
 
-struct PreparedModule {
-    Module module;
-    int ops_before = 0, ops_after = 0;
-    std::vector<std::string> explain;
-};
-// Wraps a brdf-form module in the reflection equation for the scene's light kinds, inlines,
-// specializes it to the scene (unless opts.specialize is off) and optimizes it.
+// The material pipeline (lang/pipeline.h) for this scene: the reflection equation's terms for the
+// scene's light kinds, specialization to the scene (unless opts.specialize is off), -O2.
 PreparedModule prepare_for_scene(Module m, const Scene& scene, const std::vector<Constant>& params,
                                  const MaterialOptions& opts);
 

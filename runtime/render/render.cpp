@@ -44,7 +44,8 @@ SceneRenderer::SceneRenderer(const Scene& scene, const std::string& scene_name, 
     const int threads = opts.threads > 0 ? opts.threads : std::max(1u, std::thread::hardware_concurrency());
 
     MaterialOptions mo;
-    mo.env_samples = opts.env_samples;
+    mo.env_samples = opts.env_samples.value_or(scene.quality.env_samples);
+    mo.math = opts.math.value_or(scene.quality.math);
     mo.specialize = opts.specialize;
     S.mats = compile_scene_materials(scene, scene_name, mo, diag);
     for (const auto& [k, m] : S.mats) {
@@ -71,7 +72,7 @@ SceneRenderer::SceneRenderer(const Scene& scene, const std::string& scene_name, 
     for (size_t k = 0; k < S.draws.size(); ++k)
         if (S.draws[k].shading == Shading::Phong)
             for (int t = 0; t < threads; ++t)
-                S.frames[k].push_back(std::make_unique<interp::Frame>(S.draws[k].mat->program));
+                S.frames[k].push_back(std::make_unique<interp::Frame>(S.draws[k].mat->program, S.draws[k].mat->math));
 
     S.calls.resize(S.draws.size());
     for (size_t k = 0; k < S.draws.size(); ++k) {

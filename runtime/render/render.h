@@ -19,7 +19,9 @@ struct RenderOptions {
     std::optional<Shading> shading; // overrides the scene and every object
     std::optional<int> samples, width, height;
     int threads = 0;      // 0: all cores
-    int env_samples = 64; // directions for an environment light
+    // Override the scene's quality keys (Scene::quality) when set.
+    std::optional<int> env_samples;   // directions for an environment light
+    std::optional<MathPolicy> math;   // arithmetic policy of every material
     bool cull_back = false;
     bool specialize = true; // compile each material against the scene (--no-specialize)
     std::function<void(int done, int total)> progress; // tiles done (called from worker threads)

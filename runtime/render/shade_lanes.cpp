@@ -96,7 +96,7 @@ void shade_points(const CompiledMaterial& mat, const FrameConsts& fc, const std:
                   const std::vector<glm::vec3>& N, const std::vector<glm::vec3>& Ng,
                   const std::vector<glm::vec2>* uv, const std::vector<glm::vec4>* tangent,
                   std::vector<glm::vec3>& out, const NativeShader* native) {
-    interp::Frame frame(mat.program);
+    interp::Frame frame(mat.program, mat.math);
     auto s = std::make_unique<Scratch>();
     auto soa = std::make_unique<float[][kLanes]>(18);
     out.resize(P.size());

@@ -2,6 +2,7 @@
 // every value and names the JSON path of the first problem in a SceneError.
 #pragma once
 
+#include "lang/ir/policy.h"
 #include "runtime/scene/camera.h"
 #include "runtime/scene/light.h"
 #include "runtime/scene/mesh.h"
@@ -61,8 +62,17 @@ struct Object {
     bool operator==(const Object&) const = default;
 };
 
+// Accuracy knobs that are not the image's or an object's (docs/scene.md, docs/accuracy.md).
+struct Quality {
+    MathPolicy math = MathPolicy::Exact; // "math": "exact" | "fast" | "double" (lang/ir/policy.h)
+    int env_samples = 64;                // "env_samples": directions of an environment light's integral
+    double tessellation = 1.0;           // "tessellation": factor on built-in meshes' segments/rings/subdivisions
+    bool operator==(const Quality&) const = default;
+};
+
 struct Scene {
     Image image;
+    Quality quality;
     Camera camera;
     Shading shading = Shading::Phong;
     std::vector<Light> lights;

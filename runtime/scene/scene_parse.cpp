@@ -18,6 +18,7 @@ namespace fs = std::filesystem;
 // The rasterizer's sample grid is limited to this many samples per side (see docs/rasterizer.md).
 constexpr int kMaxSampleGrid = 16384;
 constexpr int kMaxTessellation = 4096;
+constexpr int kMaxEnvSamples = 65536;
 constexpr float kInf = INFINITY;
 
 template <class E> struct Choice {
@@ -278,8 +279,19 @@ Scene parse_scene(std::string_view text, fs::path dir, std::string_view name_vie
     Scene scene;
     scene.dir = fs::absolute(dir.empty() ? fs::current_path() : dir).lexically_normal();
     JsonReader root(doc, "", name);
-    root.expect_keys({"image", "camera", "shading", "lights", "materials", "objects"});
+    root.expect_keys(
+        {"image", "camera", "shading", "math", "env_samples", "tessellation", "lights", "materials", "objects"});
     if (auto v = root.find("image")) scene.image = parse_image(*v);
+    if (auto v = root.find("math"))
+        scene.quality.math = choose<MathPolicy>(
+            *v, {{"exact", MathPolicy::Exact}, {"fast", MathPolicy::Fast}, {"double", MathPolicy::Double}},
+            "math policy");
+    if (auto v = root.find("env_samples")) scene.quality.env_samples = v->integer(1, kMaxEnvSamples);
+    if (auto v = root.find("tessellation")) {
+        scene.quality.tessellation = v->number();
+        if (!(scene.quality.tessellation >= 0.125 && scene.quality.tessellation <= 16))
+            v->fail("tessellation must be in [0.125, 16]");
+    }
     scene.camera = parse_camera(root.at("camera"));
     if (auto v = root.find("shading")) scene.shading = parse_shading(*v);
     if (auto v = root.find("lights"))

@@ -72,6 +72,9 @@ json scene_to_json(const Scene& s) {
         cam["height"] = c.height;
     j["camera"] = cam;
     j["shading"] = to_string(s.shading);
+    j["math"] = std::string(policy_name(s.quality.math));
+    j["env_samples"] = s.quality.env_samples;
+    j["tessellation"] = s.quality.tessellation;
     j["lights"] = json::array();
     for (const Light& l : s.lights) j["lights"].push_back(light_to_json(l));
     j["materials"] = json::object();

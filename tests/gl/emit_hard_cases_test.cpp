@@ -6,6 +6,7 @@
 //  - Exempt, by name: inputs that are denormal as floats (llvmpipe flushes them to zero, docs/gl.md), and
 //    sin/cos/tan of |x| >= 2^16 (llvmpipe's argument reduction: finite, but unrelated to the true value).
 //  - Never exempt: a NaN or an infinity where lobe defines a finite result.
+#include "lang/pipeline.h"
 #include "tests/gl/emit_util.h"
 #include "tests/gl/gl_test_util.h"
 #include "tests/lang/hard_cases.h"
@@ -88,7 +89,7 @@ void cross_check(Target target) {
                                    "        float b = P.y;\n        float c = P.z;\n        return color(" +
                                    substitute(e, "a", "b", "c") + ", 0.0, 0.0);\n    }\n}\n";
         std::string error;
-        Module m = glsl::library_module(lower_material(source, "hc", &error), &error);
+        Module m = library_module(lower_material(source, "hc", &error), &error);
         ASSERT_TRUE(error.empty()) << error;
         glsl::LibraryShader lib = glsl::emit_library(m, {target, {}});
         ASSERT_EQ(lib.signature, "vec3 hc_surface(vec3 P)");

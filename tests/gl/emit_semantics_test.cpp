@@ -5,6 +5,7 @@
 //    mesh tangent and from the orthonormal basis), the three light kinds through lobe_sample_light,
 //    ambient and environment (brdf materials wrapped in the reflection equation), for every stdlib and
 //    example material: within 2e-5 relative (llvmpipe's transcendentals, interpolated attributes).
+#include "lang/pipeline.h"
 #include "lang/glsl/interface.h"
 #include "lang/glsl/validate.h"
 #include "lang/ir/semantics.h"
@@ -114,7 +115,7 @@ TEST(GlEmitSemantics, ControlFlowIntsAndVectorsAreExact) {
         for (Target t : {Target::Glsl450, Target::Glsl330, Target::Essl300}) {
             SCOPED_TRACE(std::string(name) + " for " + std::string(glsl::target_name(t)));
             std::string error;
-            const Module m = glsl::library_module(lower_material(kControlFlow, name, &error), &error);
+            const Module m = library_module(lower_material(kControlFlow, name, &error), &error);
             ASSERT_TRUE(error.empty()) << error;
             const glsl::LibraryShader lib = glsl::emit_library(m, {t, {}});
             const std::vector<glm::vec3> got = run_on_llvmpipe(lib, pts, &error);
@@ -264,7 +265,7 @@ TEST(GlEmitProgram, QuadMatchesTheEvaluator) {
                              (front ? ", front" : ", back"));
                 std::string error;
                 const Module m =
-                    glsl::program_module(lower_material(src.text, src.name, &error), {true, true, 8}, &error);
+                    program_module(lower_material(src.text, src.name, &error), {true, true, 8}, &error);
                 ASSERT_TRUE(error.empty()) << error;
                 const glsl::ProgramShaders p = glsl::emit_program(m, {t, {}});
                 const gl::Program program = gl::Program::from_source(p.vertex, p.fragment);
@@ -359,7 +360,7 @@ TEST(GlEmitProgram, SpirvWithDocumentedBlockLayoutsDrawsTheSame) {
     for (const char* name : {"blinn_phong", "phong_classic"}) {
         SCOPED_TRACE(name);
         std::string error;
-        const Module m = glsl::program_module(lower_material("", name, &error), {true, true, 4}, &error);
+        const Module m = program_module(lower_material("", name, &error), {true, true, 4}, &error);
         const glsl::ProgramShaders p = glsl::emit_program(m, {Target::Glsl450, {}});
         const glsl::SpirvResult vs = glsl::to_spirv(p.vertex, glsl::Stage::Vertex, Target::Glsl450, "v");
         const glsl::SpirvResult fs = glsl::to_spirv(p.fragment, glsl::Stage::Fragment, Target::Glsl450, "f");

@@ -1,5 +1,6 @@
 // Pieces of the emitter: float literals (exact through glslang and Mesa), helpers (each one valid in
 // every target, emitted only when used), name mangling (reserved words, gl_, __), the validation report.
+#include "lang/pipeline.h"
 #include "lang/glsl/check.h"
 #include "lang/glsl/emit.h"
 #include "lang/glsl/helpers.h"
@@ -140,7 +141,7 @@ TEST(GlEmitHelpers, EveryHelperIsValidGlslInEveryTarget) {
 glsl::LibraryShader library_of(const std::string& source, const std::string& name,
                                Target t = Target::Glsl450) {
     std::string error;
-    const Module m = glsl::library_module(lower_material(source, name, &error), &error);
+    const Module m = library_module(lower_material(source, name, &error), &error);
     EXPECT_TRUE(error.empty()) << error;
     return glsl::emit_library(m, {t, {}});
 }
@@ -198,7 +199,7 @@ TEST(GlEmitNames, ReservedNamesAreMangled) {
     ASSERT_TRUE(error.empty()) << error;
     for (Target t : kTargets) {
         SCOPED_TRACE(std::string(glsl::target_name(t)));
-        const glsl::LibraryShader lib = glsl::emit_library(glsl::library_module(lowered, &error), {t, {}});
+        const glsl::LibraryShader lib = glsl::emit_library(library_module(lowered, &error), {t, {}});
         EXPECT_EQ(lib.entry, "input_brdf");
         std::set<std::string> unique(lib.param_uniforms.begin(), lib.param_uniforms.end());
         EXPECT_EQ(unique.size(), lib.param_uniforms.size());
@@ -218,7 +219,7 @@ TEST(GlEmitNames, ReservedNamesAreMangled) {
         EXPECT_TRUE(gl::Program::compiles(gl::ShaderStage::Fragment, src, &log)) << log << src;
         EXPECT_EQ(log.find("__"), std::string::npos) << log; // no "identifier containing __" warning
         const glsl::ProgramShaders p =
-            glsl::emit_program(glsl::program_module(lowered, {true, true, 4}, &error), {t, {}});
+            glsl::emit_program(program_module(lowered, {true, true, 4}, &error), {t, {}});
         EXPECT_TRUE(glsl::check_shader(p.fragment, Stage::Fragment, t, "input.frag").ok);
         const gl::Program program = gl::Program::from_source(p.vertex, p.fragment);
         EXPECT_TRUE(program.ok()) << program.log();

@@ -1,6 +1,7 @@
 // Every stdlib and example material, for every target, in every form (library; program with Phong and
 // Gouraud shading): glslang validates each shader, Mesa compiles it (and links the programs), and the
 // glsl450 programs give SPIR-V that SPIRV-Tools (in-process and spirv-val) accepts and Mesa links.
+#include "lang/pipeline.h"
 #include "lang/glsl/check.h"
 #include "lang/glsl/emit.h"
 #include "lang/glsl/spirv_check.h"
@@ -72,8 +73,8 @@ TEST(GlEmitValidate, EveryMaterialEveryTargetEveryForm) {
     int shaders = 0, spirv = 0;
     for (const Material& mat : mats) {
         std::string error;
-        const Module lib_module = glsl::library_module(mat.lowered, &error);
-        const Module prog_module = glsl::program_module(mat.lowered, {true, true, 16}, &error);
+        const Module lib_module = library_module(mat.lowered, &error);
+        const Module prog_module = program_module(mat.lowered, {true, true, 16}, &error);
         ASSERT_TRUE(error.empty()) << error;
         for (Target t : kTargets) {
             const std::string where =
@@ -122,8 +123,8 @@ TEST(GlEmitValidate, EveryMaterialEveryTargetEveryForm) {
 TEST(GlEmitValidate, OutputIsDeterministic) {
     for (const Material& mat : all_materials()) {
         std::string error;
-        const Module lib_module = glsl::library_module(mat.lowered, &error);
-        const Module prog_module = glsl::program_module(mat.lowered, {true, true, 16}, &error);
+        const Module lib_module = library_module(mat.lowered, &error);
+        const Module prog_module = program_module(mat.lowered, {true, true, 16}, &error);
         for (Target t : kTargets) {
             EXPECT_EQ(glsl::emit_library(lib_module, {t, {}}).text,
                       glsl::emit_library(lib_module, {t, {}}).text);

@@ -105,10 +105,10 @@ void check_passes_preserve(const Compilation& c, const MaterialDecl& mat) {
     };
     // each pass alone (after inlining) and the full pipeline
     for (const auto& p : pass_registry()) {
-        if (!p.run) continue;
+        if (!p.run || p.needs_scene) continue; // specialize: tests/render/specialize_test.cpp
         Module m = original;
         if (p.name != "inline") inline_calls(m);
-        p.run(m);
+        p.run(m, {});
         check(m, std::string(p.name));
     }
     Module o2 = original;

@@ -1,0 +1,87 @@
+#include "lang/pipeline.h"
+
+#include <stdexcept>
+
+#include "lang/passes/passes.h"
+
+namespace lobe {
+
+int count_ops(const Module& m) {
+    int n = 0;
+    for (const auto& f : m.functions) for_each_inst(f.body, [&](const Inst&) { ++n; });
+    return n;
+}
+
+namespace {
+
+void run_or_throw(Module& m, const std::vector<std::string>& names, std::vector<PassTrace>* trace = nullptr,
+                  const PassContext& ctx = {}) {
+    if (auto err = run_passes(m, names, true, trace, ctx); !err.empty())
+        throw std::runtime_error("internal error: " + err);
+}
+
+} // namespace
+
+PreparedModule prepare_material(Module m, const PipelineOptions& opts) {
+    PreparedModule out;
+    m.math = opts.math;
+    if (m.form == MaterialForm::Brdf) {
+        const ReflectionOptions& r = opts.reflection;
+        m = wrap_brdf(m, r);
+        out.explain.push_back(
+            std::string("reflection equation: ") + (r.lights ? "direct lights" : "no direct lights") +
+            (r.ambient ? ", ambient" : ", no ambient") +
+            (r.env_samples > 0 ? ", environment integral (" + std::to_string(r.env_samples) + " directions)"
+                               : ", no environment integral"));
+    }
+    run_or_throw(m, {"inline"});
+    {
+        Module generic = m; // the unspecialized, optimized shader: what --no-specialize runs
+        run_or_throw(generic, optimization_pipeline(opts.opt_level));
+        out.ops_before = count_ops(generic);
+        if (!opts.scene) m = std::move(generic);
+    }
+    if (opts.scene) {
+        std::vector<PassTrace> trace;
+        PassContext ctx{&*opts.scene, &out.explain};
+        run_or_throw(m, {"specialize", "fixpoint", "zero", "fixpoint"}, &trace, ctx);
+        for (const auto& t : trace)
+            if (t.pass == "zero" && t.changed)
+                out.explain.push_back(
+                    "zero factors: terms multiplied by a constant 0 removed (proven exact)");
+    } else {
+        out.explain.push_back(
+            "not specialized (--no-specialize): parameters bound at run time, light loop generic");
+    }
+    out.ops_after = count_ops(m);
+    std::string globals;
+    for (const auto& g : globals_read(m)) globals += (globals.empty() ? "" : ", ") + g;
+    out.explain.push_back("globals needed: " + (globals.empty() ? std::string("none") : globals));
+    out.module = std::move(m);
+    return out;
+}
+
+namespace {
+bool optimize(Module& m, std::string* error) {
+    std::string err = run_passes(m, optimization_pipeline(2), true);
+    if (!err.empty()) {
+        if (error) *error = err;
+        return false;
+    }
+    return true;
+}
+} // namespace
+
+Module program_module(const Module& lowered, const ReflectionOptions& reflection, std::string* error) {
+    Module m = lowered.form == MaterialForm::Brdf ? wrap_brdf(lowered, reflection) : lowered;
+    optimize(m, error);
+    return m;
+}
+
+Module library_module(const Module& lowered, std::string* error) {
+    Module m = lowered;
+    optimize(m, error);
+    return m;
+}
+
+} // namespace lobe

@@ -1,0 +1,41 @@
+// The material pipeline: the one place that turns a lowered material into the module both back
+// ends run (the CPU interpreter and the GLSL emitter), so they can never be prepared differently:
+//   brdf form -> reflection equation (lang/ir/reflection.h) -> inline -> [specialize to the scene]
+//   -> promote/fold/cse/dce to a fixed point [-> zero -> fixed point], the verifier after each pass.
+// The arithmetic policy is recorded in the module, so the folder folds in the arithmetic the
+// back end executes.
+#pragma once
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "lang/ir/ir.h"
+#include "lang/ir/reflection.h"
+#include "lang/passes/specialize.h"
+
+namespace lobe {
+
+struct PipelineOptions {
+    ReflectionOptions reflection; // brdf form only: the terms of the reflection equation
+    int opt_level = 2;
+    std::optional<SceneFacts> scene; // set: specialize to it
+    MathPolicy math = MathPolicy::Exact;
+};
+
+struct PreparedModule {
+    Module module;
+    int ops_before = 0, ops_after = 0; // generic (optimized, not specialized) and final op counts
+    std::vector<std::string> explain;  // what was simulated and what was removed, for --explain
+};
+
+// Throws std::runtime_error("internal error: ...") when the verifier rejects a pass's output.
+PreparedModule prepare_material(Module lowered, const PipelineOptions& opts);
+
+// The generic program (no scene) and the library form (-O2 only, no reflection equation).
+// Return the verifier's complaint in *error on failure.
+Module program_module(const Module& lowered, const ReflectionOptions& reflection, std::string* error);
+Module library_module(const Module& lowered, std::string* error);
+
+int count_ops(const Module& m);
+
+} // namespace lobe
