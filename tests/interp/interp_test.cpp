@@ -84,9 +84,23 @@ bool same(float a, double b) {
     return std::memcmp(&a, &fb, sizeof a) == 0;
 }
 
-void check_module(const Module& m, const std::string& what) {
+// The light as the policy's arithmetic computes it (sample_light_batch in T), for the evaluator.
+template <class T> EvalLight light_at(const LightDesc& l, const float* p) {
+    T P[3] = {T(p[0]), T(p[1]), T(p[2])}, L[3], col[3], dist;
+    T* Lp[3] = {&L[0], &L[1], &L[2]};
+    T* cp[3] = {&col[0], &col[1], &col[2]};
+    sample_light_batch<T>(l, 1, &P[0], &P[1], &P[2], Lp, cp, &dist);
+    return {{Type::Vec3, {double(L[0]), double(L[1]), double(L[2]), 0}},
+            {Type::Vec3, {double(col[0]), double(col[1]), double(col[2]), 0}},
+            Constant::f(double(dist))};
+}
+
+// Returns every result component, in order (the points are the same on every call).
+std::vector<float> check_module(const Module& m, const std::string& what,
+                                MathPolicy policy = MathPolicy::Exact) {
+    std::vector<float> results;
     interp::Program prog = interp::compile(m);
-    interp::Frame frame(prog);
+    interp::Frame frame(prog, policy);
     std::mt19937 rng(42);
     auto lights = make_lights();
     for (int round = 0; round < 4; ++round) {
@@ -102,32 +116,97 @@ void check_module(const Module& m, const std::string& what) {
             for (int g = 0; g < kGlobalCount; ++g)
                 in.globals[g] = {g == static_cast<int>(GlobalId::UV) ? Type::Vec2 : Type::Vec3,
                                  {pts[i].g[g][0], pts[i].g[g][1], pts[i].g[g][2], 0}};
-            for (const auto& l : lights) {
-                LightSample s = sample_light(l, pts[i].g[0][0], pts[i].g[0][1], pts[i].g[0][2]);
-                in.lights.push_back({{Type::Vec3, {s.L.x, s.L.y, s.L.z, 0}},
-                                     {Type::Vec3, {s.color.x, s.color.y, s.color.z, 0}},
-                                     Constant::f(s.distance)});
+            for (const auto& l : lights)
+                in.lights.push_back(policy == MathPolicy::Double ? light_at<double>(l, pts[i].g[0])
+                                                                 : light_at<float>(l, pts[i].g[0]));
+            EvalResult want = evaluate(m, in, policy);
+            if (!want.ok) {
+                ADD_FAILURE() << want.error;
+                return results;
             }
-            EvalResult want = evaluate(m, in);
-            ASSERT_TRUE(want.ok) << want.error;
+            for (int c = 0; c < 3; ++c) results.push_back(frame.result(c)[i]);
             for (int c = 0; c < 3; ++c)
-                ASSERT_TRUE(same(frame.result(c)[i], want.value.v[c]))
-                    << what << ": lane " << i << " round " << round << " component " << c << ": interpreter "
-                    << frame.result(c)[i] << ", evaluator " << want.value.v[c] << "\n"
-                    << print_module(m) << prog.describe();
+                if (!same(frame.result(c)[i], want.value.v[c])) {
+                    ADD_FAILURE() << what << " (" << policy_name(policy) << "): lane " << i << " round "
+                                  << round << " component " << c << ": interpreter " << frame.result(c)[i]
+                                  << ", evaluator " << want.value.v[c] << "\n"
+                                  << print_module(m) << prog.describe();
+                    return results;
+                }
         }
+    }
+    return results;
+}
+
+// In each policy: the interpreter = the evaluator, before and after folding in that policy.
+void check_material(const Compilation& comp, const MaterialDecl& mat,
+                    std::initializer_list<MathPolicy> policies = {MathPolicy::Exact}) {
+    Module base = comp.lower(mat);
+    if (base.form == MaterialForm::Brdf) base = wrap_brdf(base, {true, true, 8});
+    for (MathPolicy policy : policies) {
+        base.math = policy;
+        Module inlined = base;
+        ASSERT_EQ(run_passes(inlined, {"inline"}, true), "");
+        std::vector<float> before = check_module(inlined, mat.name + " (inline only)", policy);
+        Module o2 = base;
+        ASSERT_EQ(run_passes(o2, optimization_pipeline(2), true), "");
+        std::vector<float> after = check_module(o2, mat.name + " (-O2)", policy);
+        // folding = execution: the optimized module computes the same bits in this policy
+        ASSERT_EQ(before.size(), after.size());
+        for (size_t k = 0; k < before.size(); ++k)
+            ASSERT_EQ(std::memcmp(&before[k], &after[k], sizeof(float)), 0)
+                << mat.name << " (" << policy_name(policy) << "): result " << k << " is " << before[k]
+                << " unoptimized, " << after[k] << " after -O2";
     }
 }
 
-void check_material(const Compilation& comp, const MaterialDecl& mat) {
-    Module base = comp.lower(mat);
-    if (base.form == MaterialForm::Brdf) base = wrap_brdf(base, {true, true, 8});
-    Module inlined = base;
-    ASSERT_EQ(run_passes(inlined, {"inline"}, true), "");
-    check_module(inlined, mat.name + " (inline only)");
-    Module o2 = base;
-    ASSERT_EQ(run_passes(o2, optimization_pipeline(2), true), "");
-    check_module(o2, mat.name + " (-O2)");
+// The fast and double policies: folding = execution holds in each (the folder folds in the
+// module's policy), and the double interpreter computes everything in double, rounding once.
+TEST(Interpreter, MatchesTheReferenceEvaluatorInTheFastAndDoublePolicies) {
+    Compilation std_only;
+    ASSERT_TRUE(std_only.load({}, test::stdlib_inputs()));
+    int checked = 0;
+    for (const auto& name : std_only.material_names())
+        check_material(std_only, *std_only.find_material(name), {MathPolicy::Fast, MathPolicy::Double}),
+            ++checked;
+    auto c = test::compile_ok(R"(
+material transcendental {
+    param float a = 0.7;
+    color surface() {
+        float x = dot(N, V);
+        float y = pow(abs(x), a * 40.0) + exp(x) + exp2(-x) + log(abs(x)) + log2(x) + sin(3.0 * x)
+                + cos(x) + tan(x) + asin(x) + acos(x) + atan(x) + atan(x, a) + pow(-2.0, x);
+        // folded at compile time: in the module's policy, or the interpreter would disagree
+        float k = sin(0.54) + log2(0.05) + asin(0.52) + exp2(0.48) + cos(0.12) + atan(0.1) + log(0.18);
+        return color(y, inversesqrt(x), sqrt(x) * k);
+    }
+})");
+    for (const MaterialDecl* m : c->user_materials())
+        check_material(*c, *m, {MathPolicy::Exact, MathPolicy::Fast, MathPolicy::Double}), ++checked;
+    EXPECT_GE(checked, 7);
+}
+
+// The double policy really computes in double: its results differ from the exact policy's on a
+// material whose float rounding is visible, and agree with a double-precision formula.
+TEST(Interpreter, DoublePolicyComputesInDouble) {
+    auto c = test::compile_ok(R"(
+material cancel {
+    color surface() { float x = 1.0 + N.x * 1e-4; return color((x * x - 1.0) * 1e4, 0.0, 0.0); }
+})");
+    Module m = c->lower(*c->user_materials()[0]);
+    ASSERT_EQ(run_passes(m, {"inline"}, true), "");
+    interp::Program prog = interp::compile(m);
+    interp::Frame fd(prog, MathPolicy::Double), fe(prog, MathPolicy::Exact);
+    const float nx = 0.3f;
+    for (interp::Frame* f : {&fd, &fe}) {
+        for (int c3 = 0; c3 < 3; ++c3)
+            if (float* d = f->global(GlobalId::N, c3)) d[0] = c3 == 0 ? nx : 0.0f;
+        f->run(1, {});
+    }
+    const double x = 1.0 + double(nx) * double(1e-4f);
+    const float want = static_cast<float>((x * x - 1.0) * double(1e4f));
+    EXPECT_EQ(fd.result(0)[0], want);
+    EXPECT_NE(fe.result(0)[0], want); // float cancellation loses digits here
 }
 
 TEST(Interpreter, MatchesTheReferenceEvaluatorOnEveryMaterial) {
