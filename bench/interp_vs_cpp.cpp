@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "lang/ir/semantics.h"
-#include "runtime/render/render.h"
+#include "runtime/render/scene_renderer.h"
 
 using namespace lobe;
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "runtime/render/render.h"
+#include "runtime/render/scene_renderer.h"
 
 using namespace lobe;
 

@@ -270,7 +270,7 @@ std::string shading_globals(const SurfaceFunction& sf, HelperSet& helpers, bool 
     std::string s;
     helpers.use("lobe_normalize", 3);
     if (per_vertex) {
-        // runtime/render/render.cpp, Gouraud: N turned toward the viewer at the vertex, Ng = N;
+        // runtime/render/object_draw.cpp, Gouraud: N turned toward the viewer at the vertex, Ng = N;
         // flat: the same at the face's centroid with the face normal
         helpers.use("lobe_dot", 3);
         const std::string p = flat ? "a_shade_position" : "a_position",

@@ -477,8 +477,8 @@ const std::vector<HelperDef>& helper_table() {
 )",
          nullptr,
          {}},
-        // The CPU renderer's T and B (runtime/render/render.cpp): Gram-Schmidt of the mesh tangent against
-        // N when tangent.w != 0, B = cross(N, T) * w; else the orthonormal basis around N.
+        // The CPU renderer's T and B (runtime/render/shade_lanes.cpp): Gram-Schmidt of the mesh tangent
+        // against N when tangent.w != 0, B = cross(N, T) * w; else the orthonormal basis around N.
         {"lobe_tangent_frame",
          Shape::Fixed,
          4,

@@ -1,6 +1,6 @@
 // The fixed names of emitted shaders: what a host sets (uniforms, vertex attributes) and what the shaders
 // pass between stages. docs/glsl.md, "The program interface", is the reference; the CPU renderer's
-// conventions (runtime/render/render.cpp) are what these uniforms describe.
+// conventions (runtime/render/, docs/rendering.md) are what these uniforms describe.
 #pragma once
 
 #include "lang/glsl/target.h"

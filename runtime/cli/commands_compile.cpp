@@ -19,7 +19,7 @@ namespace {
 
 struct CompileArgs {
     std::string file, target = "glsl450", material, form = "library", out, spirv, shading = "phong";
-    int env_samples = 64; // as the CPU renderer's default (runtime/render/render.h)
+    int env_samples = 64; // as the CPU renderer's default (runtime/render/scene_renderer.h)
     bool no_validate = false;
     std::string scene; // specialize the program to this scene (as `lobe render` does)
     bool explain = false, no_specialize = false;

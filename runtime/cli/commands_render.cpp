@@ -8,7 +8,7 @@
 #include "runtime/cli/commands.h"
 #include "runtime/image/image_io.h"
 #include "runtime/render/gl_render.h"
-#include "runtime/render/render.h"
+#include "runtime/render/scene_renderer.h"
 
 namespace lobe {
 

@@ -3,7 +3,7 @@
 // tests/gl/draw_test.cpp checks.
 #pragma once
 
-#include "runtime/gl/program.h"
+#include "runtime/gl/shader_program.h"
 #include "runtime/gl/uniforms.h"
 
 #include <glm/glm.hpp>

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "lang/light_model.h"
-#include "runtime/interp/program.h"
+#include "runtime/interp/bytecode.h"
 
 namespace lobe::interp {
 

@@ -24,7 +24,8 @@ inline void orthonormal_basis(const float n[3], float t[3], float b[3]) {
 
 // T and B for the unit shading normal n (already turned toward the viewer) and the mesh tangent
 // (xyz + handedness w; w = 0: none): T = normalize(t - n dot(n, t)), B = cross(n, T) * w; else the
-// orthonormal basis around n. The CPU renderer's Phong rate computes the same (runtime/render/render.cpp).
+// orthonormal basis around n. The CPU renderer's Phong rate computes the same
+// (runtime/render/shade_lanes.cpp).
 inline void tangent_frame(const float n[3], const float tangent[4], float t[3], float b[3]) {
     if (tangent[3] == 0.0f) {
         orthonormal_basis(n, t, b);

@@ -3,8 +3,8 @@ add_library(lobe_raster STATIC
   clip.cpp
   parallel.cpp
   planes.cpp
-  render.cpp
-  resolve.cpp
+  rasterizer.cpp
+  sample_resolve.cpp
   setup.cpp
   tile.cpp)
 target_include_directories(lobe_raster PUBLIC ${PROJECT_SOURCE_DIR})

@@ -1,7 +1,7 @@
 #include "runtime/raster/tile.h"
 
 #include "runtime/raster/planes.h"
-#include "runtime/raster/resolve.h"
+#include "runtime/raster/sample_resolve.h"
 
 #include <algorithm>
 #include <chrono>

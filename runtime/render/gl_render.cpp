@@ -10,7 +10,7 @@
 #include "lang/glsl/interface.h"
 #include "runtime/gl/context.h"
 #include "runtime/gl/draw.h"
-#include "runtime/gl/program.h"
+#include "runtime/gl/shader_program.h"
 #include "runtime/render/face.h"
 
 namespace lobe {

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "runtime/render/render.h"
+#include "runtime/render/scene_renderer.h"
 
 namespace lobe {
 

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "lang/ir/ir.h"
-#include "runtime/interp/program.h"
+#include "runtime/interp/bytecode.h"
 #include "runtime/scene/scene.h"
 
 namespace lobe {

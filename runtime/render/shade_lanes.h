@@ -7,7 +7,7 @@
 
 #include "lang/light_model.h"
 #include "runtime/interp/interpreter.h"
-#include "runtime/render/render.h"
+#include "runtime/render/scene_renderer.h"
 
 namespace lobe {
 

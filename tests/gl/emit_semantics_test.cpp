@@ -9,7 +9,7 @@
 #include "lang/glsl/validate.h"
 #include "lang/ir/semantics.h"
 #include "lang/light_model.h"
-#include "runtime/gl/program.h"
+#include "runtime/gl/shader_program.h"
 #include "runtime/interp/onb.h"
 #include "tests/gl/emit_util.h"
 #include "tests/gl/gl_test_util.h"

@@ -8,7 +8,7 @@
 #include "lang/glsl/names.h"
 #include "lang/glsl/reserved.h"
 #include "lang/glsl/validate.h"
-#include "runtime/gl/program.h"
+#include "runtime/gl/shader_program.h"
 #include "tests/gl/emit_util.h"
 #include "tests/gl/gl_test_util.h"
 

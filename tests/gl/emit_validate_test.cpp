@@ -5,7 +5,7 @@
 #include "lang/glsl/emit.h"
 #include "lang/glsl/spirv_check.h"
 #include "lang/glsl/validate.h"
-#include "runtime/gl/program.h"
+#include "runtime/gl/shader_program.h"
 #include "tests/gl/emit_util.h"
 #include "tests/gl/gl_test_util.h"
 

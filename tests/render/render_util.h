@@ -5,7 +5,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "runtime/render/render.h"
+#include "runtime/render/scene_renderer.h"
 
 namespace lobe::test {
 

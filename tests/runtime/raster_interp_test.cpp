@@ -1,7 +1,7 @@
 // Interpolation: perspective-correct vs linear, analytic values at pixel centres, supersampling.
 #include "raster_test_util.h"
 
-#include "runtime/raster/resolve.h"
+#include "runtime/raster/sample_resolve.h"
 
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>

@@ -1,4 +1,4 @@
-#include "runtime/gl/program.h"
+#include "runtime/gl/shader_program.h"
 
 #include "runtime/gl/context.h"
 #include "runtime/gl/gl_api.h"

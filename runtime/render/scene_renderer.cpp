@@ -1,11 +1,11 @@
-#include "runtime/render/render.h"
+#include "runtime/render/scene_renderer.h"
 
 #include <chrono>
 #include <map>
 #include <memory>
 #include <thread>
 
-#include "runtime/render/draw.h"
+#include "runtime/render/object_draw.h"
 
 namespace lobe {
 namespace {

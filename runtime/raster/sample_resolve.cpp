@@ -1,4 +1,4 @@
-#include "runtime/raster/resolve.h"
+#include "runtime/raster/sample_resolve.h"
 
 namespace lobe::raster {
 

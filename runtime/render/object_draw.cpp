@@ -1,4 +1,4 @@
-#include "runtime/render/draw.h"
+#include "runtime/render/object_draw.h"
 
 #include <chrono>
 

@@ -1,4 +1,4 @@
-#include "runtime/interp/program.h"
+#include "runtime/interp/bytecode.h"
 
 #include <algorithm>
 #include <bit>
