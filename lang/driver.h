@@ -28,7 +28,7 @@ class Compilation {
 
     const SourceManager& sources() const { return sm_; }
     Diagnostics& diagnostics() { return diags_; }
-    const Program& program() const { return prog_; }
+    const AnalyzedProgram& program() const { return prog_; }
 
     // Materials declared in the user's files, in source order.
     std::vector<const MaterialDecl*> user_materials() const;
@@ -41,7 +41,7 @@ class Compilation {
   private:
     SourceManager sm_;
     Diagnostics diags_;
-    Program prog_;
+    AnalyzedProgram prog_;
     std::vector<uint32_t> user_files_;
 };
 

@@ -659,7 +659,7 @@ void Sema::check_call_graph() {
         }
 }
 
-void analyze(Program& prog, const SourceManager& sm, Diagnostics& diags) {
+void analyze(AnalyzedProgram& prog, const SourceManager& sm, Diagnostics& diags) {
     Sema s(prog, sm, diags);
     s.run();
 }

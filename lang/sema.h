@@ -11,13 +11,13 @@
 namespace lobe {
 
 // Everything visible to a compilation: the stdlib units and the user's units.
-struct Program {
+struct AnalyzedProgram {
     std::vector<Unit> units;
     // filled by sema
     std::map<std::string, MaterialDecl*, std::less<>> materials; // user materials hide stdlib ones
 };
 
-void analyze(Program& prog, const SourceManager& sm, Diagnostics& diags);
+void analyze(AnalyzedProgram& prog, const SourceManager& sm, Diagnostics& diags);
 
 // Shared with lowering: the IR op of a binary / unary source operator.
 Op binary_op(Tok t);

@@ -15,7 +15,7 @@ struct FuncLevel { // one level of function lookup (material, user file scope, s
 
 class Sema {
   public:
-    Sema(Program& p, const SourceManager& sm, Diagnostics& d) : prog_(p), sm_(sm), diags_(d) {}
+    Sema(AnalyzedProgram& p, const SourceManager& sm, Diagnostics& d) : prog_(p), sm_(sm), diags_(d) {}
     void run();
 
     // ---- expressions (sema_expr.cpp) ----
@@ -57,7 +57,7 @@ class Sema {
     const std::vector<FuncDecl*>* find_user_funcs(std::string_view name) const;
 
   public:
-    Program& prog_;
+    AnalyzedProgram& prog_;
     const SourceManager& sm_;
     Diagnostics& diags_;
 

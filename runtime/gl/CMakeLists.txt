@@ -2,7 +2,7 @@
 # libOpenGL (GLVND); glSpecializeShader comes from eglGetProcAddress. Never link libOSMesa with this.
 add_library(lobe_gl STATIC
     context.cpp          # Context: EGL display (Mesa software device / surfaceless), 4.5 core context
-    shader_program.cpp   # Program: GLSL or SPIR-V -> linked program, driver log, compile+link time
+    shader_program.cpp   # ShaderProgram: GLSL or SPIR-V -> linked program, driver log, compile+link time
     uniforms.cpp         # Uniform values and factories
     uniform_binding.cpp  # names -> locations / block offsets, UBO upload
     render_target.cpp    # RGBA32F + DEPTH32F framebuffer

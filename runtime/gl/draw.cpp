@@ -116,7 +116,7 @@ void set_state(const DrawOptions& options, int width, int height) {
 
 } // namespace
 
-DrawResult draw(const Program& program, std::span<const Mesh> meshes, std::span<const Uniform> uniforms,
+DrawResult draw(const ShaderProgram& program, std::span<const Mesh> meshes, std::span<const Uniform> uniforms,
                 const DrawOptions& options, std::span<const UniformBuffer> buffers) {
     const Pass pass{&program, meshes, uniforms, buffers};
     return draw(std::span<const Pass>(&pass, 1), options);
@@ -157,7 +157,7 @@ DrawResult draw(std::span<const Pass> passes, const DrawOptions& options) {
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     bool first = false;
     for (size_t p = 0; p < passes.size(); ++p) {
-        const Program& program = *passes[p].program;
+        const ShaderProgram& program = *passes[p].program;
         glUseProgram(program.id());
         detail::BoundUniforms bound;
         if (!detail::bind_uniforms(program.id(), passes[p].uniforms, passes[p].buffers, bound, result.error))

@@ -59,13 +59,13 @@ struct DrawResult {
     std::vector<std::string> inactive_uniforms; // names given but not active in the program (not an error)
 };
 
-DrawResult draw(const Program& program, std::span<const Mesh> meshes, std::span<const Uniform> uniforms,
+DrawResult draw(const ShaderProgram& program, std::span<const Mesh> meshes, std::span<const Uniform> uniforms,
                 const DrawOptions& options, std::span<const UniformBuffer> buffers = {});
 
 // Several programs into one frame (one clear, one depth buffer): a scene whose objects have
 // different materials. Passes are drawn in order, as one draw() would draw its meshes.
 struct Pass {
-    const Program* program = nullptr;
+    const ShaderProgram* program = nullptr;
     std::span<const Mesh> meshes;
     std::span<const Uniform> uniforms;
     std::span<const UniformBuffer> buffers;

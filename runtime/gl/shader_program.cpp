@@ -63,7 +63,7 @@ double elapsed_ms(std::chrono::steady_clock::time_point start) {
 
 } // namespace
 
-bool Program::compiles(ShaderStage stage, std::string_view source, std::string* log) {
+bool ShaderProgram::compiles(ShaderStage stage, std::string_view source, std::string* log) {
     std::string error;
     if (!Context::get(&error)) {
         if (log) *log = error;
@@ -84,8 +84,8 @@ bool Program::compiles(ShaderStage stage, std::string_view source, std::string* 
 
 // Compiles both stages with `load(shader, stage index)` (source text or SPIR-V), collects their logs
 // and links them into `result`.
-void Program::build(Program& result, const std::function<void(unsigned, int)>& load,
-                    const char* silent_failure) {
+void ShaderProgram::build(ShaderProgram& result, const std::function<void(unsigned, int)>& load,
+                          const char* silent_failure) {
     const auto start = std::chrono::steady_clock::now();
     bool compiled = true;
     GLuint shaders[2] = {glCreateShader(GL_VERTEX_SHADER), glCreateShader(GL_FRAGMENT_SHADER)};
@@ -106,8 +106,8 @@ void Program::build(Program& result, const std::function<void(unsigned, int)>& l
     result.compile_link_ms_ = elapsed_ms(start);
 }
 
-Program Program::from_source(std::string_view vertex, std::string_view fragment) {
-    Program result;
+ShaderProgram ShaderProgram::from_source(std::string_view vertex, std::string_view fragment) {
+    ShaderProgram result;
     if (!Context::get(&result.log_)) return result;
     const std::string_view sources[2] = {vertex, fragment};
     build(
@@ -122,8 +122,9 @@ Program Program::from_source(std::string_view vertex, std::string_view fragment)
     return result;
 }
 
-Program Program::from_spirv(std::span<const uint32_t> vertex, std::span<const uint32_t> fragment) {
-    Program result;
+ShaderProgram ShaderProgram::from_spirv(std::span<const uint32_t> vertex,
+                                        std::span<const uint32_t> fragment) {
+    ShaderProgram result;
     result.spirv_ = true;
     if (!Context::get(&result.log_)) return result;
     // glSpecializeShader is GL 4.6 / ARB_gl_spirv: libOpenGL does not export it, so fetch it.
@@ -145,11 +146,11 @@ Program Program::from_spirv(std::span<const uint32_t> vertex, std::span<const ui
     return result;
 }
 
-Program::Program(Program&& other) noexcept
+ShaderProgram::ShaderProgram(ShaderProgram&& other) noexcept
     : id_(std::exchange(other.id_, 0)), log_(std::move(other.log_)), compile_link_ms_(other.compile_link_ms_),
       spirv_(other.spirv_), draws_(other.draws_) {}
 
-Program& Program::operator=(Program&& other) noexcept {
+ShaderProgram& ShaderProgram::operator=(ShaderProgram&& other) noexcept {
     if (this != &other) {
         if (id_) glDeleteProgram(id_);
         id_ = std::exchange(other.id_, 0);
@@ -161,7 +162,7 @@ Program& Program::operator=(Program&& other) noexcept {
     return *this;
 }
 
-Program::~Program() {
+ShaderProgram::~ShaderProgram() {
     if (id_) glDeleteProgram(id_);
 }
 

@@ -11,7 +11,7 @@ namespace lobe::gl {
 
 enum class ShaderStage { Vertex, Fragment };
 
-class Program {
+class ShaderProgram {
   public:
     // Compiles one shader with the driver's compiler, without linking (≈ 1 ms); the driver's messages go to
     // *log if given. For checking that emitted GLSL is accepted by Mesa as well as by glslang.
@@ -20,18 +20,18 @@ class Program {
     // Compiles and links GLSL source with the driver's own compiler (Mesa's, not glslang). On failure
     // ok() is false and log() holds the driver's messages, each stage's prefixed with "vertex shader:" /
     // "fragment shader:" / "link:". Needs Context::get() to succeed; its error is the log otherwise.
-    static Program from_source(std::string_view vertex, std::string_view fragment);
+    static ShaderProgram from_source(std::string_view vertex, std::string_view fragment);
 
     // Loads SPIR-V modules (ARB_gl_spirv, entry point "main"), e.g. from lobe::glsl::to_spirv. The driver
     // keeps no names for SPIR-V programs: pass uniforms as UniformBuffer bytes to draw().
-    static Program from_spirv(std::span<const uint32_t> vertex, std::span<const uint32_t> fragment);
+    static ShaderProgram from_spirv(std::span<const uint32_t> vertex, std::span<const uint32_t> fragment);
 
-    Program() = default;
-    Program(Program&& other) noexcept;
-    Program& operator=(Program&& other) noexcept;
-    Program(const Program&) = delete;
-    Program& operator=(const Program&) = delete;
-    ~Program();
+    ShaderProgram() = default;
+    ShaderProgram(ShaderProgram&& other) noexcept;
+    ShaderProgram& operator=(ShaderProgram&& other) noexcept;
+    ShaderProgram(const ShaderProgram&) = delete;
+    ShaderProgram& operator=(const ShaderProgram&) = delete;
+    ~ShaderProgram();
 
     bool ok() const { return id_ != 0; }
     const std::string& log() const { return log_; } // may hold warnings when ok()
@@ -44,7 +44,7 @@ class Program {
     void count_draw() const { ++draws_; } // called by draw()
 
   private:
-    static void build(Program& result, const std::function<void(unsigned, int)>& load,
+    static void build(ShaderProgram& result, const std::function<void(unsigned, int)>& load,
                       const char* silent_failure);
     uint32_t id_ = 0;
     std::string log_;

@@ -31,7 +31,7 @@ class Compiler {
     Compiler(const Module& m, const std::vector<Constant>& params)
         : m_(m), f_(m.functions[m.entry]), params_(params) {}
 
-    Program run() {
+    Bytecode run() {
         for_each_inst(f_.body, [](const Inst& i) {
             if (i.op == Op::Call)
                 throw std::runtime_error("interpreter: run the inline pass first (calls remain)");
@@ -283,7 +283,7 @@ class Compiler {
     const Module& m_;
     const Function& f_;
     const std::vector<Constant>& params_;
-    Program p_;
+    Bytecode p_;
     std::vector<VSlot> vslots_;
     std::vector<Comps> comps_;
     std::vector<Comps> var_slots_;
@@ -307,11 +307,11 @@ class Compiler {
 
 } // namespace
 
-Program compile(const Module& m, const std::vector<Constant>& params) {
+Bytecode compile(const Module& m, const std::vector<Constant>& params) {
     return Compiler(m, params).run();
 }
 
-std::string Program::describe() const {
+std::string Bytecode::describe() const {
     std::ostringstream out;
     out << "slots " << slot_count << ", constants " << constants.size() << ", instructions " << code.size()
         << "\n";

@@ -44,7 +44,7 @@ struct Instr {
     uint32_t mid = 0, end = 0; // region extents (control instructions)
 };
 
-struct Program {
+struct Bytecode {
     std::vector<Instr> code;
     int slot_count = 0;
     int mask_depth = 0; // deepest nesting of masked regions
@@ -64,6 +64,6 @@ struct Program {
 
 // Compiles the entry function of `m` (which must be call-free: run the inline pass first) with its
 // parameters bound to `params` (empty: the defaults). Throws std::runtime_error on IR it cannot run.
-Program compile(const Module& m, const std::vector<Constant>& params = {});
+Bytecode compile(const Module& m, const std::vector<Constant>& params = {});
 
 } // namespace lobe::interp

@@ -30,7 +30,7 @@ inline const int32_t* as_i(const float* p) {
 
 } // namespace
 
-Frame::Frame(const Program& p) : p_(p) {
+Frame::Frame(const Bytecode& p) : p_(p) {
     // 64-byte aligned slot storage
     buffer_.assign(static_cast<size_t>(std::max(p.slot_count, 1)) * kLanes + 16, 0);
     auto addr = reinterpret_cast<uintptr_t>(buffer_.data());

@@ -1,5 +1,5 @@
-// Runs a compiled Program over a batch of up to kLanes shading points. One Frame per thread:
-// the caller fills the global slots it needs (Program::globals_needed), calls run(), and reads
+// Runs a compiled Bytecode over a batch of up to kLanes shading points. One Frame per thread:
+// the caller fills the global slots it needs (Bytecode::globals_needed), calls run(), and reads
 // the result slots. Inactive lanes are computed too (every op is defined for every input) and
 // masked only where it matters: stores to variables and the light loop's early exits.
 #pragma once
@@ -13,7 +13,7 @@ namespace lobe::interp {
 
 class Frame {
   public:
-    explicit Frame(const Program& p);
+    explicit Frame(const Bytecode& p);
     // Lane array of a global's component, to be filled for lanes [0, count); nullptr if unused.
     float* global(GlobalId g, int comp);
     // Runs the program for lanes [0, count), count <= kLanes.
@@ -35,7 +35,7 @@ class Frame {
     void exec(uint32_t begin, uint32_t end, uint32_t* mask, int depth, LoopState* loop);
     void compute(const struct Instr& in);
 
-    const Program& p_;
+    const Bytecode& p_;
     std::vector<uint32_t> buffer_;
     uint32_t* storage_ = nullptr;
     std::vector<uint32_t> masks_;

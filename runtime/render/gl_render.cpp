@@ -154,7 +154,7 @@ GlRenderResult render_scene_gl(const Scene& scene, const std::string& scene_name
     std::map<std::string, CompiledMaterial> mats = compile_scene_materials(scene, scene_name, mo, diag);
     // one program per (material, rate)
     auto tcomp = Clock::now();
-    std::map<std::pair<std::string, int>, gl::Program> programs;
+    std::map<std::pair<std::string, int>, gl::ShaderProgram> programs;
     std::map<std::pair<std::string, int>, std::vector<std::string>> param_names;
     for (const auto& obj : scene.objects) {
         Shading s = opts.shading.value_or(scene.shading_of(obj));
@@ -166,7 +166,7 @@ GlRenderResult render_scene_gl(const Scene& scene, const std::string& scene_name
                                                      s == Shading::Gouraud ? glsl::Shading::Gouraud
                                                      : s == Shading::Flat  ? glsl::Shading::Flat
                                                                            : glsl::Shading::Phong);
-        gl::Program p = gl::Program::from_source(sh.vertex, sh.fragment);
+        gl::ShaderProgram p = gl::ShaderProgram::from_source(sh.vertex, sh.fragment);
         if (!p.ok())
             throw std::runtime_error("internal error: the emitted GLSL of material '" + obj.material +
                                      "' does not compile:\n" + p.log());

@@ -25,7 +25,7 @@ struct CompiledMaterial {
     std::string shader; // the lobe material's name
     Module module;      // after wrapping and optimization (what both back ends run)
     std::vector<Constant> params;
-    interp::Program program;
+    interp::Bytecode program;
     int ops_before = 0, ops_after = 0; // generic (inlined) and final instruction counts
     std::vector<std::string> explain;  // what was kept and removed, for --explain
 };

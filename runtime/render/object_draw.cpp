@@ -23,7 +23,7 @@ Draw prepare_draw(const Object& obj, const Scene& scene, const CompiledMaterial&
         const glm::vec3& c = mesh.positions[mesh.indices[3 * t + 2]];
         d.face_normal[t] = face_normal(a, b, c);
     }
-    const interp::Program& prog = d.mat->program;
+    const interp::Bytecode& prog = d.mat->program;
     auto needs = [&](GlobalId g) { return prog.globals_needed[static_cast<int>(g)]; };
     const bool has_uv = !mesh.uvs.empty(), has_tan = !mesh.tangents.empty();
 

@@ -14,15 +14,15 @@ using test::kPassThroughVertex;
 using test::pixel;
 using test::rectangle;
 
-const Program& white_program() {
-    static Program program =
-        Program::from_source(kPassThroughVertex, test::fragment_writing("", "vec3(1.0)"));
+const ShaderProgram& white_program() {
+    static ShaderProgram program =
+        ShaderProgram::from_source(kPassThroughVertex, test::fragment_writing("", "vec3(1.0)"));
     return program;
 }
 
-const Program& colour_program() {
-    static Program program =
-        Program::from_source(kPassThroughVertex, test::fragment_writing("uniform vec3 colour;", "colour"));
+const ShaderProgram& colour_program() {
+    static ShaderProgram program = ShaderProgram::from_source(
+        kPassThroughVertex, test::fragment_writing("uniform vec3 colour;", "colour"));
     return program;
 }
 
@@ -60,7 +60,7 @@ TEST(GlDraw, BackgroundIsExact) {
 TEST(GlDraw, FragCoordIsAtPixelCentresAndRowZeroIsTop) {
     ASSERT_TRUE(test::require_context());
     constexpr int W = 16, H = 8; // powers of two: the divisions below are exact
-    Program program = Program::from_source(
+    ShaderProgram program = ShaderProgram::from_source(
         kPassThroughVertex,
         test::fragment_writing("uniform vec2 size;", "vec3(gl_FragCoord.xy / size, gl_FragCoord.z)"));
     ASSERT_TRUE(program.ok()) << program.log();
@@ -181,7 +181,7 @@ TEST(GlDraw, DepthTestIsLess) {
     const glm::vec3 red(1, 0, 0), green(0, 1, 0);
     // One mesh per draw() call would clear in between: draw both meshes in one call, with the colour
     // coming from the vertex depth instead.
-    Program by_depth = Program::from_source(
+    ShaderProgram by_depth = ShaderProgram::from_source(
         kPassThroughVertex,
         test::fragment_writing("", "gl_FragCoord.z < 0.5 ? vec3(0, 1, 0) : vec3(1, 0, 0)"));
     ASSERT_TRUE(by_depth.ok()) << by_depth.log();
@@ -193,13 +193,14 @@ TEST(GlDraw, DepthTestIsLess) {
         EXPECT_EQ(pixel(result, 2, 1, 1), green);
     }
     // Equal depth: LESS keeps the first. Tell the two apart by a colour attribute.
-    Program by_attribute = Program::from_source(R"(#version 450 core
+    ShaderProgram by_attribute =
+        ShaderProgram::from_source(R"(#version 450 core
 layout(location = 0) in vec3 position;
 layout(location = 1) in vec3 colour;
 out vec3 v_colour;
 void main() { v_colour = colour; gl_Position = vec4(position, 1.0); }
 )",
-                                                test::fragment_writing("in vec3 v_colour;", "v_colour"));
+                                   test::fragment_writing("in vec3 v_colour;", "v_colour"));
     ASSERT_TRUE(by_attribute.ok()) << by_attribute.log();
     auto coloured = [](const Mesh& m, glm::vec3 c) {
         Mesh out;
@@ -238,13 +239,14 @@ TEST(GlDraw, BackFaceCullingDropsClockwiseTriangles) {
 
 TEST(GlDraw, AttributesInterpolateAtPixelCentres) {
     ASSERT_TRUE(test::require_context());
-    Program program = Program::from_source(R"(#version 450 core
+    ShaderProgram program =
+        ShaderProgram::from_source(R"(#version 450 core
 layout(location = 0) in vec2 position;
 layout(location = 3) in float value;
 out float v_value;
 void main() { v_value = value; gl_Position = vec4(position, 0.0, 1.0); }
 )",
-                                           test::fragment_writing("in float v_value;", "vec3(v_value)"));
+                                   test::fragment_writing("in float v_value;", "vec3(v_value)"));
     ASSERT_TRUE(program.ok()) << program.log();
     // value = x_ndc at each vertex (stride 4, value at offset 3): at pixel centre x it is (2x + 1) / W - 1.
     Mesh mesh;
@@ -265,17 +267,17 @@ void main() { v_value = value; gl_Position = vec4(position, 0.0, 1.0); }
 
 TEST(GlDraw, CompileAndLinkErrorsCarryTheDriverLog) {
     ASSERT_TRUE(test::require_context());
-    Program bad = Program::from_source(
+    ShaderProgram bad = ShaderProgram::from_source(
         kPassThroughVertex, "#version 450 core\nout vec4 c;\nvoid main() { c = vec4(missing); }\n");
     EXPECT_FALSE(bad.ok());
     EXPECT_NE(bad.log().find("fragment shader:"), std::string::npos) << bad.log();
     EXPECT_NE(bad.log().find("0:3("), std::string::npos) << bad.log(); // Mesa: "0:LINE(COLUMN): error: ..."
     EXPECT_NE(bad.log().find("missing"), std::string::npos) << bad.log();
 
-    Program mismatch =
-        Program::from_source("#version 450 core\nlayout(location = 0) in vec3 p;\nout vec3 v;\nvoid main() { "
-                             "v = p; gl_Position = vec4(p, 1); }\n",
-                             "#version 450 core\nin vec4 v;\nout vec4 c;\nvoid main() { c = v; }\n");
+    ShaderProgram mismatch = ShaderProgram::from_source(
+        "#version 450 core\nlayout(location = 0) in vec3 p;\nout vec3 v;\nvoid main() { "
+        "v = p; gl_Position = vec4(p, 1); }\n",
+        "#version 450 core\nin vec4 v;\nout vec4 c;\nvoid main() { c = v; }\n");
     EXPECT_FALSE(mismatch.ok());
     EXPECT_NE(mismatch.log().find("link:"), std::string::npos) << mismatch.log();
 
@@ -285,9 +287,10 @@ TEST(GlDraw, CompileAndLinkErrorsCarryTheDriverLog) {
     EXPECT_NE(result.error.find("missing"), std::string::npos) << result.error;
 
     std::string log;
-    EXPECT_FALSE(Program::compiles(ShaderStage::Fragment, "#version 450 core\nvoid main() { x; }\n", &log));
+    EXPECT_FALSE(
+        ShaderProgram::compiles(ShaderStage::Fragment, "#version 450 core\nvoid main() { x; }\n", &log));
     EXPECT_NE(log.find("0:2("), std::string::npos) << log;
-    EXPECT_TRUE(Program::compiles(ShaderStage::Vertex, kPassThroughVertex, &log)) << log;
+    EXPECT_TRUE(ShaderProgram::compiles(ShaderStage::Vertex, kPassThroughVertex, &log)) << log;
 }
 
 TEST(GlDraw, BadMeshesAreRejectedBeforeGl) {
@@ -306,15 +309,15 @@ TEST(GlDraw, BadMeshesAreRejectedBeforeGl) {
 
 TEST(GlDraw, IsDeterministic) {
     ASSERT_TRUE(test::require_context());
-    Program program = Program::from_source(kPassThroughVertex,
-                                           test::fragment_writing(R"(
+    ShaderProgram program = ShaderProgram::from_source(
+        kPassThroughVertex, test::fragment_writing(R"(
 uniform vec3 light;
 vec3 shade(vec2 p) {
     vec3 n = normalize(vec3(p, sqrt(max(1.0 - dot(p, p), 0.0))));
     vec3 h = normalize(light + vec3(0, 0, 1));
     return vec3(0.8, 0.4, 0.2) * max(dot(n, light), 0.0) + vec3(pow(max(dot(n, h), 0.0), 40.0));
 })",
-                                                                  "shade(gl_FragCoord.xy / 64.0 - 1.0)"));
+                                                   "shade(gl_FragCoord.xy / 64.0 - 1.0)"));
     ASSERT_TRUE(program.ok()) << program.log();
     const Uniform uniforms[] = {Uniform::of("light", glm::normalize(glm::vec3(1, 1, 1)))};
     const Mesh mesh = fullscreen_triangle();

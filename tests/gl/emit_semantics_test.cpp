@@ -267,7 +267,7 @@ TEST(GlEmitProgram, QuadMatchesTheEvaluator) {
                     glsl::program_module(lower_material(src.text, src.name, &error), {true, true, 8}, &error);
                 ASSERT_TRUE(error.empty()) << error;
                 const glsl::ProgramShaders p = glsl::emit_program(m, {t, {}});
-                const gl::Program program = gl::Program::from_source(p.vertex, p.fragment);
+                const gl::ShaderProgram program = gl::ShaderProgram::from_source(p.vertex, p.fragment);
                 ASSERT_TRUE(program.ok()) << program.log();
                 // front: a mesh tangent (Gram-Schmidt, left-handed); back: none (the orthonormal basis)
                 const glm::vec4 tangent = front ? glm::vec4(0.8f, 0.1f, 0.3f, -1.0f) : glm::vec4(0.0f);
@@ -364,8 +364,8 @@ TEST(GlEmitProgram, SpirvWithDocumentedBlockLayoutsDrawsTheSame) {
         const glsl::SpirvResult vs = glsl::to_spirv(p.vertex, glsl::Stage::Vertex, Target::Glsl450, "v");
         const glsl::SpirvResult fs = glsl::to_spirv(p.fragment, glsl::Stage::Fragment, Target::Glsl450, "f");
         ASSERT_TRUE(vs.ok && fs.ok) << vs.log << fs.log;
-        const gl::Program spirv = gl::Program::from_spirv(vs.words, fs.words);
-        const gl::Program source = gl::Program::from_source(p.vertex, p.fragment);
+        const gl::ShaderProgram spirv = gl::ShaderProgram::from_spirv(vs.words, fs.words);
+        const gl::ShaderProgram source = gl::ShaderProgram::from_source(p.vertex, p.fragment);
         ASSERT_TRUE(spirv.ok() && source.ok()) << spirv.log() << source.log();
 
         const Scene scene = test_scene();

@@ -100,7 +100,7 @@ TEST(GlEmitLiterals, RoundTripExactlyThroughGlslangAndMesa) {
             const std::string vs =
                 std::string(glsl::version_directive(t)) +
                 "\nlayout(location = 0) in vec3 p;\nvoid main() { gl_Position = vec4(p, 1.0); }\n";
-            const gl::Program program = gl::Program::from_source(vs, fs);
+            const gl::ShaderProgram program = gl::ShaderProgram::from_source(vs, fs);
             ASSERT_TRUE(program.ok()) << program.log();
             const gl::Mesh mesh = gl::test::fullscreen_triangle();
             gl::DrawOptions o;
@@ -133,7 +133,7 @@ TEST(GlEmitHelpers, EveryHelperIsValidGlslInEveryTarget) {
         const glsl::ShaderCheck c = glsl::check_shader(fs, Stage::Fragment, t, "helpers.frag");
         EXPECT_TRUE(c.ok) << c.report;
         std::string log;
-        EXPECT_TRUE(gl::Program::compiles(gl::ShaderStage::Fragment, fs, &log)) << log;
+        EXPECT_TRUE(gl::ShaderProgram::compiles(gl::ShaderStage::Fragment, fs, &log)) << log;
     }
 }
 
@@ -215,12 +215,12 @@ TEST(GlEmitNames, ReservedNamesAreMangled) {
         const glsl::ShaderCheck c = glsl::check_shader(src, Stage::Fragment, t, "input.glsl");
         EXPECT_TRUE(c.ok) << c.report;
         std::string log;
-        EXPECT_TRUE(gl::Program::compiles(gl::ShaderStage::Fragment, src, &log)) << log << src;
+        EXPECT_TRUE(gl::ShaderProgram::compiles(gl::ShaderStage::Fragment, src, &log)) << log << src;
         EXPECT_EQ(log.find("__"), std::string::npos) << log; // no "identifier containing __" warning
         const glsl::ProgramShaders p =
             glsl::emit_program(glsl::program_module(lowered, {true, true, 4}, &error), {t, {}});
         EXPECT_TRUE(glsl::check_shader(p.fragment, Stage::Fragment, t, "input.frag").ok);
-        const gl::Program program = gl::Program::from_source(p.vertex, p.fragment);
+        const gl::ShaderProgram program = gl::ShaderProgram::from_source(p.vertex, p.fragment);
         EXPECT_TRUE(program.ok()) << program.log();
     }
 }

@@ -54,7 +54,7 @@ inline std::vector<glm::vec3> run_on_llvmpipe(const glsl::LibraryShader& lib,
     const std::string vs =
         std::string(es ? "#version 300 es\n" : "#version 450 core\n") +
         "layout(location = 0) in vec3 position;\nvoid main() { gl_Position = vec4(position, 1.0); }\n";
-    gl::Program program = gl::Program::from_source(vs, fs);
+    gl::ShaderProgram program = gl::ShaderProgram::from_source(vs, fs);
     if (!program.ok()) {
         *error = program.log() + "\n" + fs;
         return {};

@@ -85,7 +85,7 @@ TEST(GlEmitValidate, EveryMaterialEveryTargetEveryForm) {
             glsl::ShaderCheck c = glsl::check_shader(lib_source, Stage::Fragment, t, mat.name + ".glsl");
             EXPECT_TRUE(c.ok) << c.report;
             std::string log;
-            EXPECT_TRUE(gl::Program::compiles(gl::ShaderStage::Fragment, lib_source, &log))
+            EXPECT_TRUE(gl::ShaderProgram::compiles(gl::ShaderStage::Fragment, lib_source, &log))
                 << log << lib_source;
             ++shaders;
             for (glsl::Shading shading : {glsl::Shading::Phong, glsl::Shading::Gouraud}) {
@@ -96,7 +96,7 @@ TEST(GlEmitValidate, EveryMaterialEveryTargetEveryForm) {
                     EXPECT_TRUE(pc.ok) << pc.report;
                     ++shaders;
                 }
-                const gl::Program linked = gl::Program::from_source(p.vertex, p.fragment);
+                const gl::ShaderProgram linked = gl::ShaderProgram::from_source(p.vertex, p.fragment);
                 EXPECT_TRUE(linked.ok()) << linked.log() << "\n" << p.vertex << p.fragment;
                 if (t != Target::Glsl450) continue;
                 std::vector<uint32_t> words[2];
@@ -109,7 +109,7 @@ TEST(GlEmitValidate, EveryMaterialEveryTargetEveryForm) {
                     words[k] = std::move(spv.words);
                     ++spirv;
                 }
-                const gl::Program from_spirv = gl::Program::from_spirv(words[0], words[1]);
+                const gl::ShaderProgram from_spirv = gl::ShaderProgram::from_spirv(words[0], words[1]);
                 EXPECT_TRUE(from_spirv.ok()) << from_spirv.log();
             }
         }

@@ -35,7 +35,7 @@ TEST(GlMesaGlsl, ReservedListIsWhatGlslangOrMesaRejects) {
         SCOPED_TRACE(std::string(glsl::target_name(target)));
         for (std::string_view word : words) {
             const std::string source = local_variable_shader(target, word);
-            const bool mesa = Program::compiles(ShaderStage::Fragment, source);
+            const bool mesa = ShaderProgram::compiles(ShaderStage::Fragment, source);
             const bool glslang = glsl::validate(source, glsl::Stage::Fragment, target, "w.frag").ok;
             EXPECT_EQ(glsl::is_reserved_identifier(word, target), !mesa || !glslang)
                 << word << ": mesa " << mesa << ", glslang " << glslang;
@@ -47,7 +47,8 @@ TEST(GlMesaGlsl, DoubleUnderscoreIsAWarning) {
     ASSERT_TRUE(test::require_context());
     for (Target target : kTargets) {
         std::string log;
-        EXPECT_TRUE(Program::compiles(ShaderStage::Fragment, local_variable_shader(target, "a__b"), &log));
+        EXPECT_TRUE(
+            ShaderProgram::compiles(ShaderStage::Fragment, local_variable_shader(target, "a__b"), &log));
         EXPECT_NE(log.find("reserved `__'"), std::string::npos) << log;
     }
 }
@@ -58,7 +59,7 @@ TEST(GlMesaGlsl, AcceptsEveryTargetInTheCoreContext) {
     for (Target target : kTargets) {
         const std::string source = local_variable_shader(target, "x");
         std::string log;
-        EXPECT_TRUE(Program::compiles(ShaderStage::Fragment, source, &log))
+        EXPECT_TRUE(ShaderProgram::compiles(ShaderStage::Fragment, source, &log))
             << glsl::target_name(target) << log;
     }
 }
@@ -92,10 +93,10 @@ void check(const std::vector<Probe>& probes) {
                "    int px = int(gl_FragCoord.x);\n    float r = 0.0;\n" +
                body + "    o = vec4(r, 0.0, 0.0, 1.0);\n}\n";
     };
-    Program runtime = Program::from_source(
+    ShaderProgram runtime = ShaderProgram::from_source(
         test::kPassThroughVertex,
         shader("uniform vec3 u[" + std::to_string(probes.size()) + "];\n", uniform_body));
-    Program folded = Program::from_source(test::kPassThroughVertex, shader("", constant_body));
+    ShaderProgram folded = ShaderProgram::from_source(test::kPassThroughVertex, shader("", constant_body));
     ASSERT_TRUE(runtime.ok()) << runtime.log();
     ASSERT_TRUE(folded.ok()) << folded.log();
     std::vector<float> inputs;

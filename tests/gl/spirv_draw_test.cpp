@@ -40,10 +40,10 @@ TEST(GlSpirvDraw, SpirvAndGlslRenderTheSameImage) {
     glsl::SpirvResult fs = glsl::to_spirv(kFragment, glsl::Stage::Fragment, glsl::Target::Glsl450, "s.frag");
     ASSERT_TRUE(vs.ok) << vs.log;
     ASSERT_TRUE(fs.ok) << fs.log;
-    Program from_spirv = Program::from_spirv(vs.words, fs.words);
+    ShaderProgram from_spirv = ShaderProgram::from_spirv(vs.words, fs.words);
     ASSERT_TRUE(from_spirv.ok()) << from_spirv.log();
     EXPECT_TRUE(from_spirv.is_spirv());
-    Program from_glsl = Program::from_source(kVertex, kFragment);
+    ShaderProgram from_glsl = ShaderProgram::from_source(kVertex, kFragment);
     ASSERT_TRUE(from_glsl.ok()) << from_glsl.log();
 
     const glm::vec3 albedo(0.7f, 0.35f, 0.1f), light = glm::normalize(glm::vec3(1, 2, 3));
@@ -78,7 +78,7 @@ TEST(GlSpirvDraw, InvalidModuleFailsWithLog) {
     glsl::SpirvResult vs = glsl::to_spirv(kVertex, glsl::Stage::Vertex, glsl::Target::Glsl450, "s.vert");
     ASSERT_TRUE(vs.ok) << vs.log;
     const uint32_t garbage[] = {0x07230203u, 0x00010000u, 0, 1, 0, 0xdeadbeefu};
-    Program p = Program::from_spirv(vs.words, garbage);
+    ShaderProgram p = ShaderProgram::from_spirv(vs.words, garbage);
     EXPECT_FALSE(p.ok());
     EXPECT_FALSE(p.log().empty());
 }

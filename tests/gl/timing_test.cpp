@@ -16,8 +16,8 @@ double median(std::vector<double> v) {
 }
 
 void report(const char* title, const char* fragment_decl, const char* expression, int width, int height) {
-    Program program =
-        Program::from_source(test::kPassThroughVertex, test::fragment_writing(fragment_decl, expression));
+    ShaderProgram program = ShaderProgram::from_source(test::kPassThroughVertex,
+                                                       test::fragment_writing(fragment_decl, expression));
     ASSERT_TRUE(program.ok()) << program.log();
     EXPECT_EQ(program.draw_count(), 0);
     const Mesh mesh = test::fullscreen_triangle();

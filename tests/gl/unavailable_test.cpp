@@ -18,13 +18,13 @@ TEST(GlUnavailable, ContextProgramAndDrawReportTheReason) {
     EXPECT_EQ(Context::get(&again), nullptr);
     EXPECT_EQ(again, error); // the failure is remembered, not retried
 
-    Program program =
-        Program::from_source("#version 450 core\nvoid main() {}\n", "#version 450 core\nvoid main() {}\n");
+    ShaderProgram program = ShaderProgram::from_source("#version 450 core\nvoid main() {}\n",
+                                                       "#version 450 core\nvoid main() {}\n");
     EXPECT_FALSE(program.ok());
     EXPECT_EQ(program.log(), error);
 
     std::string log;
-    EXPECT_FALSE(Program::compiles(ShaderStage::Vertex, "#version 450 core\nvoid main() {}\n", &log));
+    EXPECT_FALSE(ShaderProgram::compiles(ShaderStage::Vertex, "#version 450 core\nvoid main() {}\n", &log));
     EXPECT_EQ(log, error);
 
     DrawOptions options;

@@ -44,8 +44,8 @@ void main() {
 }
 )";
 
-const Program& program() {
-    static Program p = Program::from_source(test::kPassThroughVertex, kFragment);
+const ShaderProgram& program() {
+    static ShaderProgram p = ShaderProgram::from_source(test::kPassThroughVertex, kFragment);
     return p;
 }
 

@@ -85,7 +85,7 @@ bool same(float a, double b) {
 }
 
 void check_module(const Module& m, const std::string& what) {
-    interp::Program prog = interp::compile(m);
+    interp::Bytecode prog = interp::compile(m);
     interp::Frame frame(prog);
     std::mt19937 rng(42);
     auto lights = make_lights();
@@ -197,7 +197,7 @@ TEST(Interpreter, HardCasesMatchTheEvaluator) {
                               {}));
         Module m = test::lower_first(comp);
         ASSERT_EQ(run_passes(m, optimization_pipeline(2), true), "");
-        interp::Program prog = interp::compile(m);
+        interp::Bytecode prog = interp::compile(m);
         interp::Frame frame(prog);
         for (size_t base = 0; base < pts.size(); base += interp::kLanes) {
             int count = static_cast<int>(std::min<size_t>(interp::kLanes, pts.size() - base));
@@ -223,7 +223,7 @@ TEST(Interpreter, ReportsOnlyTheGlobalsItReads) {
     auto c = test::compile_ok("material m { color surface() { return N * 0.5 + 0.5; } }");
     Module m = test::lower_first(*c);
     ASSERT_EQ(run_passes(m, optimization_pipeline(2), true), "");
-    interp::Program p = interp::compile(m);
+    interp::Bytecode p = interp::compile(m);
     EXPECT_TRUE(p.globals_needed[static_cast<int>(GlobalId::N)]);
     EXPECT_FALSE(p.globals_needed[static_cast<int>(GlobalId::P)]);
     EXPECT_FALSE(p.globals_needed[static_cast<int>(GlobalId::V)]);
@@ -235,7 +235,7 @@ TEST(Interpreter, SlotsAreReused) {
                               "normalize(x * 2.0 + V); return x; } }");
     Module m = test::lower_first(*c);
     ASSERT_EQ(run_passes(m, {"inline"}, true), "");
-    interp::Program p = interp::compile(m);
+    interp::Bytecode p = interp::compile(m);
     size_t values = m.functions[0].values.size();
     EXPECT_LT(static_cast<size_t>(p.slot_count), values * 3);
 }
