@@ -215,11 +215,11 @@ class Compiler {
         return out;
     }
 
-    // Pass 3: instructions.
+    // Pass 3: the slot ops (none for an IR instruction that only renames slots).
     void emit(const Region& r, int depth) {
         p_.mask_depth = std::max(p_.mask_depth, depth);
         for (const Inst& i : r.insts) {
-            Instr in;
+            SlotOp in;
             in.op = i.op;
             in.type = i.type;
             in.imm = i.imm;
@@ -316,7 +316,7 @@ std::string Bytecode::describe() const {
     out << "slots " << slot_count << ", constants " << constants.size() << ", instructions " << code.size()
         << "\n";
     for (size_t pc = 0; pc < code.size(); ++pc) {
-        const Instr& in = code[pc];
+        const SlotOp& in = code[pc];
         out << pc << ": ";
         switch (in.code) {
         case Code::Compute: out << op_name(in.op); break;

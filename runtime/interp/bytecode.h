@@ -1,7 +1,7 @@
-// The batched interpreter's program: an IR module (after inlining) compiled to a flat list of
-// instructions over *component slots*. A slot holds one float (or int, or mask) per lane of a
-// batch, in SoA form, so every op runs one tight loop per component over the batch: dispatch is
-// paid once per op per batch, not once per pixel. Swizzles, splats, constructs and inserts cost
+// The batched interpreter's bytecode: an IR module (after inlining) compiled to a flat list of
+// slot ops (SlotOp; an IR instruction is an Inst) over *component slots*. A slot holds one float (or int, or
+// mask) per lane of a batch, in SoA form, so every op runs one tight loop per component over the batch:
+// dispatch is paid once per op per batch, not once per pixel. Swizzles, splats, constructs and inserts cost
 // nothing at run time: they only rename slots. Slots are reused once their value is dead.
 #pragma once
 #include <array>
@@ -31,7 +31,7 @@ enum class Code : uint8_t {
     Ret, // the result slots
 };
 
-struct Instr {
+struct SlotOp {
     Code code = Code::Compute;
     Op op = Op::Const;
     Type type = Type::Void;      // result type
@@ -41,11 +41,11 @@ struct Instr {
     std::array<SlotId, 4> dst{kNoSlot, kNoSlot, kNoSlot, kNoSlot};
     std::array<std::array<SlotId, 4>, 3> src{};
     int32_t imm = 0;
-    uint32_t mid = 0, end = 0; // region extents (control instructions)
+    uint32_t mid = 0, end = 0; // region extents (control slot ops)
 };
 
 struct Bytecode {
-    std::vector<Instr> code;
+    std::vector<SlotOp> code;
     int slot_count = 0;
     int mask_depth = 0; // deepest nesting of masked regions
     // slots the caller fills per batch (kNoSlot where the program does not read that global)

@@ -59,7 +59,7 @@ void Frame::run(int count, std::span<const LightDesc> lights) {
 void Frame::exec(uint32_t begin, uint32_t end, uint32_t* mask, int depth, LoopState* loop) {
     const int n = n_;
     for (uint32_t pc = begin; pc < end;) {
-        const Instr& in = p_.code[pc];
+        const SlotOp& in = p_.code[pc];
         switch (in.code) {
         case Code::Compute:
             compute(in);
@@ -181,7 +181,7 @@ void lanes_vec(int count, const std::array<const float*, 4>& a, const std::array
 
 } // namespace
 
-void Frame::compute(const Instr& in) {
+void Frame::compute(const SlotOp& in) {
     const int n = n_;
     const int w = width(in.type);
     const int aw = width(in.arg_type);

@@ -33,7 +33,7 @@ class Frame {
     };
     // Executes code[begin, end) for the lanes in `mask`; returns false when no lane is left.
     void exec(uint32_t begin, uint32_t end, uint32_t* mask, int depth, LoopState* loop);
-    void compute(const struct Instr& in);
+    void compute(const struct SlotOp& in);
 
     const Bytecode& p_;
     std::vector<uint32_t> buffer_;
