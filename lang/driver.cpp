@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "lang/ir/lower.h"
+#include "lang/lower.h"
 #include "lang/parser.h"
 
 namespace lobe {

@@ -162,7 +162,7 @@ struct Unit {
 
 std::string form_name(const Module& m) {
     if (m.form == MaterialForm::Brdf) return "brdf form";
-    // wrap_brdf's entry (lang/ir/reflection.h)
+    // wrap_brdf's entry (lang/passes/reflection.h)
     if (m.functions[m.entry].name == "reflect") return "brdf form, in the reflection equation";
     return "surface form";
 }

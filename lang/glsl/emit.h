@@ -9,7 +9,7 @@
 #include "lang/glsl/emit_function.h"
 #include "lang/glsl/target.h"
 #include "lang/ir/ir.h"
-#include "lang/ir/reflection.h"
+#include "lang/passes/reflection.h"
 
 #include <functional>
 #include <string>
@@ -51,7 +51,7 @@ struct ProgramShaders {
 ProgramShaders emit_program(const Module& m, const EmitOptions& options, Shading shading = Shading::Phong);
 
 // What both back ends run for a material: a brdf-form module wrapped in the reflection equation
-// (lang/ir/reflection.h), then -O2, as the CPU renderer does (runtime/render/material_setup.cpp).
+// (lang/passes/reflection.h), then -O2, as the CPU renderer does (runtime/render/material_setup.cpp).
 // `lowered` straight from Compilation::lower. Returns the verifier's complaint in *error on failure.
 Module program_module(const Module& lowered, const ReflectionOptions& reflection, std::string* error);
 // -O2 only (library form).

@@ -1,5 +1,5 @@
 // inline: splices each callee's body in place of its call (callees end in their only `ret`,
-// see ir/lower.h), renumbering values and variables, until the entry function has no calls.
+// see lang/lower.h), renumbering values and variables, until the entry function has no calls.
 // Then the module holds only the entry function.
 #include "lang/passes/passes.h"
 

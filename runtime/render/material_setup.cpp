@@ -7,7 +7,7 @@
 #include <sstream>
 
 #include "lang/driver.h"
-#include "lang/ir/reflection.h"
+#include "lang/passes/reflection.h"
 #include "lang/passes/passes.h"
 #include "lang/passes/specialize.h"
 #include "stdlib/stdlib_sources.h"

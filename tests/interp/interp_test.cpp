@@ -9,7 +9,7 @@
 
 #include "lang/ir/eval.h"
 #include "lang/ir/print.h"
-#include "lang/ir/reflection.h"
+#include "lang/passes/reflection.h"
 #include "lang/passes/passes.h"
 #include "runtime/interp/interpreter.h"
 #include "tests/lang/hard_cases.h"

@@ -1,4 +1,4 @@
-#include "lang/ir/lower.h"
+#include "lang/lower.h"
 
 #include <cassert>
 #include <deque>

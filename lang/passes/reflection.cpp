@@ -1,4 +1,4 @@
-#include "lang/ir/reflection.h"
+#include "lang/passes/reflection.h"
 
 #include <cmath>
 #include <stdexcept>
