@@ -1,6 +1,6 @@
 // The GLSL side of every IR op, next to the helper functions that define lobe's hard cases. Each helper
 // is a transcription of the function of the same name in lang/ir/semantics.h (or lang/light_model.h
-// and runtime/interp/onb.h), with two kinds of changes, both commented where they occur:
+// and runtime/render/tangent_frame.h), with two kinds of changes, both commented where they occur:
 //  - an undefined GLSL case is never reached: the guard that lobe's definition implies is tested before the
 //    operation (b == 0 before a / b), not after it;
 //  - where a GLSL built-in is not exact on llvmpipe, or drivers may compute it another way (dot, length,
@@ -462,7 +462,9 @@ const std::vector<HelperDef>& helper_table() {
         {"lobe_reflect", Shape::PerWidth, 2, "", gen_reflect, {{"lobe_dot", 0}}},
         {"lobe_refract", Shape::PerWidth, 3, "", gen_refract, {{"lobe_dot", 0}}},
         {"lobe_faceforward", Shape::PerWidth, 3, "", gen_faceforward, {{"lobe_dot", 0}}},
-        // runtime/interp/onb.h: std::copysign(1.0f, n.z) is the sign bit of n.z (-0 gives -1)
+        // runtime/render/tangent_frame.h: std::copysign(1.0f, n.z) is the sign bit of n.z (-0 gives -1).
+        // The emitted comment still names the file's old path (runtime/interp/onb.h) so that the emitted
+        // GLSL, and the golden files, stay byte-identical; change both together.
         {"lobe_orthonormal_basis",
          Shape::Fixed,
          3,

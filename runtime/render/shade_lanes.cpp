@@ -4,7 +4,7 @@
 #include <memory>
 
 #include "lang/ir/semantics.h"
-#include "runtime/interp/onb.h"
+#include "runtime/render/tangent_frame.h"
 
 namespace lobe {
 namespace {

@@ -10,7 +10,7 @@
 #include "lang/ir/semantics.h"
 #include "lang/light_model.h"
 #include "runtime/gl/shader_program.h"
-#include "runtime/interp/onb.h"
+#include "runtime/render/tangent_frame.h"
 #include "tests/gl/emit_util.h"
 #include "tests/gl/gl_test_util.h"
 
