@@ -26,7 +26,7 @@ endif()
 # (normalize(0), x/0, sqrt) vectorize.
 add_compile_options(-ffp-contract=off -fno-math-errno -fno-trapping-math)
 
-# --- Dependencies (Debian 12 packages; see ../shared/NOTES.md for the quirks handled here) ---
+# --- Dependencies (Debian 12 packages; docs/dependencies.md explains the quirks handled here) ---
 find_package(Threads REQUIRED)                 # must precede glslang 12.0.0 (its OSDependent target needs it)
 find_package(glslang 12 CONFIG REQUIRED)
 find_package(glm CONFIG REQUIRED)

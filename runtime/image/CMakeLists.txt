@@ -1,4 +1,4 @@
-# lobe_image: image files (OpenImageIO) and comparisons. OIIO through pkg-config: see NOTES.md.
+# lobe_image: image files (OpenImageIO) and comparisons. OIIO through pkg-config: see docs/dependencies.md.
 add_library(lobe_image STATIC
   compare.cpp
   image_io.cpp
