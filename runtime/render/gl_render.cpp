@@ -56,8 +56,8 @@ std::vector<gl::Uniform> scene_uniforms(const Scene& scene, const glm::mat4& vp)
             throw std::runtime_error("--backend gl draws at most " + std::to_string(glsl::kMaxLights) +
                                      " direct lights");
         LightDesc d = l.desc();
-        kind.push_back(d.kind == LightDesc::Kind::Directional ? glsl::kLightDirectional
-                       : d.kind == LightDesc::Kind::Point     ? glsl::kLightPoint
+        kind.push_back(d.type == LightType::Directional ? glsl::kLightDirectional
+                       : d.type == LightType::Point     ? glsl::kLightPoint
                                                               : glsl::kLightSpot);
         inv_sq.push_back(d.inverse_square ? 1 : 0);
         cos_outer.push_back(d.cos_outer);
@@ -149,7 +149,9 @@ GlRenderResult render_scene_gl(const Scene& scene, const std::string& scene_name
                          " is not a perfect square");
 
     MaterialOptions mo;
-    mo.env_samples = opts.env_samples;
+    mo.env_samples = opts.env_samples.value_or(scene.quality.env_samples);
+    if (opts.math.value_or(scene.quality.math) == MathPolicy::Double)
+        throw std::runtime_error("--backend gl has no double policy (math: exact or fast)");
     mo.specialize = opts.specialize;
     std::map<std::string, CompiledMaterial> mats = compile_scene_materials(scene, scene_name, mo, diag);
     // one program per (material, rate)

@@ -5,6 +5,7 @@
 //    mesh tangent and from the orthonormal basis), the three light kinds through lobe_sample_light,
 //    ambient and environment (brdf materials wrapped in the reflection equation), for every stdlib and
 //    example material: within 2e-5 relative (llvmpipe's transcendentals, interpolated attributes).
+#include "lang/pipeline.h"
 #include "lang/glsl/interface.h"
 #include "lang/glsl/validate.h"
 #include "lang/ir/semantics.h"
@@ -114,7 +115,7 @@ TEST(GlEmitSemantics, ControlFlowIntsAndVectorsAreExact) {
         for (Target t : {Target::Glsl450, Target::Glsl330, Target::Essl300}) {
             SCOPED_TRACE(std::string(name) + " for " + std::string(glsl::target_name(t)));
             std::string error;
-            const Module m = glsl::library_module(lower_material(kControlFlow, name, &error), &error);
+            const Module m = library_module(lower_material(kControlFlow, name, &error), &error);
             ASSERT_TRUE(error.empty()) << error;
             const glsl::LibraryShader lib = glsl::emit_library(m, {t, {}});
             const std::vector<glm::vec3> got = run_on_llvmpipe(lib, pts, &error);
@@ -145,11 +146,11 @@ struct Scene {
 Scene test_scene() {
     Scene s;
     LightDesc d;
-    d.kind = LightDesc::Kind::Directional;
+    d.type = LightType::Directional;
     d.direction = glm::normalize(glm::vec3(-0.3f, -0.5f, -0.8f));
     d.radiance = {1.0f, 0.9f, 0.8f};
     LightDesc p;
-    p.kind = LightDesc::Kind::Point;
+    p.type = LightType::Point;
     p.position = {0.5f, 0.8f, 1.5f};
     p.radiance = {3.0f, 2.0f, 1.0f};
     LightDesc q = p;
@@ -157,7 +158,7 @@ Scene test_scene() {
     q.position = {-2.0f, 0.0f, 0.5f};
     q.radiance = {0.2f, 0.2f, 0.3f};
     LightDesc sp;
-    sp.kind = LightDesc::Kind::Spot;
+    sp.type = LightType::Spot;
     sp.position = {-0.5f, 0.2f, 2.0f};
     sp.direction = glm::normalize(glm::vec3(0.2f, -0.1f, -1.0f));
     sp.radiance = {4.0f, 4.0f, 4.0f};
@@ -178,7 +179,7 @@ std::vector<gl::Uniform> scene_uniforms(const Scene& s, const Module& m, const g
     std::vector<int> kind, inv;
     std::vector<float> co, ci, pos, dir, rad;
     for (const LightDesc& l : s.lights) {
-        kind.push_back(int(l.kind));
+        kind.push_back(int(l.type));
         inv.push_back(l.inverse_square ? 1 : 0);
         co.push_back(l.cos_outer);
         ci.push_back(l.cos_inner);
@@ -264,7 +265,7 @@ TEST(GlEmitProgram, QuadMatchesTheEvaluator) {
                              (front ? ", front" : ", back"));
                 std::string error;
                 const Module m =
-                    glsl::program_module(lower_material(src.text, src.name, &error), {true, true, 8}, &error);
+                    program_module(lower_material(src.text, src.name, &error), {true, true, 8}, &error);
                 ASSERT_TRUE(error.empty()) << error;
                 const glsl::ProgramShaders p = glsl::emit_program(m, {t, {}});
                 const gl::ShaderProgram program = gl::ShaderProgram::from_source(p.vertex, p.fragment);
@@ -359,7 +360,7 @@ TEST(GlEmitProgram, SpirvWithDocumentedBlockLayoutsDrawsTheSame) {
     for (const char* name : {"blinn_phong", "phong_classic"}) {
         SCOPED_TRACE(name);
         std::string error;
-        const Module m = glsl::program_module(lower_material("", name, &error), {true, true, 4}, &error);
+        const Module m = program_module(lower_material("", name, &error), {true, true, 4}, &error);
         const glsl::ProgramShaders p = glsl::emit_program(m, {Target::Glsl450, {}});
         const glsl::SpirvResult vs = glsl::to_spirv(p.vertex, glsl::Stage::Vertex, Target::Glsl450, "v");
         const glsl::SpirvResult fs = glsl::to_spirv(p.fragment, glsl::Stage::Fragment, Target::Glsl450, "f");
@@ -384,7 +385,7 @@ TEST(GlEmitProgram, SpirvWithDocumentedBlockLayoutsDrawsTheSame) {
         std::vector<float> co, ci;
         std::vector<glm::vec3> pos, dir, rad;
         for (const LightDesc& l : scene.lights) {
-            kind.push_back(int(l.kind)), inv.push_back(l.inverse_square), co.push_back(l.cos_outer),
+            kind.push_back(int(l.type)), inv.push_back(l.inverse_square), co.push_back(l.cos_outer),
                 ci.push_back(l.cos_inner);
             pos.push_back(l.position), dir.push_back(l.direction), rad.push_back(l.radiance);
         }
