@@ -13,7 +13,7 @@ LOBE       := $(BUILD)/lobe
 DEMO       ?= examples/materials/plastic.lobe
 DEMO_SCENE ?= examples/scenes/materials.json
 
-.PHONY: all deps configure build demo test bench format clean
+.PHONY: all deps configure build demo test bench accuracy format clean
 
 all: build
 
@@ -52,6 +52,10 @@ bench: build
 	@MESA_SHADER_CACHE_DISABLE=true $(BUILD)/bench/bench_interp_vs_cpp --runs 7
 	@$(BUILD)/bench/bench_specialize --runs 21
 	@$(BUILD)/bench/bench_cpu_vs_gl --runs 7
+
+# docs/accuracy.md from a real run of `lobe tradeoff` over the example scenes (a few minutes).
+accuracy: build
+	@bench/accuracy.sh $(BUILD)
 
 format:
 	@clang-format -i $$(git ls-files '*.cpp' '*.h')

@@ -1,6 +1,6 @@
 // The material pipeline: the one place that turns a lowered material into the module both back
 // ends run (the CPU interpreter and the GLSL emitter), so they can never be prepared differently:
-//   brdf form -> reflection equation (lang/ir/reflection.h) -> inline -> [specialize to the scene]
+//   brdf form -> reflection equation (lang/passes/reflection.h) -> inline -> [specialize to the scene]
 //   -> promote/fold/cse/dce to a fixed point [-> zero -> fixed point], the verifier after each pass.
 // The arithmetic policy is recorded in the module, so the folder folds in the arithmetic the
 // back end executes.
@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "lang/ir/ir.h"
-#include "lang/ir/reflection.h"
+#include "lang/passes/reflection.h"
 #include "lang/passes/specialize.h"
 
 namespace lobe {

@@ -161,7 +161,7 @@ struct Unit {
 
 std::string form_name(const Module& m) {
     if (m.form == MaterialForm::Brdf) return "brdf form";
-    // wrap_brdf's entry (lang/ir/reflection.h)
+    // wrap_brdf's entry (lang/passes/reflection.h)
     if (m.functions[m.entry].name == "reflect") return "brdf form, in the reflection equation";
     return "surface form";
 }
@@ -269,7 +269,7 @@ std::string shading_globals(const SurfaceFunction& sf, HelperSet& helpers, bool 
     std::string s;
     helpers.use("lobe_normalize", 3);
     if (per_vertex) {
-        // runtime/render/render.cpp, Gouraud: N turned toward the viewer at the vertex, Ng = N;
+        // runtime/render/object_draw.cpp, Gouraud: N turned toward the viewer at the vertex, Ng = N;
         // flat: the same at the face's centroid with the face normal
         helpers.use("lobe_dot", 3);
         const std::string p = flat ? "a_shade_position" : "a_position",

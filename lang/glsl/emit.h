@@ -9,7 +9,7 @@
 #include "lang/glsl/emit_function.h"
 #include "lang/glsl/target.h"
 #include "lang/ir/ir.h"
-#include "lang/ir/reflection.h"
+#include "lang/passes/reflection.h"
 
 #include <functional>
 #include <string>

@@ -90,6 +90,12 @@ void add_lang_commands(CLI::App& app, const CommonOptions& common, int& exit_cod
                     exit_code = kExitUsage;
                     return;
                 }
+                if (find_pass(p)->needs_scene) {
+                    std::cerr << "lobe: error: pass '" << p
+                              << "' needs a scene: use lobe ir --scene SCENE (specializes, then -O2)\n";
+                    exit_code = kExitUsage;
+                    return;
+                }
                 passes.push_back(p);
             }
         }

@@ -27,7 +27,7 @@ template <class P> class LaneEngine final : public Engine {
     static constexpr bool kWiden = !std::is_same_v<T, float>; // inputs/results need conversion
 
   public:
-    explicit LaneEngine(const Program& p) : p_(p) {
+    explicit LaneEngine(const Bytecode& p) : p_(p) {
         // 64-byte aligned slot storage
         buffer_.assign(static_cast<size_t>(std::max(p.slot_count, 1)) * kLanes + 64 / sizeof(W), 0);
         auto addr = reinterpret_cast<uintptr_t>(buffer_.data());
@@ -92,7 +92,7 @@ template <class P> class LaneEngine final : public Engine {
     void exec(uint32_t begin, uint32_t end, W* mask, int depth, LoopState* loop) {
         const int n = n_;
         for (uint32_t pc = begin; pc < end;) {
-            const Instr& in = p_.code[pc];
+            const SlotOp& in = p_.code[pc];
             switch (in.code) {
             case Code::Compute:
                 visit_op(in.op, [&](auto s) { kernel<decltype(s)>(in); });
@@ -208,7 +208,7 @@ template <class P> class LaneEngine final : public Engine {
     // One op of the table over the batch. Each loop copies n into a local: with
     // -fno-strict-aliasing a store through an output could otherwise alias the count, which would
     // keep the loop from vectorizing.
-    template <class S> void kernel(const Instr& in) {
+    template <class S> void kernel(const SlotOp& in) {
         constexpr Shape shape = S::shape;
         const int w = width(in.type);
         const int aw = width(in.arg_type);
@@ -356,7 +356,7 @@ template <class P> class LaneEngine final : public Engine {
     }
 
     // Between bool (mask), int and float lanes, through sem's conversion rules.
-    void convert(const Instr& in) {
+    void convert(const SlotOp& in) {
         const int n = n_;
         const Type from = in.arg_type, to = in.type;
         W* ow = word(in.dst[0]);
@@ -381,7 +381,7 @@ template <class P> class LaneEngine final : public Engine {
             for (int i = 0; i < n; ++i) ow[i] = sem::int_to_bool(static_cast<int32_t>(ai[i])) ? kTrue : W(0);
     }
 
-    const Program& p_;
+    const Bytecode& p_;
     std::vector<W> buffer_;
     W* storage_ = nullptr;
     std::vector<W> masks_;
@@ -392,7 +392,7 @@ template <class P> class LaneEngine final : public Engine {
 
 } // namespace
 
-Frame::Frame(const Program& p, MathPolicy m) : policy_(m) {
+Frame::Frame(const Bytecode& p, MathPolicy m) : policy_(m) {
     with_policy(m, [&](auto policy) { e_ = std::make_unique<LaneEngine<decltype(policy)>>(p); });
 }
 

@@ -1,6 +1,6 @@
-// Runs a compiled Program over a batch of up to kLanes shading points in an arithmetic policy
+// Runs a compiled Bytecode over a batch of up to kLanes shading points in an arithmetic policy
 // (lang/ir/policy.h). One Frame per thread: the caller fills the global lanes it needs
-// (Program::globals_needed), calls run(), and reads the result lanes. Inputs and results are
+// (Bytecode::globals_needed), calls run(), and reads the result lanes. Inputs and results are
 // float lanes in every policy; under `double` the frame widens the inputs, computes everything in
 // double and rounds the results once. Inactive lanes are computed too (every op is defined for
 // every input) and masked only where it matters: stores to variables and the light loop's exits.
@@ -11,7 +11,7 @@
 
 #include "lang/ir/policy.h"
 #include "lang/light_model.h"
-#include "runtime/interp/program.h"
+#include "runtime/interp/bytecode.h"
 
 namespace lobe::interp {
 
@@ -26,7 +26,7 @@ class Engine {
 
 class Frame {
   public:
-    explicit Frame(const Program& p, MathPolicy m = MathPolicy::Exact);
+    explicit Frame(const Bytecode& p, MathPolicy m = MathPolicy::Exact);
     // Lane array of a global's component, to be filled for lanes [0, count); nullptr if unused.
     float* global(GlobalId g, int comp) { return e_->globals[static_cast<int>(g)][comp]; }
     // Runs the program for lanes [0, count), count <= kLanes.

@@ -10,7 +10,7 @@
 #include "lang/glsl/interface.h"
 #include "runtime/gl/context.h"
 #include "runtime/gl/draw.h"
-#include "runtime/gl/program.h"
+#include "runtime/gl/shader_program.h"
 #include "runtime/render/face.h"
 
 namespace lobe {
@@ -156,7 +156,7 @@ GlRenderResult render_scene_gl(const Scene& scene, const std::string& scene_name
     std::map<std::string, CompiledMaterial> mats = compile_scene_materials(scene, scene_name, mo, diag);
     // one program per (material, rate)
     auto tcomp = Clock::now();
-    std::map<std::pair<std::string, int>, gl::Program> programs;
+    std::map<std::pair<std::string, int>, gl::ShaderProgram> programs;
     std::map<std::pair<std::string, int>, std::vector<std::string>> param_names;
     for (const auto& obj : scene.objects) {
         Shading s = opts.shading.value_or(scene.shading_of(obj));
@@ -168,7 +168,7 @@ GlRenderResult render_scene_gl(const Scene& scene, const std::string& scene_name
                                                      s == Shading::Gouraud ? glsl::Shading::Gouraud
                                                      : s == Shading::Flat  ? glsl::Shading::Flat
                                                                            : glsl::Shading::Phong);
-        gl::Program p = gl::Program::from_source(sh.vertex, sh.fragment);
+        gl::ShaderProgram p = gl::ShaderProgram::from_source(sh.vertex, sh.fragment);
         if (!p.ok())
             throw std::runtime_error("internal error: the emitted GLSL of material '" + obj.material +
                                      "' does not compile:\n" + p.log());

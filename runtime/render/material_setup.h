@@ -10,7 +10,7 @@
 
 #include "lang/ir/ir.h"
 #include "lang/pipeline.h"
-#include "runtime/interp/program.h"
+#include "runtime/interp/bytecode.h"
 #include "runtime/scene/scene.h"
 
 namespace lobe {
@@ -27,7 +27,7 @@ struct CompiledMaterial {
     std::string shader; // the lobe material's name
     Module module;      // after wrapping and optimization (what both back ends run)
     std::vector<Constant> params;
-    interp::Program program;
+    interp::Bytecode program;
     MathPolicy math = MathPolicy::Exact; // what the program's frames run in
     int ops_before = 0, ops_after = 0;   // generic (inlined) and final instruction counts
     std::vector<std::string> explain;    // what was kept and removed, for --explain

@@ -8,7 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "runtime/render/render.h"
+#include "runtime/render/scene_renderer.h"
 #include "runtime/tradeoff/metrics.h"
 #include "runtime/tradeoff/plot_png.h"
 #include "runtime/tradeoff/reading.h"

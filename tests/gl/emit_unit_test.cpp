@@ -9,7 +9,7 @@
 #include "lang/glsl/names.h"
 #include "lang/glsl/reserved.h"
 #include "lang/glsl/validate.h"
-#include "runtime/gl/program.h"
+#include "runtime/gl/shader_program.h"
 #include "tests/gl/emit_util.h"
 #include "tests/gl/gl_test_util.h"
 
@@ -101,7 +101,7 @@ TEST(GlEmitLiterals, RoundTripExactlyThroughGlslangAndMesa) {
             const std::string vs =
                 std::string(glsl::version_directive(t)) +
                 "\nlayout(location = 0) in vec3 p;\nvoid main() { gl_Position = vec4(p, 1.0); }\n";
-            const gl::Program program = gl::Program::from_source(vs, fs);
+            const gl::ShaderProgram program = gl::ShaderProgram::from_source(vs, fs);
             ASSERT_TRUE(program.ok()) << program.log();
             const gl::Mesh mesh = gl::test::fullscreen_triangle();
             gl::DrawOptions o;
@@ -134,7 +134,7 @@ TEST(GlEmitHelpers, EveryHelperIsValidGlslInEveryTarget) {
         const glsl::ShaderCheck c = glsl::check_shader(fs, Stage::Fragment, t, "helpers.frag");
         EXPECT_TRUE(c.ok) << c.report;
         std::string log;
-        EXPECT_TRUE(gl::Program::compiles(gl::ShaderStage::Fragment, fs, &log)) << log;
+        EXPECT_TRUE(gl::ShaderProgram::compiles(gl::ShaderStage::Fragment, fs, &log)) << log;
     }
 }
 
@@ -216,12 +216,12 @@ TEST(GlEmitNames, ReservedNamesAreMangled) {
         const glsl::ShaderCheck c = glsl::check_shader(src, Stage::Fragment, t, "input.glsl");
         EXPECT_TRUE(c.ok) << c.report;
         std::string log;
-        EXPECT_TRUE(gl::Program::compiles(gl::ShaderStage::Fragment, src, &log)) << log << src;
+        EXPECT_TRUE(gl::ShaderProgram::compiles(gl::ShaderStage::Fragment, src, &log)) << log << src;
         EXPECT_EQ(log.find("__"), std::string::npos) << log; // no "identifier containing __" warning
         const glsl::ProgramShaders p =
             glsl::emit_program(program_module(lowered, {true, true, 4}, &error), {t, {}});
         EXPECT_TRUE(glsl::check_shader(p.fragment, Stage::Fragment, t, "input.frag").ok);
-        const gl::Program program = gl::Program::from_source(p.vertex, p.fragment);
+        const gl::ShaderProgram program = gl::ShaderProgram::from_source(p.vertex, p.fragment);
         EXPECT_TRUE(program.ok()) << program.log();
     }
 }

@@ -9,7 +9,7 @@
 
 #include "lang/ir/eval.h"
 #include "lang/ir/print.h"
-#include "lang/ir/reflection.h"
+#include "lang/passes/reflection.h"
 #include "lang/passes/passes.h"
 #include "runtime/interp/interpreter.h"
 #include "tests/lang/hard_cases.h"
@@ -99,7 +99,7 @@ template <class T> EvalLight light_at(const LightDesc& l, const float* p) {
 std::vector<float> check_module(const Module& m, const std::string& what,
                                 MathPolicy policy = MathPolicy::Exact) {
     std::vector<float> results;
-    interp::Program prog = interp::compile(m);
+    interp::Bytecode prog = interp::compile(m);
     interp::Frame frame(prog, policy);
     std::mt19937 rng(42);
     auto lights = make_lights();
@@ -195,7 +195,7 @@ material cancel {
 })");
     Module m = c->lower(*c->user_materials()[0]);
     ASSERT_EQ(run_passes(m, {"inline"}, true), "");
-    interp::Program prog = interp::compile(m);
+    interp::Bytecode prog = interp::compile(m);
     interp::Frame fd(prog, MathPolicy::Double), fe(prog, MathPolicy::Exact);
     const float nx = 0.3f;
     for (interp::Frame* f : {&fd, &fe}) {
@@ -276,7 +276,7 @@ TEST(Interpreter, HardCasesMatchTheEvaluator) {
                               {}));
         Module m = test::lower_first(comp);
         ASSERT_EQ(run_passes(m, optimization_pipeline(2), true), "");
-        interp::Program prog = interp::compile(m);
+        interp::Bytecode prog = interp::compile(m);
         interp::Frame frame(prog);
         for (size_t base = 0; base < pts.size(); base += interp::kLanes) {
             int count = static_cast<int>(std::min<size_t>(interp::kLanes, pts.size() - base));
@@ -302,7 +302,7 @@ TEST(Interpreter, ReportsOnlyTheGlobalsItReads) {
     auto c = test::compile_ok("material m { color surface() { return N * 0.5 + 0.5; } }");
     Module m = test::lower_first(*c);
     ASSERT_EQ(run_passes(m, optimization_pipeline(2), true), "");
-    interp::Program p = interp::compile(m);
+    interp::Bytecode p = interp::compile(m);
     EXPECT_TRUE(p.globals_needed[static_cast<int>(GlobalId::N)]);
     EXPECT_FALSE(p.globals_needed[static_cast<int>(GlobalId::P)]);
     EXPECT_FALSE(p.globals_needed[static_cast<int>(GlobalId::V)]);
@@ -314,7 +314,7 @@ TEST(Interpreter, SlotsAreReused) {
                               "normalize(x * 2.0 + V); return x; } }");
     Module m = test::lower_first(*c);
     ASSERT_EQ(run_passes(m, {"inline"}, true), "");
-    interp::Program p = interp::compile(m);
+    interp::Bytecode p = interp::compile(m);
     size_t values = m.functions[0].values.size();
     EXPECT_LT(static_cast<size_t>(p.slot_count), values * 3);
 }

@@ -1,4 +1,4 @@
-#include "runtime/interp/program.h"
+#include "runtime/interp/bytecode.h"
 
 #include <algorithm>
 #include <bit>
@@ -32,7 +32,7 @@ class Compiler {
     Compiler(const Module& m, const std::vector<Constant>& params)
         : m_(m), f_(m.functions[m.entry]), params_(params) {}
 
-    Program run() {
+    Bytecode run() {
         for_each_inst(f_.body, [](const Inst& i) {
             if (i.op == Op::Call)
                 throw std::runtime_error("interpreter: run the inline pass first (calls remain)");
@@ -218,11 +218,11 @@ class Compiler {
         return out;
     }
 
-    // Pass 3: instructions.
+    // Pass 3: the slot ops (none for an IR instruction that only renames slots).
     void emit(const Region& r, int depth) {
         p_.mask_depth = std::max(p_.mask_depth, depth);
         for (const Inst& i : r.insts) {
-            Instr in;
+            SlotOp in;
             in.op = i.op;
             in.type = i.type;
             in.imm = i.imm;
@@ -286,7 +286,7 @@ class Compiler {
     const Module& m_;
     const Function& f_;
     const std::vector<Constant>& params_;
-    Program p_;
+    Bytecode p_;
     std::vector<VSlot> vslots_;
     std::vector<Comps> comps_;
     std::vector<Comps> var_slots_;
@@ -311,16 +311,16 @@ class Compiler {
 
 } // namespace
 
-Program compile(const Module& m, const std::vector<Constant>& params) {
+Bytecode compile(const Module& m, const std::vector<Constant>& params) {
     return Compiler(m, params).run();
 }
 
-std::string Program::describe() const {
+std::string Bytecode::describe() const {
     std::ostringstream out;
     out << "slots " << slot_count << ", constants " << constants.size() << ", instructions " << code.size()
         << "\n";
     for (size_t pc = 0; pc < code.size(); ++pc) {
-        const Instr& in = code[pc];
+        const SlotOp& in = code[pc];
         out << pc << ": ";
         switch (in.code) {
         case Code::Compute: out << op_name(in.op); break;
