@@ -40,10 +40,11 @@ std::string numeric_reading(std::string_view knob, const std::vector<double>& n,
     PowerFit e = fit_power_law(n, error), t = fit_power_law(n, time_ms);
     std::string s = std::string(knob) + ": " + fit_text("error", e) + ", " + fit_text("time", t);
     if (e.ok() && t.ok()) {
-        if (e.slope < 0)
+        // a slope this flat halves the error only at absurd N: the knob is not what limits the error
+        if (e.slope < -0.05)
             s += "; " + ratio(std::pow(2.0, -t.slope / e.slope)) + " time per halving of error";
         else
-            s += "; error does not fall with N";
+            s += "; error does not fall with N (another knob limits it)";
     }
     return s;
 }

@@ -31,7 +31,11 @@ TEST(Reading, NumericSkipsTheReferenceError) {
 
 TEST(Reading, NumericErrorNotFalling) {
     EXPECT_EQ(numeric_reading("tessellation", {1, 2, 4}, {1, 2, 4}, {0.1, 0.1, 0.1}),
-              "tessellation: error ∝ N^0.00 (r² 1.00), time ∝ N^1.00 (r² 1.00); error does not fall with N");
+              "tessellation: error ∝ N^0.00 (r² 1.00), time ∝ N^1.00 (r² 1.00); error does not fall with N "
+              "(another knob limits it)");
+    // a slope of almost zero is no halving either (2^(1/0.003) would be an absurd ratio)
+    EXPECT_NE(numeric_reading("spp", {1, 4, 16}, {1, 4, 16}, {0.1, 0.0996, 0.0992}).find("does not fall"),
+              std::string::npos);
     EXPECT_EQ(numeric_reading("spp", {1}, {1}, {0.1}),
               "spp: error: too few points to fit, time: too few points to fit");
 }
