@@ -44,16 +44,33 @@ class Lowerer {
         assert(entry);
         mod_.form = entry->name == "brdf" ? MaterialForm::Brdf : MaterialForm::Surface;
         mod_.entry = func_index(entry);
-        while (!pending_.empty()) {
-            const FuncDecl* f = pending_.back();
-            pending_.pop_back();
-            lower_function(*f, index_[f]);
+        drain();
+        // after everything the entry reaches, so that those functions keep their indices
+        if (mod_.form == MaterialForm::Brdf) { // sema checked the signatures and that both are there
+            const FuncDecl *sample = nullptr, *pdf = nullptr;
+            for (const auto& f : mat_.funcs) {
+                if (f->name == "sample_brdf" && f->args.size() == 3) sample = f.get();
+                if (f->name == "pdf_brdf" && f->args.size() == 3) pdf = f.get();
+            }
+            if (sample && pdf) {
+                mod_.sample_fn = func_index(sample);
+                mod_.pdf_fn = func_index(pdf);
+            }
         }
+        drain();
         for (auto& f : funcs_) mod_.functions.push_back(std::move(f));
         return std::move(mod_);
     }
 
   private:
+    void drain() {
+        while (!pending_.empty()) {
+            const FuncDecl* f = pending_.back();
+            pending_.pop_back();
+            lower_function(*f, index_[f]);
+        }
+    }
+
     int func_index(const FuncDecl* f) {
         auto it = index_.find(f);
         if (it != index_.end()) return it->second;

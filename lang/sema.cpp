@@ -270,6 +270,7 @@ void Sema::check_material(MaterialDecl& m) {
     }
     bool has_brdf_name = false, has_surface_name = false;
     for (auto& f : m.funcs) has_brdf_name |= f->name == "brdf", has_surface_name |= f->name == "surface";
+    check_sampling(m, has_surface_name && !has_brdf_name);
     if (brdf && surface) {
         Diagnostic& d =
             diags_.error(surface->name_span, "material '" + m.name + "' defines both 'brdf' and 'surface'");
@@ -284,6 +285,55 @@ void Sema::check_material(MaterialDecl& m) {
             "(the material loops over the lights)");
     }
     material_ = nullptr;
+}
+
+// A brdf-form material may declare how to importance-sample its lobe (the environment integral's
+// `lobe` scheme): vec3 sample_brdf(vec2 u, vec3 V, vec3 N) and float pdf_brdf(vec3 L, vec3 V, vec3 N),
+// always as a pair, with pdf_brdf the density (per steradian) of the directions sample_brdf returns.
+void Sema::check_sampling(MaterialDecl& m, bool surface_form) {
+    struct Expected {
+        const char* name;
+        Type ret;
+        Type args[3];
+        const char* signature;
+    };
+    static const Expected kSampling[2] = {{"sample_brdf",
+                                           Type::Vec3,
+                                           {Type::Vec2, Type::Vec3, Type::Vec3},
+                                           "vec3 sample_brdf(vec2 u, vec3 V, vec3 N)"},
+                                          {"pdf_brdf",
+                                           Type::Float,
+                                           {Type::Vec3, Type::Vec3, Type::Vec3},
+                                           "float pdf_brdf(vec3 L, vec3 V, vec3 N)"}};
+    const FuncDecl* found[2] = {nullptr, nullptr};
+    for (int i = 0; i < 2; ++i)
+        for (auto& f : m.funcs) {
+            if (f->name != kSampling[i].name) continue;
+            bool ok = f->ret == kSampling[i].ret && f->args.size() == 3;
+            for (size_t a = 0; ok && a < 3; ++a) ok = f->args[a].type == kSampling[i].args[a];
+            if (!ok) {
+                Diagnostic& d = diags_.error(f->name_span, "'" + std::string(kSampling[i].name) +
+                                                               "' must have the signature '" +
+                                                               kSampling[i].signature + "'");
+                Diagnostics::note(d, f->name_span, "found '" + func_signature(sm_, *f) + "'");
+            } else if (surface_form) {
+                Diagnostic& d = diags_.error(f->name_span, "'" + std::string(kSampling[i].name) +
+                                                               "' belongs to the brdf form");
+                Diagnostics::note(d, f->name_span,
+                                  "a 'surface' material computes its own reflection; only the renderer's "
+                                  "environment integral around 'brdf' calls the sampling functions");
+            }
+            found[i] = f.get();
+        }
+    for (int i = 0; i < 2; ++i)
+        if (found[i] && !found[1 - i]) {
+            Diagnostic& d = diags_.error(found[i]->name_span, "'" + std::string(kSampling[i].name) +
+                                                                  "' needs its partner '" +
+                                                                  kSampling[1 - i].signature + "'");
+            Diagnostics::note(d, found[i]->name_span,
+                              "the environment integral weighs each sampled direction by its density, "
+                              "so the two are declared together");
+        }
 }
 
 void Sema::check_function(FuncDecl& f) {

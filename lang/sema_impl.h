@@ -35,6 +35,7 @@ class Sema {
     // declarations and statements (sema.cpp)
     void collect();
     void check_material(MaterialDecl& m);
+    void check_sampling(MaterialDecl& m, bool surface_form);
     void check_function(FuncDecl& f);
     void check_stmt(StmtPtr& s);
     void check_block_list(std::vector<StmtPtr>& list);

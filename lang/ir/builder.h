@@ -39,6 +39,9 @@ class Builder {
         return push(make(o, t, std::move(args)));
     }
     ValueId splat(ValueId s, Type t) { return push(make(Op::Splat, t, {s})); }
+    ValueId construct(Type t, std::vector<ValueId> parts) {
+        return push(make(Op::Construct, t, std::move(parts)));
+    }
     ValueId convert(ValueId v, Type t) { return push(make(Op::Convert, t, {v})); }
     int var(const std::string& name, Type t) {
         f_.vars.push_back({name, t});

@@ -76,6 +76,10 @@ struct Module {
     std::vector<IrParam> params;
     std::vector<Function> functions; // functions[entry] is brdf/surface; calls name others by index
     int entry = 0;
+    // The brdf form's optional importance sampling (docs/language.md): functions[sample_fn] is
+    // `vec3 sample_brdf(vec2 u, vec3 V, vec3 N)`, functions[pdf_fn] `float pdf_brdf(vec3 L, vec3 V,
+    // vec3 N)`; -1 when the material declares none. The environment integral's `lobe` scheme calls them.
+    int sample_fn = -1, pdf_fn = -1;
     Span loc;
     // The arithmetic the module is to be executed in (lang/ir/policy.h): the folder folds in it and
     // the back ends run it. Set by the material pipeline (lang/pipeline.h).

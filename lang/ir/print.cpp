@@ -131,7 +131,10 @@ std::string print_function(const Module& m, const Function& f) {
 std::string print_module(const Module& m) {
     std::ostringstream out;
     out << "material " << m.material << " (" << (m.form == MaterialForm::Brdf ? "brdf" : "surface")
-        << " form, entry @" << m.functions[m.entry].name << ")\n";
+        << " form, entry @" << m.functions[m.entry].name;
+    if (m.sample_fn >= 0 && m.pdf_fn >= 0)
+        out << ", sampling @" << m.functions[m.sample_fn].name << " @" << m.functions[m.pdf_fn].name;
+    out << ")\n";
     for (const auto& p : m.params) {
         out << "param " << p.name << ": " << type_name(p.type) << " = " << p.def.to_string();
         if (p.lo && p.hi) out << " in [" << p.lo->to_string() << ", " << p.hi->to_string() << "]";

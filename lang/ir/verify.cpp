@@ -252,6 +252,9 @@ std::vector<std::string> verify_module(const Module& m) {
     std::vector<std::string> errs;
     if (m.entry < 0 || m.entry >= static_cast<int>(m.functions.size()))
         errs.push_back("entry function index out of range");
+    for (int idx : {m.sample_fn, m.pdf_fn})
+        if (idx < -1 || idx >= static_cast<int>(m.functions.size()))
+            errs.push_back("sampling function index out of range");
     for (const auto& f : m.functions) Verifier(m, f, errs).run();
     return errs;
 }

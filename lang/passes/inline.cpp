@@ -65,6 +65,7 @@ bool inline_calls(Module& m) {
         m.functions.clear();
         m.functions.push_back(std::move(entry));
         m.entry = 0;
+        m.sample_fn = m.pdf_fn = -1; // only the entry is left
         changed = true;
     }
     return changed;

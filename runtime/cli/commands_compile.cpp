@@ -20,7 +20,8 @@ namespace {
 
 struct CompileArgs {
     std::string file, target = "glsl450", material, form = "library", out, spirv, shading = "phong";
-    int env_samples = 64; // as the CPU renderer's default (runtime/render/scene_renderer.h)
+    int env_samples = -1;   // unset: the scene's, else the CPU renderer's default (Quality in scene.h)
+    std::string env_scheme; // unset: the scene's, else cosine
     bool no_validate = false;
     std::string scene; // specialize the program to this scene (as `lobe render` does)
     bool explain = false, no_specialize = false;
@@ -97,7 +98,9 @@ int run_compile(const CompileArgs& a, const CommonOptions& common) {
                 std::vector<Constant> params =
                     scene_params_for(scene, a.scene, mats[0]->name, a.file, lowered.params);
                 MaterialOptions mo;
-                mo.env_samples = a.env_samples;
+                mo.env_samples = a.env_samples >= 0 ? a.env_samples : scene.quality.env_samples;
+                mo.env_scheme =
+                    a.env_scheme.empty() ? scene.quality.env_scheme : *env_scheme_from_name(a.env_scheme);
                 mo.specialize = !a.no_specialize;
                 PreparedModule prep = prepare_for_scene(lowered, scene, params, mo);
                 if (a.explain) {
@@ -108,7 +111,10 @@ int run_compile(const CompileArgs& a, const CommonOptions& common) {
                 }
                 m = std::move(prep.module);
             } else {
-                m = program_module(lowered, {true, true, a.env_samples}, &err);
+                ReflectionOptions r;
+                r.env_samples = a.env_samples >= 0 ? a.env_samples : Quality{}.env_samples;
+                if (!a.env_scheme.empty()) r.env_scheme = *env_scheme_from_name(a.env_scheme);
+                m = program_module(lowered, r, &err);
                 if (!err.empty()) throw glsl::EmitError(err);
             }
             glsl::ProgramShaders p = glsl::emit_program(m, opts,
@@ -214,8 +220,13 @@ void add_compile_command(CLI::App& app, const CommonOptions& common, int& exit_c
            "program form: phong (per fragment), gouraud (per vertex) or flat (per face; un-indexed meshes)")
         ->check(CLI::IsMember({"phong", "gouraud", "flat"}));
     cmd->add_option("--env-samples", a.env_samples,
-                    "program form, brdf materials: directions for the environment light (0: none)")
+                    "program form, brdf materials: directions for the environment light (0: none; default: "
+                    "the scene's, else 64)")
         ->check(CLI::Range(0, 65536));
+    cmd->add_option("--env-scheme", a.env_scheme,
+                    "program form, brdf materials: how those directions are chosen (docs/accuracy.md; "
+                    "default: the scene's, else cosine)")
+        ->check(CLI::IsMember(env_scheme_list()));
     cmd->add_flag("--no-validate", a.no_validate, "write the GLSL without validating it (debugging only)");
     cmd->add_option("--scene", a.scene,
                     "program form: specialize to this scene (lights, parameters), as lobe render does")

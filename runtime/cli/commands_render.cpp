@@ -15,7 +15,7 @@ namespace lobe {
 void add_render_command(CLI::App& app, const CommonOptions& common, int& exit_code) {
     auto* cmd =
         app.add_subcommand("render", "Render a scene (JSON) with the CPU renderer and write an image");
-    static std::string scene_path, out_path, shading, backend = "cpu", math;
+    static std::string scene_path, out_path, shading, backend = "cpu", math, env_scheme;
     static int samples = 0, threads = 0, width = 0, height = 0, env_samples = 0;
     static double tessellation = 0;
     static bool cull_back = false, quiet = false, explain = false, no_specialize = false;
@@ -35,6 +35,10 @@ void add_render_command(CLI::App& app, const CommonOptions& common, int& exit_co
     cmd->add_option("--env-samples", env_samples,
                     "directions for an environment light's integral (overrides the scene; default 64)")
         ->check(CLI::Range(1, 65536));
+    cmd->add_option("--env-scheme", env_scheme,
+                    "how those directions are chosen: " + env_scheme_names() +
+                        " (overrides the scene; default cosine; docs/accuracy.md)")
+        ->check(CLI::IsMember(env_scheme_list()));
     cmd->add_option("--math", math,
                     "arithmetic policy: exact (float, <= 1 ulp, the default), fast (float, SLEEF "
                     "approximations), double (the reference; CPU only)")
@@ -56,6 +60,7 @@ void add_render_command(CLI::App& app, const CommonOptions& common, int& exit_co
             check_output_path(out_path); // refuse before rendering, not after
             Scene scene = load_scene(scene_path);
             if (tessellation > 0) scene.quality.tessellation = tessellation;
+            if (!env_scheme.empty()) scene.quality.env_scheme = *env_scheme_from_name(env_scheme);
             RenderOptions opts;
             if (shading == "flat") opts.shading = Shading::Flat;
             if (shading == "gouraud") opts.shading = Shading::Gouraud;

@@ -266,6 +266,19 @@ template <class P> class LaneEngine final : public Engine {
                 const T *a = src(0, c), *b = src(1, c), *d = src(2, c);
                 for (int i = 0; i < n; ++i) o[i] = S::template f<P>(a[i], b[i], d[i]);
             }
+        } else if constexpr (shape == Shape::Lib1 && std::is_same_v<typename P::Lib, sem::Libm>) {
+            // scalar libm: pre, call and post fused in one loop (what the batch form computes)
+            for (int c = 0; c < w; ++c) {
+                T* o = dst(c);
+                const T* a = src(0, c);
+                for (int i = 0; i < n; ++i) o[i] = sem::Libm::call<S::fn>(S::pre(a[i]));
+            }
+        } else if constexpr (shape == Shape::Lib2 && std::is_same_v<typename P::Lib, sem::Libm>) {
+            for (int c = 0; c < w; ++c) {
+                T* o = dst(c);
+                const T *a = src(0, c), *b = src(1, c);
+                for (int i = 0; i < n; ++i) o[i] = S::post(a[i], b[i], sem::Libm::call<S::fn>(a[i], b[i]));
+            }
         } else if constexpr (shape == Shape::Lib1) { // pre, the library's batch call, in place
             for (int c = 0; c < w; ++c) {
                 T* o = dst(c); // never an operand's slot (slots are reused only after their last use)

@@ -150,6 +150,7 @@ GlRenderResult render_scene_gl(const Scene& scene, const std::string& scene_name
 
     MaterialOptions mo;
     mo.env_samples = opts.env_samples.value_or(scene.quality.env_samples);
+    mo.env_scheme = scene.quality.env_scheme;
     if (opts.math.value_or(scene.quality.math) == MathPolicy::Double)
         throw std::runtime_error("--backend gl has no double policy (math: exact or fast)");
     mo.specialize = opts.specialize;

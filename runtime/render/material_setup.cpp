@@ -62,6 +62,7 @@ PreparedModule prepare_for_scene(Module m, const Scene& scene, const std::vector
             ambient += l.radiance();
         } else if (l.type == LightType::Environment) {
             po.reflection.env_samples = opts.env_samples;
+            po.reflection.env_scheme = opts.env_scheme;
             env += l.radiance();
         } else {
             po.reflection.lights = true;

@@ -45,6 +45,7 @@ SceneRenderer::SceneRenderer(const Scene& scene, const std::string& scene_name, 
 
     MaterialOptions mo;
     mo.env_samples = opts.env_samples.value_or(scene.quality.env_samples);
+    mo.env_scheme = scene.quality.env_scheme;
     mo.math = opts.math.value_or(scene.quality.math);
     mo.specialize = opts.specialize;
     S.mats = compile_scene_materials(scene, scene_name, mo, diag);

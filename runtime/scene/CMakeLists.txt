@@ -14,5 +14,5 @@ add_library(lobe_scene STATIC
 target_include_directories(lobe_scene PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_features(lobe_scene PUBLIC cxx_std_20)
 target_link_libraries(lobe_scene
-  PUBLIC glm::glm nlohmann_json::nlohmann_json
+  PUBLIC lobe_lang glm::glm nlohmann_json::nlohmann_json  # lobe_lang: the quality knobs' names
   PRIVATE tinyobjloader::tinyobjloader)

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "lang/ir/policy.h"
+#include "lang/passes/reflection.h"
 #include "runtime/scene/camera.h"
 #include "runtime/scene/light.h"
 #include "runtime/scene/mesh.h"
@@ -64,9 +65,10 @@ struct Object {
 
 // Accuracy knobs that are not the image's or an object's (docs/scene.md, docs/accuracy.md).
 struct Quality {
-    MathPolicy math = MathPolicy::Exact; // "math": "exact" | "fast" | "double" (lang/ir/policy.h)
-    int env_samples = 64;                // "env_samples": directions of an environment light's integral
-    double tessellation = 1.0;           // "tessellation": factor on built-in meshes' segments/rings/subdivisions
+    MathPolicy math = MathPolicy::Exact;      // "math": "exact" | "fast" | "double" (lang/ir/policy.h)
+    int env_samples = 64;                     // "env_samples": directions of an environment light's integral
+    EnvScheme env_scheme = EnvScheme::Cosine; // "env_scheme": how they are chosen (lang/passes/reflection.h)
+    double tessellation = 1.0; // "tessellation": factor on built-in meshes' segments/rings/subdivisions
     bool operator==(const Quality&) const = default;
 };
 

@@ -279,14 +279,22 @@ Scene parse_scene(std::string_view text, fs::path dir, std::string_view name_vie
     Scene scene;
     scene.dir = fs::absolute(dir.empty() ? fs::current_path() : dir).lexically_normal();
     JsonReader root(doc, "", name);
-    root.expect_keys(
-        {"image", "camera", "shading", "math", "env_samples", "tessellation", "lights", "materials", "objects"});
+    root.expect_keys({"image", "camera", "shading", "math", "env_samples", "env_scheme", "tessellation",
+                      "lights", "materials", "objects"});
     if (auto v = root.find("image")) scene.image = parse_image(*v);
     if (auto v = root.find("math"))
         scene.quality.math = choose<MathPolicy>(
             *v, {{"exact", MathPolicy::Exact}, {"fast", MathPolicy::Fast}, {"double", MathPolicy::Double}},
             "math policy");
     if (auto v = root.find("env_samples")) scene.quality.env_samples = v->integer(1, kMaxEnvSamples);
+    if (auto v = root.find("env_scheme")) {
+        const std::string name = v->string();
+        if (auto s = env_scheme_from_name(name))
+            scene.quality.env_scheme = *s;
+        else
+            v->fail("unknown environment sampling scheme '" + name + "' (schemes: " + env_scheme_names() +
+                    ")");
+    }
     if (auto v = root.find("tessellation")) {
         scene.quality.tessellation = v->number();
         if (!(scene.quality.tessellation >= 0.125 && scene.quality.tessellation <= 16))

@@ -74,6 +74,7 @@ json scene_to_json(const Scene& s) {
     j["shading"] = to_string(s.shading);
     j["math"] = std::string(policy_name(s.quality.math));
     j["env_samples"] = s.quality.env_samples;
+    j["env_scheme"] = std::string(env_scheme_name(s.quality.env_scheme));
     j["tessellation"] = s.quality.tessellation;
     j["lights"] = json::array();
     for (const Light& l : s.lights) j["lights"].push_back(light_to_json(l));

@@ -86,7 +86,7 @@ std::string file_safe(std::string s) {
 Config scene_config(const Scene& scene) {
     Config c;
     c["env_samples"] = std::to_string(scene.quality.env_samples);
-    c["env_scheme"] = "spiral";
+    c["env_scheme"] = std::string(env_scheme_name(scene.quality.env_scheme));
     c["spp"] = std::to_string(scene.image.samples);
     c["shading"] = to_string(scene.shading);
     c["tessellation"] = format_number(scene.quality.tessellation);
@@ -97,6 +97,7 @@ Config scene_config(const Scene& scene) {
 Config reference_config(const Scene& scene) {
     Config c = scene_config(scene);
     c["env_samples"] = "4096";
+    c["env_scheme"] = "lobe"; // importance sampling where the material declares it, else cosine
     c["spp"] = "16";
     c["shading"] = "phong";
     c["tessellation"] = format_number(std::min(16.0, 4 * scene.quality.tessellation));
@@ -109,9 +110,11 @@ Scene apply_config(Scene s, const Config& c) {
         if (k == "env_samples") {
             s.quality.env_samples = parse_int(k, v);
         } else if (k == "env_scheme") {
-            if (v != "spiral")
-                throw SceneError("error: tradeoff: env_scheme=" + v +
-                                 ": the only environment sampling scheme is 'spiral' (docs/accuracy.md)");
+            auto scheme = env_scheme_from_name(v);
+            if (!scheme)
+                throw SceneError("error: tradeoff: env_scheme=" + v + " (schemes: " + env_scheme_names() +
+                                 ")");
+            s.quality.env_scheme = *scheme;
         } else if (k == "spp") {
             int n = parse_int(k, v), r = static_cast<int>(std::lround(std::sqrt(double(n))));
             if (r * r != n || n > 256)
@@ -161,7 +164,10 @@ Sweep plan_sweep(const Scene& scene, const Config& base,
                                         "shading, tessellation, math)");
     std::map<std::string, std::vector<std::string>> axes = knobs;
     if (axes.empty()) {
-        if (has_environment(scene)) axes["env_samples"] = {"16", "64", "256", "1024"};
+        if (has_environment(scene)) {
+            axes["env_samples"] = {"16", "64", "256", "1024"};
+            axes["env_scheme"] = env_scheme_list();
+        }
         axes["spp"] = {"1", "4", "16"};
         axes["shading"] = {"flat", "gouraud", "phong"};
         axes["tessellation"] = {"0.5", "1", "2"};

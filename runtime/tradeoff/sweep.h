@@ -17,9 +17,9 @@ namespace lobe::tradeoff {
 // One configuration: a value for each knob (names as report.h's knob_names), as text.
 using Config = std::map<std::string, std::string>;
 
-// The scene's own settings of every knob it has (env_scheme: "spiral", the only scheme today).
+// The scene's own settings of every knob it has.
 Config scene_config(const Scene& scene);
-// The reference: double, env_samples 4096, spp 16, phong, tessellation 4 x the scene's.
+// The reference: double, env_samples 4096 of the lobe scheme, spp 16, phong, tessellation 4 x the scene's.
 Config reference_config(const Scene& scene);
 // Applies a configuration to a copy of the scene. Throws SceneError for a bad knob value.
 Scene apply_config(Scene scene, const Config& c);

@@ -54,7 +54,7 @@ TEST(SceneErrors, UnknownKeysNameTheirPath) {
     j["renderer"] = "fast";
     EXPECT_EQ(error_of(j),
               "scene.json: error: /renderer: unknown key (expected one of: image, camera, shading, "
-              "math, env_samples, tessellation, lights, materials, objects)");
+              "math, env_samples, env_scheme, tessellation, lights, materials, objects)");
     j = test::base_scene();
     j["materials"]["a/b"] = {{"shader", "lambert"}, {"param", json::object()}};
     EXPECT_EQ(error_of(j),

@@ -70,7 +70,9 @@ TEST(Sweep, WritesTheTableThePlotsAndTheErrorImages) {
     int on_front = 0;
     for (const Row& row : r.table.rows) {
         EXPECT_GT(row.time_ms, 0.0);
-        if (!row.is_reference) EXPECT_GT(row.rmse, 0.0) << row.config; // 4 or 16 directions are not 256
+        if (!row.is_reference) {
+            EXPECT_GT(row.rmse, 0.0) << row.config; // 4 or 16 directions are not 256
+        }
         on_front += row.on_front;
     }
     EXPECT_GE(on_front, 1);
@@ -107,7 +109,7 @@ TEST(Sweep, DefaultSweepVariesOneKnobAtATime) {
     }
     std::vector<std::string> names;
     for (const auto& s : sw.series) names.push_back(s.name);
-    EXPECT_EQ(names, (std::vector<std::string>{"env_samples", "math", "shading", "spp", "tessellation"}));
+    EXPECT_EQ(names, (std::vector<std::string>{"env_samples", "env_scheme", "math", "shading", "spp", "tessellation"}));
 }
 
 TEST(Sweep, BadKnobsAreErrors) {
@@ -116,6 +118,8 @@ TEST(Sweep, BadKnobsAreErrors) {
     EXPECT_THROW(apply_config(scene, {{"spp", "3"}}), SceneError);
     EXPECT_THROW(apply_config(scene, {{"math", "quad"}}), SceneError);
     EXPECT_THROW(apply_config(scene, {{"env_samples", "0"}}), SceneError);
+    EXPECT_THROW(apply_config(scene, {{"env_scheme", "spiral"}}), SceneError);
+    EXPECT_EQ(apply_config(scene, {{"env_scheme", "stratified"}}).quality.env_scheme, EnvScheme::Stratified);
 }
 
 } // namespace
