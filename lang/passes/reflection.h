@@ -44,11 +44,16 @@ std::optional<EnvScheme> env_scheme_from_name(std::string_view name);
 std::string env_scheme_names(); // "cosine, random, ..." for diagnostics
 std::vector<std::string> env_scheme_list();
 
+// The defaults of every back end and the CLI, chosen from the measured accuracy/time front
+// (docs/accuracy.md): the material's own lobe where it declares one, 64 directions.
+constexpr EnvScheme kDefaultEnvScheme = EnvScheme::Lobe;
+constexpr int kDefaultEnvSamples = 64;
+
 struct ReflectionOptions {
     bool ambient = true; // add the ambient term
     bool lights = true;  // add the light loop
     int env_samples = 0; // K; 0 = no environment term
-    EnvScheme env_scheme = EnvScheme::Cosine;
+    EnvScheme env_scheme = kDefaultEnvScheme;
     int env_seed = 1; // random and stratified: the generator's seed, in [1, 2^31 - 2]
 };
 

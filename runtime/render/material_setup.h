@@ -16,8 +16,8 @@
 namespace lobe {
 
 struct MaterialOptions {
-    int env_samples = 64;                     // directions for the environment integral (brdf form)
-    EnvScheme env_scheme = EnvScheme::Cosine; // and how they are chosen
+    int env_samples = kDefaultEnvSamples;     // directions for the environment integral (brdf form)
+    EnvScheme env_scheme = kDefaultEnvScheme; // and how they are chosen
     int opt_level = 2;
     bool specialize = true;              // compile against the scene (lang/passes/specialize.h)
     MathPolicy math = MathPolicy::Exact; // the arithmetic both the folder and the interpreter use

@@ -66,8 +66,8 @@ struct Object {
 // Accuracy knobs that are not the image's or an object's (docs/scene.md, docs/accuracy.md).
 struct Quality {
     MathPolicy math = MathPolicy::Exact;      // "math": "exact" | "fast" | "double" (lang/ir/policy.h)
-    int env_samples = 64;                     // "env_samples": directions of an environment light's integral
-    EnvScheme env_scheme = EnvScheme::Cosine; // "env_scheme": how they are chosen (lang/passes/reflection.h)
+    int env_samples = kDefaultEnvSamples;     // "env_samples": directions of an environment light's integral
+    EnvScheme env_scheme = kDefaultEnvScheme; // "env_scheme": how they are chosen (lang/passes/reflection.h)
     double tessellation = 1.0; // "tessellation": factor on built-in meshes' segments/rings/subdivisions
     bool operator==(const Quality&) const = default;
 };
