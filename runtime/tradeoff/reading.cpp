@@ -86,10 +86,11 @@ std::string knob_reading(const Table& table, const Series& series) {
         if (i >= table.rows.size()) throw std::invalid_argument("knob_reading: row index out of range");
         rows.push_back(&table.rows[i]);
     }
+    const std::string& knob = series.knob.empty() ? series.name : series.knob;
     std::vector<double> n, time, error;
     bool numeric = !rows.empty();
     for (const Row* r : rows) {
-        auto it = r->knobs.find(series.name);
+        auto it = r->knobs.find(knob);
         double v = 0;
         numeric = numeric && it != r->knobs.end() && positive_number(it->second, v);
         n.push_back(v);
@@ -99,7 +100,7 @@ std::string knob_reading(const Table& table, const Series& series) {
     if (numeric) return numeric_reading(series.name, n, time, error);
     std::vector<Option> options;
     for (const Row* r : rows) {
-        auto it = r->knobs.find(series.name);
+        auto it = r->knobs.find(knob);
         options.push_back(
             {it == r->knobs.end() ? r->config : it->second, r->time_ms, r->rmse, r->is_reference});
     }

@@ -31,8 +31,10 @@ struct Table {
 // A group of rows drawn as one line in the plots (typically the rows sweeping one knob, in sweep order)
 // and read as one sentence by knob_reading (reading.h).
 struct Series {
-    std::string name; // the legend's text; knob_reading takes it as the knob's name
+    std::string name; // the legend's text; knob_reading takes it as the knob's name unless `knob` is set
     std::vector<size_t> rows;
+    std::string knob =
+        {}; // the knob the series varies, when the name says more ("env_samples (env_scheme=random)")
 };
 
 // Sets on_front from pareto_front over (time_ms, rmse) (pareto.h: duplicates are all on or all off). The

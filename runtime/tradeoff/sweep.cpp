@@ -221,6 +221,27 @@ Sweep plan_sweep(const Scene& scene, const Config& base,
             });
         if (s.rows.size() > 1) sw.series.push_back(std::move(s));
     }
+    // a grid of a numeric knob and another one: the numeric knob's curve at every other value of the
+    // second ("env_samples (env_scheme=random)"), so each scheme gets its own convergence reading
+    if (!knobs.empty())
+        for (const auto& [k, vals] : axes) {
+            if (!all_numeric(vals)) continue;
+            for (const auto& [c, cvals] : axes)
+                for (const auto& v : cvals) {
+                    if (c == k || v == base.at(c)) continue;
+                    Series s{k + " (" + c + "=" + v + ")", {}, k};
+                    for (size_t i = 0; i < sw.configs.size(); ++i) {
+                        bool on = sw.configs[i].at(c) == v;
+                        for (const auto& [kk, vv] : sw.configs[i])
+                            if (kk != k && kk != c && base.at(kk) != vv) on = false;
+                        if (on) s.rows.push_back(i);
+                    }
+                    std::stable_sort(s.rows.begin(), s.rows.end(), [&](size_t a, size_t b) {
+                        return std::stod(sw.configs[a].at(k)) < std::stod(sw.configs[b].at(k));
+                    });
+                    if (s.rows.size() > 1) sw.series.push_back(std::move(s));
+                }
+        }
     return sw;
 }
 

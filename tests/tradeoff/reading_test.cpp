@@ -66,6 +66,11 @@ TEST(Reading, FromTableSeries) {
               "math: fast is 1.3× faster than exact at 1.5× its error; double is 3× slower than exact at the "
               "same error");
     EXPECT_THROW(knob_reading(t, {"spp", {99}}), std::invalid_argument);
+    // a series whose name says more than the knob reads the knob it names
+    Series named{"spp (math=exact)", s[0].rows, "spp"};
+    EXPECT_EQ(knob_reading(t, named),
+              "spp (math=exact): error ∝ N^-0.50 (r² 1.00), time ∝ N^1.00 (r² 1.00); 4× "
+              "time per halving of error");
 }
 
 } // namespace

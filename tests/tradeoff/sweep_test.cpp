@@ -109,7 +109,28 @@ TEST(Sweep, DefaultSweepVariesOneKnobAtATime) {
     }
     std::vector<std::string> names;
     for (const auto& s : sw.series) names.push_back(s.name);
-    EXPECT_EQ(names, (std::vector<std::string>{"env_samples", "env_scheme", "math", "shading", "spp", "tessellation"}));
+    EXPECT_EQ(names, (std::vector<std::string>{"env_samples", "env_scheme", "math", "shading", "spp",
+                                               "tessellation"}));
+}
+
+TEST(Sweep, AGridGivesTheNumericKnobOneCurvePerValueOfTheOther) {
+    Scene scene = parse_scene(kScene, std::filesystem::temp_directory_path(), "small.json");
+    Sweep sw =
+        plan_sweep(scene, scene_config(scene),
+                   {{"env_samples", {"16", "64", "256"}}, {"env_scheme", {"lobe", "cosine", "random"}}});
+    EXPECT_EQ(sw.configs.size(), 9u);
+    std::map<std::string, std::vector<std::string>> curves; // series -> its env_samples in order
+    for (const Series& s : sw.series)
+        for (size_t i : s.rows) curves[s.name].push_back(sw.configs[i].at("env_samples"));
+    const std::vector<std::string> all = {"16", "64", "256"};
+    EXPECT_EQ(curves["env_samples"], all); // the base scheme (lobe)
+    EXPECT_EQ(curves["env_samples (env_scheme=cosine)"], all);
+    EXPECT_EQ(curves["env_samples (env_scheme=random)"], all);
+    for (const Series& s : sw.series)
+        if (s.name == "env_samples (env_scheme=random)") {
+            EXPECT_EQ(s.knob, "env_samples");
+            for (size_t i : s.rows) EXPECT_EQ(sw.configs[i].at("env_scheme"), "random");
+        }
 }
 
 TEST(Sweep, BadKnobsAreErrors) {
