@@ -1,36 +1,45 @@
 #include "lang/ir/fast_math.h"
 
-#include <emmintrin.h>
+#include <immintrin.h>
+
+#include <cstdlib>
+#include <cstring>
+#include <stdexcept>
 #include <sleef.h>
 
 namespace lobe::sem {
+void fast_call_n_avx2(int f, const float* a, const float* b, float* o, int n); // fast_math_avx2.cpp
 namespace {
 
 using V = __m128;
-using Fn1 = decltype(&Sleef_expf4_u10sse2); // SLEEF declares its functions with a const return
-using Fn2 = decltype(&Sleef_powf4_u10sse2);
-
+using Fn1 = V (*)(V);
+using Fn2 = V (*)(V, V);
 struct Entry {
     Fn1 f1;
     Fn2 f2;
-    double ulp;
+    double ulp; // SLEEF's documented bound
 };
+// SLEEF declares its functions with a const return type: cast them to plain pointers.
+template <class F> Fn1 fn1(F f) {
+    return reinterpret_cast<Fn1>(f);
+}
+template <class F> Fn2 fn2(F f) {
+    return reinterpret_cast<Fn2>(f);
+}
 
-// Indexed by LibFn.
-const Entry kTable[] = {
-    {Sleef_expf4_u10sse2, nullptr, 1.0},   {Sleef_exp2f4_u35sse2, nullptr, 3.5},
-    {Sleef_logf4_u35sse2, nullptr, 3.5},   {Sleef_log2f4_u35sse2, nullptr, 3.5},
-    {Sleef_sinf4_u35sse2, nullptr, 3.5},   {Sleef_cosf4_u35sse2, nullptr, 3.5},
-    {Sleef_tanf4_u35sse2, nullptr, 3.5},   {Sleef_asinf4_u35sse2, nullptr, 3.5},
-    {Sleef_acosf4_u35sse2, nullptr, 3.5},  {Sleef_atanf4_u35sse2, nullptr, 3.5},
-    {nullptr, Sleef_atan2f4_u35sse2, 3.5}, {nullptr, Sleef_powf4_u10sse2, 1.0},
+// Indexed by LibFn (fast_math_avx2.cpp has the same table 8 wide).
+const Entry kSse2[] = {
+    {fn1(Sleef_expf4_u10sse2), nullptr, 1.0},   {fn1(Sleef_exp2f4_u35sse2), nullptr, 3.5},
+    {fn1(Sleef_logf4_u35sse2), nullptr, 3.5},   {fn1(Sleef_log2f4_u35sse2), nullptr, 3.5},
+    {fn1(Sleef_sinf4_u35sse2), nullptr, 3.5},   {fn1(Sleef_cosf4_u35sse2), nullptr, 3.5},
+    {fn1(Sleef_tanf4_u35sse2), nullptr, 3.5},   {fn1(Sleef_asinf4_u35sse2), nullptr, 3.5},
+    {fn1(Sleef_acosf4_u35sse2), nullptr, 3.5},  {fn1(Sleef_atanf4_u35sse2), nullptr, 3.5},
+    {nullptr, fn2(Sleef_atan2f4_u35sse2), 3.5}, {nullptr, fn2(Sleef_powf4_u10sse2), 1.0},
 };
-static_assert(sizeof(kTable) / sizeof(kTable[0]) == static_cast<int>(LibFn::Pow) + 1);
+static_assert(sizeof(kSse2) / sizeof(kSse2[0]) == static_cast<int>(LibFn::Pow) + 1);
 
-} // namespace
-
-void fast_call_n(LibFn f, const float* a, const float* b, float* o, int n) {
-    const Entry& e = kTable[static_cast<int>(f)];
+void call_n_sse2(LibFn f, const float* a, const float* b, float* o, int n) {
+    const Entry& e = kSse2[static_cast<int>(f)];
     int i = 0;
     if (e.f1) {
         for (; i + 4 <= n; i += 4) _mm_storeu_ps(o + i, e.f1(_mm_loadu_ps(a + i)));
@@ -46,6 +55,38 @@ void fast_call_n(LibFn f, const float* a, const float* b, float* o, int n) {
     }
 }
 
+using CallN = void (*)(LibFn, const float*, const float*, float*, int);
+
+// lang/ir/fast_math_avx2.cpp, compiled with -mavx2 -mfma; called only where the CPU has both.
+void call_n_avx2(LibFn f, const float* a, const float* b, float* o, int n) {
+    static_assert(static_cast<int>(LibFn::Pow) == 11, "fast_math_avx2.cpp indexes its table by LibFn");
+    fast_call_n_avx2(static_cast<int>(f), a, b, o, n);
+}
+
+// Chosen once per process: the scalar path (constant folder) and the batched one (interpreter) use
+// the same width, so folding = execution holds on every machine.
+struct Dispatch {
+    CallN call_n;
+    const char* isa;
+};
+Dispatch choose() {
+    if (const char* want = std::getenv("LOBE_FAST_ISA"); want && std::strcmp(want, "sse2") == 0)
+        return {call_n_sse2, "sse2"};
+    __builtin_cpu_init();
+    if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) return {call_n_avx2, "avx2"};
+    return {call_n_sse2, "sse2"};
+}
+const Dispatch& dispatch() {
+    static const Dispatch d = choose();
+    return d;
+}
+
+} // namespace
+
+void fast_call_n(LibFn f, const float* a, const float* b, float* o, int n) {
+    dispatch().call_n(f, a, b, o, n);
+}
+
 float fast_call(LibFn f, float a, float b) {
     float r;
     fast_call_n(f, &a, &b, &r, 1);
@@ -53,7 +94,21 @@ float fast_call(LibFn f, float a, float b) {
 }
 
 double fast_ulp_bound(LibFn f) {
-    return kTable[static_cast<int>(f)].ulp;
+    return kSse2[static_cast<int>(f)].ulp;
+}
+
+const char* fast_math_isa() {
+    return dispatch().isa;
+}
+
+bool fast_isa_available(FastIsa isa) {
+    __builtin_cpu_init();
+    return isa == FastIsa::Sse2 || (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma"));
+}
+
+void fast_call_n_on(FastIsa isa, LibFn f, const float* a, const float* b, float* o, int n) {
+    if (!fast_isa_available(isa)) throw std::invalid_argument("fast_call_n_on: this CPU lacks AVX2 + FMA");
+    (isa == FastIsa::Avx2 ? call_n_avx2 : call_n_sse2)(f, a, b, o, n);
 }
 
 } // namespace lobe::sem

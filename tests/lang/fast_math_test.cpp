@@ -49,7 +49,7 @@ struct Range {
     bool log_scale = false; // sample the first argument log-uniformly (positive ranges)
 };
 
-double max_ulp_error(const Range& r, int count, uint32_t seed, int* checked) {
+double max_ulp_error(sem::FastIsa isa, const Range& r, int count, uint32_t seed, int* checked) {
     std::mt19937 rng(seed);
     std::uniform_real_distribution<float> u(r.lo, r.hi), u2(r.lo2, r.hi2);
     std::uniform_real_distribution<double> ul(std::log(double(r.lo)), std::log(double(r.hi)));
@@ -61,7 +61,7 @@ double max_ulp_error(const Range& r, int count, uint32_t seed, int* checked) {
             a[i] = r.log_scale ? static_cast<float>(std::exp(ul(rng))) : u(rng);
             b[i] = u2(rng);
         }
-        sem::fast_call_n(r.f, a.data(), b.data(), o.data(), kBatch);
+        sem::fast_call_n_on(isa, r.f, a.data(), b.data(), o.data(), kBatch);
         for (int i = 0; i < kBatch; ++i) {
             const double want = exact(r.f, a[i], b[i]);
             // the bound is stated for results in the normal float range
@@ -90,13 +90,20 @@ const Range kRanges[] = {
     {LibFn::Pow, "pow", 1e-3f, 100.0f, -15.0f, 15.0f, true},
 };
 
+// Both widths (AVX2 where this CPU has it): the process uses one of them (fast_math_isa()).
 TEST(FastMath, EveryFunctionKeepsItsUlpBound) {
-    for (const Range& r : kRanges) {
-        int checked = 0;
-        const double worst = max_ulp_error(r, 10'000'000, 1234 + static_cast<uint32_t>(r.f), &checked);
-        EXPECT_GE(checked, 9'000'000) << r.name;
-        EXPECT_LE(worst, sem::fast_ulp_bound(r.f)) << r.name << ": " << worst << " ulp";
-        RecordProperty(r.name, std::to_string(worst));
+    for (sem::FastIsa isa : {sem::FastIsa::Sse2, sem::FastIsa::Avx2}) {
+        if (!sem::fast_isa_available(isa)) continue;
+        const std::string isa_name = isa == sem::FastIsa::Sse2 ? "sse2" : "avx2";
+        for (const Range& r : kRanges) {
+            int checked = 0;
+            const double worst =
+                max_ulp_error(isa, r, 10'000'000, 1234 + static_cast<uint32_t>(r.f), &checked);
+            EXPECT_GE(checked, 9'000'000) << r.name;
+            EXPECT_LE(worst, sem::fast_ulp_bound(r.f))
+                << isa_name << " " << r.name << ": " << worst << " ulp";
+            RecordProperty(isa_name + "_" + r.name, std::to_string(worst));
+        }
     }
 }
 
