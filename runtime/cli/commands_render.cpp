@@ -9,13 +9,14 @@
 #include "runtime/image/image_io.h"
 #include "runtime/render/gl_render.h"
 #include "runtime/render/scene_renderer.h"
+#include "runtime/scene/quality_preset.h"
 
 namespace lobe {
 
 void add_render_command(CLI::App& app, const CommonOptions& common, int& exit_code) {
     auto* cmd =
         app.add_subcommand("render", "Render a scene (JSON) with the CPU renderer and write an image");
-    static std::string scene_path, out_path, shading, backend = "cpu", math, env_scheme;
+    static std::string scene_path, out_path, shading, backend = "cpu", math, env_scheme, quality;
     static int samples = 0, threads = 0, width = 0, height = 0, env_samples = 0;
     static double tessellation = 0;
     static bool cull_back = false, quiet = false, explain = false, no_specialize = false;
@@ -35,9 +36,14 @@ void add_render_command(CLI::App& app, const CommonOptions& common, int& exit_co
     cmd->add_option("--env-samples", env_samples,
                     "directions for an environment light's integral (overrides the scene; default 64)")
         ->check(CLI::Range(1, 65536));
+    cmd->add_option("--quality", quality,
+                    "preset of every quality knob but the shading rate: draft, default or final "
+                    "(docs/accuracy.md); the options below override it")
+        ->check(CLI::IsMember(quality_preset_names()));
     cmd->add_option("--env-scheme", env_scheme,
                     "how those directions are chosen: " + env_scheme_names() +
-                        " (overrides the scene; default cosine; docs/accuracy.md)")
+                        " (overrides the scene; default " + std::string(env_scheme_name(kDefaultEnvScheme)) +
+                        "; docs/accuracy.md)")
         ->check(CLI::IsMember(env_scheme_list()));
     cmd->add_option("--math", math,
                     "arithmetic policy: exact (float, <= 1 ulp, the default), fast (float, SLEEF "
@@ -59,6 +65,7 @@ void add_render_command(CLI::App& app, const CommonOptions& common, int& exit_co
         try {
             check_output_path(out_path); // refuse before rendering, not after
             Scene scene = load_scene(scene_path);
+            if (!quality.empty()) apply_quality_preset(scene, *quality_preset(quality));
             if (tessellation > 0) scene.quality.tessellation = tessellation;
             if (!env_scheme.empty()) scene.quality.env_scheme = *env_scheme_from_name(env_scheme);
             RenderOptions opts;

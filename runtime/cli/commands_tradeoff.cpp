@@ -43,8 +43,10 @@ void add_tradeoff_command(CLI::App& app, const CommonOptions& common, int& exit_
                     "NAME=V1,V2,... (env_samples, env_scheme, spp, shading, tessellation, math); several "
                     "--knob: every combination. Default: each knob swept alone around the scene's settings");
     cmd->add_option("--reference", ref_args,
-                    "NAME=V: a knob of the reference (default: double, 4096 directions, "
+                    "NAME=V: a knob of the reference (default: double, 4096 lobe-sampled directions, "
                     "16 spp, phong, 4x tessellation)");
+    static bool presets = false;
+    cmd->add_flag("--presets", presets, "also measure the --quality presets draft, default and final");
     cmd->add_option("--runs", runs, "frames timed per configuration (the median is reported)")
         ->check(CLI::Range(1, 1000));
     cmd->add_option("--threads", threads, "worker threads (default: all cores)")->check(CLI::Range(0, 256));
@@ -53,6 +55,7 @@ void add_tradeoff_command(CLI::App& app, const CommonOptions& common, int& exit_
         tradeoff::TradeoffOptions opts;
         opts.runs = runs;
         opts.threads = threads;
+        opts.presets = presets;
         for (const auto& a : knob_args) {
             std::string name;
             std::vector<std::string> vals;

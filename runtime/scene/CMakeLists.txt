@@ -1,4 +1,5 @@
-# lobe_scene: scene files (JSON), cameras, lights, built-in and OBJ meshes. Independent of lang/.
+# lobe_scene: scene files (JSON), cameras, lights, built-in and OBJ meshes, quality presets. Of lang/ it
+# uses only the names of the quality knobs (arithmetic policies, environment schemes).
 add_library(lobe_scene STATIC
   build_mesh.cpp
   camera.cpp
@@ -8,6 +9,7 @@ add_library(lobe_scene STATIC
   normals.cpp
   obj_loader.cpp
   primitives.cpp
+  quality_preset.cpp
   scene_parse.cpp
   scene_write.cpp
   transform.cpp)

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "runtime/render/scene_renderer.h"
+#include "runtime/scene/quality_preset.h"
 #include "runtime/tradeoff/metrics.h"
 #include "runtime/tradeoff/plot_png.h"
 #include "runtime/tradeoff/reading.h"
@@ -245,6 +246,21 @@ Sweep plan_sweep(const Scene& scene, const Config& base,
     return sw;
 }
 
+void add_presets(Sweep& sw, const Config& base) {
+    for (const QualityPreset& p : quality_presets()) {
+        Config c = base;
+        c["env_samples"] = std::to_string(p.env_samples);
+        c["env_scheme"] = std::string(env_scheme_name(p.env_scheme));
+        c["spp"] = std::to_string(p.spp);
+        c["tessellation"] = format_number(p.tessellation);
+        c["math"] = std::string(policy_name(p.math));
+        auto it = std::find(sw.configs.begin(), sw.configs.end(), c);
+        size_t i = static_cast<size_t>(it - sw.configs.begin());
+        if (it == sw.configs.end()) sw.configs.push_back(c);
+        sw.labels[i] = "quality=" + std::string(p.name);
+    }
+}
+
 Measured measure(const Scene& scene, const std::string& scene_name, int runs, int threads,
                  std::ostream& diag) {
     RenderOptions ro;
@@ -279,6 +295,7 @@ TradeoffResult run_tradeoff(const Scene& scene, const std::string& scene_name, c
     Config ref_cfg = reference_config(scene);
     for (const auto& [k, v] : opts.reference) ref_cfg[k] = v;
     Sweep sw = plan_sweep(scene, base, opts.knobs);
+    if (opts.presets) add_presets(sw, base);
     const int total = static_cast<int>(sw.configs.size()) + 1;
     auto progress = [&](int done, const std::string& what) {
         if (opts.progress) opts.progress(done, total, what);
@@ -309,7 +326,8 @@ TradeoffResult run_tradeoff(const Scene& scene, const std::string& scene_name, c
 
     std::vector<Measured> images;
     for (size_t i = 0; i < sw.configs.size(); ++i) {
-        const std::string name = config_name(sw.configs[i], base);
+        auto label = sw.labels.find(i);
+        const std::string name = label != sw.labels.end() ? label->second : config_name(sw.configs[i], base);
         progress(static_cast<int>(i) + 1, name);
         Measured m = measure(apply_config(scene, sw.configs[i]), scene_name, opts.runs, opts.threads, diag);
         ErrorMetrics e = measure_error(m.image, ref.image);

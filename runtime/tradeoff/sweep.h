@@ -28,13 +28,17 @@ std::string config_name(const Config& c, const Config& base);
 
 struct Sweep {
     std::vector<Config> configs;
-    std::vector<Series> series; // per knob: the configurations that vary only that knob
+    std::map<size_t, std::string> labels; // configs named otherwise than by config_name ("quality=draft")
+    std::vector<Series> series;           // per knob: the configurations that vary only that knob
 };
 // `knobs`: knob -> values. Empty: every knob the scene can vary, swept alone around `base`. One knob
 // or several: every combination of the values given (the other knobs at `base`).
 // Throws std::invalid_argument for an unknown knob.
 Sweep plan_sweep(const Scene& scene, const Config& base,
                  const std::map<std::string, std::vector<std::string>>& knobs);
+// Adds each --quality preset as a configuration labelled "quality=NAME" (the shading rate stays the
+// base's); a preset equal to a planned configuration only labels it.
+void add_presets(Sweep& sweep, const Config& base);
 
 struct Measured {
     ImageData image;
@@ -48,7 +52,8 @@ struct TradeoffOptions {
     int runs = 3;
     int threads = 0;
     std::map<std::string, std::vector<std::string>> knobs;
-    Config reference; // overrides of the reference's knobs
+    Config reference;     // overrides of the reference's knobs
+    bool presets = false; // also the --quality presets (runtime/scene/quality_preset.h), as "quality=NAME"
     std::function<void(int done, int total, const std::string& what)> progress;
 };
 struct TradeoffResult {

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "runtime/image/image_io.h"
+#include "runtime/scene/quality_preset.h"
 #include "runtime/tradeoff/sweep.h"
 #include "tests/tradeoff/xml_check.h"
 
@@ -131,6 +132,27 @@ TEST(Sweep, AGridGivesTheNumericKnobOneCurvePerValueOfTheOther) {
             EXPECT_EQ(s.knob, "env_samples");
             for (size_t i : s.rows) EXPECT_EQ(sw.configs[i].at("env_scheme"), "random");
         }
+}
+
+TEST(Sweep, PresetsAreLabelledConfigurations) {
+    Scene scene = parse_scene(kScene, std::filesystem::temp_directory_path(), "small.json");
+    const Config base = scene_config(scene);
+    Sweep sw = plan_sweep(scene, base, {{"spp", {"1", "4"}}});
+    ASSERT_EQ(sw.configs.size(), 2u);
+    add_presets(sw, base);
+    // the small scene has lobe's defaults, so the default preset is its base configuration
+    EXPECT_EQ(sw.labels.at(0), "quality=default");
+    ASSERT_EQ(sw.configs.size(), 4u);
+    EXPECT_EQ(sw.labels.at(2), "quality=draft");
+    EXPECT_EQ(sw.labels.at(3), "quality=final");
+    EXPECT_EQ(sw.configs[2].at("math"), "fast");
+    EXPECT_EQ(sw.configs[3].at("spp"), "16");
+    EXPECT_EQ(sw.configs[3].at("shading"), base.at("shading"));
+    Scene final_scene = apply_config(scene, sw.configs[3]);
+    Scene preset_scene = scene;
+    apply_quality_preset(preset_scene, *quality_preset("final"));
+    EXPECT_EQ(final_scene.quality, preset_scene.quality);
+    EXPECT_EQ(final_scene.image.samples, preset_scene.image.samples);
 }
 
 TEST(Sweep, BadKnobsAreErrors) {
