@@ -4,6 +4,7 @@
 //   bench_interp_vs_cpp [--runs N] [--threads T] [--width W --height H] [--segments S]
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <sstream>
@@ -113,5 +114,41 @@ int main(int argc, char** argv) {
                 median(t_interp), median(t_cpp), median(t_interp) / median(t_cpp));
     std::printf("shading only (summed over threads), median: interpreted %.1f ms, C++ %.1f ms, ratio %.3f\n",
                 median(s_interp), median(s_cpp), median(s_interp) / median(s_cpp));
+
+    // The arithmetic policies (docs/accuracy.md) on the same scene, interleaved with exact: their time
+    // and the error each costs against the double policy (the reference).
+    RenderOptions of = opts, od = opts;
+    of.math = MathPolicy::Fast;
+    od.math = MathPolicy::Double;
+    SceneRenderer rf(scene, "bench.json", of, diag), rd(scene, "bench.json", od, diag);
+    raster::Framebuffer ff, fd;
+    rf.render(ff);
+    rd.render(fd);
+    std::vector<double> t_fast, t_double, s_fast, s_double, t_exact, s_exact;
+    for (int r = 0; r < runs; ++r) {
+        RenderStats se = ri.render(fi), sf = rf.render(ff), sd = rd.render(fd);
+        t_exact.push_back(se.frame.total_ms), s_exact.push_back(se.frame.shade_ms);
+        t_fast.push_back(sf.frame.total_ms), s_fast.push_back(sf.frame.shade_ms);
+        t_double.push_back(sd.frame.total_ms), s_double.push_back(sd.frame.shade_ms);
+    }
+    auto error_vs_double = [&](const raster::Framebuffer& f, double* rms) {
+        double mx = 0, sum = 0;
+        for (size_t k = 0; k < f.rgb.size(); ++k) {
+            const double d = std::fabs(double(f.rgb[k]) - double(fd.rgb[k]));
+            mx = std::max(mx, d), sum += d * d;
+        }
+        *rms = std::sqrt(sum / double(f.rgb.size()));
+        return mx;
+    };
+    double rms_e = 0, rms_f = 0;
+    const double max_e = error_vs_double(fi, &rms_e), max_f = error_vs_double(ff, &rms_f);
+    std::printf("math policies (interleaved; ratio to exact, error of the linear image against double):\n");
+    std::printf("  exact : frame %.1f ms, shading %.1f ms; max |error| %.3g, RMS %.3g\n", median(t_exact),
+                median(s_exact), max_e, rms_e);
+    std::printf("  fast  : frame %.1f ms (%.3f), shading %.1f ms (%.3f); max |error| %.3g, RMS %.3g\n",
+                median(t_fast), median(t_fast) / median(t_exact), median(s_fast),
+                median(s_fast) / median(s_exact), max_f, rms_f);
+    std::printf("  double: frame %.1f ms (%.3f), shading %.1f ms (%.3f); the reference\n", median(t_double),
+                median(t_double) / median(t_exact), median(s_double), median(s_double) / median(s_exact));
     return 0;
 }
