@@ -52,8 +52,8 @@ std::vector<std::string> Compilation::material_names() const {
     return out;
 }
 
-Module Compilation::lower(const MaterialDecl& m) const {
-    return lower_material(m);
+Module Compilation::lower(const MaterialDecl& m, MathPolicy literals) const {
+    return lower_material(m, literals);
 }
 
 } // namespace lobe

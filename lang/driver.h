@@ -36,7 +36,9 @@ class Compilation {
     const MaterialDecl* find_material(std::string_view name) const;
     std::vector<std::string> material_names() const;
 
-    Module lower(const MaterialDecl& m) const;
+    // Float literals and builtin constants are rounded as `literals` computes (float, or kept in
+    // double for the double policy's reference).
+    Module lower(const MaterialDecl& m, MathPolicy literals = MathPolicy::Exact) const;
 
   private:
     SourceManager sm_;

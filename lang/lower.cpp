@@ -26,7 +26,7 @@ bool returns_only_at_top(const Stmt& body) {
 
 class Lowerer {
   public:
-    explicit Lowerer(const MaterialDecl& m) : mat_(m) {}
+    Lowerer(const MaterialDecl& m, MathPolicy literals) : mat_(m), literals_(literals) {}
 
     Module run() {
         mod_.material = mat_.name;
@@ -98,7 +98,7 @@ class Lowerer {
         return cur_->insts.back().result;
     }
     ValueId konst(Constant c, Span loc = {}) {
-        c = round_to(c, MathPolicy::Exact);
+        c = round_to(c, literals_);
         Inst i;
         i.op = Op::Const;
         i.type = c.type;
@@ -452,14 +452,15 @@ class Lowerer {
     std::map<const VarDecl*, int> vars_;
     std::vector<int> arg_vars_;
     bool simple_ = true;
+    MathPolicy literals_; // how float literals and builtin constants are rounded
     int ret_var_ = -1, flag_var_ = -1;
     int loop_depth_ = 0;
 };
 
 } // namespace
 
-Module lower_material(const MaterialDecl& m) {
-    return Lowerer(m).run();
+Module lower_material(const MaterialDecl& m, MathPolicy literals) {
+    return Lowerer(m, literals).run();
 }
 
 } // namespace lobe

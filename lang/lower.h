@@ -7,6 +7,8 @@
 
 namespace lobe {
 
-Module lower_material(const MaterialDecl& m);
+// literals: the policy whose precision float literals and builtin constants keep (Exact and Fast:
+// float, as GLSL; Double: the source's double value). `const` declarations are sema's float values.
+Module lower_material(const MaterialDecl& m, MathPolicy literals = MathPolicy::Exact);
 
 } // namespace lobe

@@ -11,7 +11,8 @@ namespace lobe {
 
 class Builder {
   public:
-    explicit Builder(Function& f) : f_(f), cur_(&f.body) {}
+    explicit Builder(Function& f, MathPolicy literals = MathPolicy::Exact)
+        : f_(f), cur_(&f.body), literals_(literals) {}
     Builder(Function& f, Region& r) : f_(f), cur_(&r) {}
 
     ValueId konst(const Constant& c) {
@@ -19,7 +20,10 @@ class Builder {
         i.konst = c;
         return push(std::move(i));
     }
-    ValueId f(double x) { return konst(Constant::f(static_cast<float>(x))); }
+    // a float constant, rounded as the policy the module will run in computes (float or double)
+    ValueId f(double x) {
+        return konst(Constant::f(literals_ == MathPolicy::Double ? x : static_cast<double>(static_cast<float>(x))));
+    }
     ValueId vec3(double x, double y, double z) {
         return konst({Type::Vec3, {float(x), float(y), float(z), 0}});
     }
@@ -99,6 +103,7 @@ class Builder {
 
     Function& f_;
     Region* cur_;
+    MathPolicy literals_ = MathPolicy::Exact;
 };
 
 } // namespace lobe

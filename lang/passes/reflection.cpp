@@ -155,7 +155,7 @@ Module wrap_brdf(const Module& m, const ReflectionOptions& opts) {
     f.ret = Type::Vec3;
     f.values.assign(1, Type::Void);
     f.loc = m.loc;
-    Builder b(f);
+    Builder b(f, m.math); // the pipeline sets the policy first: weights such as π/K at its precision
     ValueId N = b.global(GlobalId::N, Type::Vec3);
     ValueId V = b.global(GlobalId::V, Type::Vec3);
     int c = b.var("c", Type::Vec3);

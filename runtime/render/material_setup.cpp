@@ -137,7 +137,7 @@ CompiledMaterial compile_material(const Scene& scene, const std::string& key, co
     CompiledMaterial out;
     out.name = key;
     out.shader = decl->name;
-    Module m = comp.lower(*decl);
+    Module m = comp.lower(*decl, opts.math); // literals at the precision the policy computes in
 
     // scene parameter values, checked against the declarations
     out.params.reserve(m.params.size());

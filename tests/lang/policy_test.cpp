@@ -1,7 +1,8 @@
-// The double policy is a reference: its arithmetic is double, so against an analytic oracle its
-// error is only that of the program's float constants (lobe literals are float values, as in GLSL:
-// the stdlib's PI and the quadrature weight pi/K are float-rounded, 5.5e-8 together), the same for
-// every sample count, while the exact (float) policy's rounding error grows with the sample count.
+// The double policy is a reference: its arithmetic is double and a material lowered for it keeps
+// its literals and builtin constants (the stdlib's PI, the quadrature weight pi/K) in double, so
+// against an analytic oracle it is exact to within 1e-9 relative at every sample count, while the
+// exact (float) policy's rounding error grows with the sample count. Parameters and shading inputs
+// are float data in every policy (the oracle takes them as the module sees them).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -23,8 +24,9 @@ double worst_relative_error(MathPolicy policy, int K) {
     PipelineOptions po;
     po.reflection = {false, false, K};
     po.math = policy;
-    Module m = prepare_material(c->lower(*mat), po).module;
-    const double rho[3] = {0.8, 0.3, 0.55}, L[3] = {0.3, 0.4, 0.55};
+    Module m = prepare_material(c->lower(*mat, policy), po).module;
+    // float values, as parameters and shading inputs are in every policy
+    const double rho[3] = {double(0.8f), double(0.3f), double(0.55f)}, L[3] = {double(0.3f), double(0.4f), double(0.55f)};
     std::mt19937 rng(5);
     std::normal_distribution<double> n(0, 1);
     double worst = 0;
@@ -42,8 +44,7 @@ double worst_relative_error(MathPolicy policy, int K) {
         EvalResult r = evaluate(m, in, policy);
         EXPECT_TRUE(r.ok) << r.error;
         for (int k = 0; k < 3; ++k) {
-            // the oracle with the inputs as the module sees them (parameters and globals are float values)
-            const double want = double(float(rho[k])) * double(float(L[k]));
+            const double want = rho[k] * L[k];
             worst = std::max(worst, std::fabs(r.value.v[k] - want) / want);
         }
     }
@@ -51,13 +52,38 @@ double worst_relative_error(MathPolicy policy, int K) {
 }
 
 TEST(DoublePolicy, LambertUnderAUniformSkyIsRhoTimesL) {
-    const double d16 = worst_relative_error(MathPolicy::Double, 16);
-    EXPECT_LT(d16, 6e-8);     // the float constants' representation error only
-    for (int K : {256, 4096}) // ... whatever the sample count
-        EXPECT_NEAR(worst_relative_error(MathPolicy::Double, K), d16, 1e-12) << K << " directions";
+    double worst_double = 0;
+    for (int K : {1, 16, 256, 4096, 65536}) {
+        const double d = worst_relative_error(MathPolicy::Double, K);
+        EXPECT_LT(d, 1e-9) << K << " directions";
+        worst_double = std::max(worst_double, d);
+    }
     const double e4096 = worst_relative_error(MathPolicy::Exact, 4096);
-    EXPECT_LT(e4096, 1e-4);     // float rounding accumulated over 4096 samples
-    EXPECT_GT(e4096, 10 * d16); // and the double policy is the better reference by far
+    EXPECT_LT(e4096, 1e-4);                // float rounding accumulated over 4096 samples
+    EXPECT_GT(e4096, 1000 * worst_double); // and the double policy is the better reference by far
+}
+
+// The white furnace: rho = 1 under a unit sky reflects exactly 1, in every environment scheme that
+// is exact for Lambert (cosine, hammersley, and lobe, which is cosine for Lambert).
+TEST(DoublePolicy, LambertFurnaceIsOne) {
+    auto c = test::compile_ok("");
+    const MaterialDecl* mat = c->find_material("lambert");
+    for (EnvScheme scheme : {EnvScheme::Cosine, EnvScheme::Hammersley, EnvScheme::Lobe}) {
+        PipelineOptions po;
+        po.reflection = {false, false, 1024, scheme};
+        po.math = MathPolicy::Double;
+        Module m = prepare_material(c->lower(*mat, MathPolicy::Double), po).module;
+        EvalInputs in;
+        in.params = {Constant{Type::Vec3, {1, 1, 1, 0}}};
+        const Constant N{Type::Vec3, {0, 0, 1, 0}};
+        in.globals[static_cast<int>(GlobalId::N)] = in.globals[static_cast<int>(GlobalId::V)] = N;
+        in.globals[static_cast<int>(GlobalId::T)] = Constant{Type::Vec3, {1, 0, 0, 0}};
+        in.globals[static_cast<int>(GlobalId::B)] = Constant{Type::Vec3, {0, 1, 0, 0}};
+        in.globals[static_cast<int>(GlobalId::Environment)] = Constant{Type::Vec3, {1, 1, 1, 0}};
+        EvalResult r = evaluate(m, in, MathPolicy::Double);
+        ASSERT_TRUE(r.ok) << r.error;
+        EXPECT_NEAR(r.value.v[0], 1.0, 1e-9) << env_scheme_name(scheme);
+    }
 }
 
 } // namespace
