@@ -98,8 +98,10 @@ struct Unit {
     std::string params_block;        // glsl450
     std::vector<std::string> params; // uniform of each parameter
     std::function<std::string(Span)> locate;
+    MathPolicy math; // the module's: fast lets the driver's built-ins replace the order-fixing helpers
 
-    Unit(const Module& m, const EmitOptions& o) : target(o.target), names(o.target), locate(o.locate) {
+    Unit(const Module& m, const EmitOptions& o)
+        : target(o.target), names(o.target), locate(o.locate), math(m.math) {
         for (std::string_view n : helper_names()) names.claim(std::string(n));
         for (std::string_view n : interface_names()) names.claim(std::string(n));
         prefix = sanitize_identifier(m.material);
@@ -155,6 +157,7 @@ struct Unit {
         e.names = &names;
         e.helpers = &helpers;
         e.locate = locate;
+        e.math = math;
         return e;
     }
 };

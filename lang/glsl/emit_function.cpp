@@ -160,6 +160,8 @@ class Emitter {
             return {operand(i.args[0]) + " * " + float_literal(static_cast<float>(g.factor)), false};
         case OpForm::Call: {
             std::string_view name = t0 == Type::Int ? g.int_text : g.text;
+            if (env_.math == MathPolicy::Fast && t0 != Type::Int)
+                if (std::string_view native = op_glsl_fast(i.op); !native.empty()) name = native;
             if (name.empty())
                 throw EmitError("op " + std::string(op_name(i.op)) + " on " + std::string(type_name(t0)));
             env_.helpers->use(name, t0 == Type::Int ? 1 : width(t0));

@@ -32,6 +32,7 @@ struct FunctionEnv {
     const NameTable* names = nullptr;              // names taken at file scope
     HelperSet* helpers = nullptr;
     std::function<std::string(Span)> locate; // "file:line" for comments; may be empty
+    MathPolicy math = MathPolicy::Exact;     // Fast: op_glsl_fast's built-ins (lang/glsl/helpers.h)
 };
 
 // `signature` followed by the body in braces, indented by 4 spaces per level.

@@ -573,6 +573,19 @@ const OpGlsl& op_glsl(Op op) {
     return kOps[static_cast<int>(op)];
 }
 
+std::string_view op_glsl_fast(Op op) {
+    switch (op) { // each helper below computes the built-in's own formula in a fixed order
+    case Op::Dot: return "dot";
+    case Op::Length: return "length";
+    case Op::Distance: return "distance";
+    case Op::Cross: return "cross";
+    case Op::Mix: return "mix";
+    case Op::Reflect: return "reflect";
+    case Op::Faceforward: return "faceforward";
+    default: return "";
+    }
+}
+
 const std::vector<std::string_view>& helper_names() {
     static const std::vector<std::string_view> names = [] {
         std::vector<std::string_view> out;

@@ -33,6 +33,12 @@ struct OpGlsl {
 };
 
 const OpGlsl& op_glsl(Op op);
+// Under the fast policy, the GLSL built-in that replaces an op's helper where the helper only fixes
+// the order of evaluation (dot, length, distance, cross, mix, reflect, faceforward): the driver may then
+// reassociate and contract, within GLSL's own precision rules. Empty for every op whose helper defines a hard
+// case (division, normalize(0), pow, log, sqrt, min/max,
+// ...): those hold in every policy.
+std::string_view op_glsl_fast(Op op);
 
 // Every helper's name, and the other fixed names the helpers declare (a struct): reserved in every shader.
 const std::vector<std::string_view>& helper_names();

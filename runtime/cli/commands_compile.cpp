@@ -22,6 +22,7 @@ struct CompileArgs {
     std::string file, target = "glsl450", material, form = "library", out, spirv, shading = "phong";
     int env_samples = -1;   // unset: the scene's, else the CPU renderer's default (Quality in scene.h)
     std::string env_scheme; // unset: the scene's, else cosine
+    std::string math;       // unset: the scene's, else exact
     bool no_validate = false;
     std::string scene; // specialize the program to this scene (as `lobe render` does)
     bool explain = false, no_specialize = false;
@@ -101,6 +102,11 @@ int run_compile(const CompileArgs& a, const CommonOptions& common) {
                 mo.env_samples = a.env_samples >= 0 ? a.env_samples : scene.quality.env_samples;
                 mo.env_scheme =
                     a.env_scheme.empty() ? scene.quality.env_scheme : *env_scheme_from_name(a.env_scheme);
+                mo.math = a.math.empty() ? scene.quality.math : *policy_from_name(a.math);
+                if (mo.math == MathPolicy::Double)
+                    throw glsl::EmitError(
+                        "GLSL has no double policy: the scene's math is double (use --math exact "
+                        "or fast)");
                 mo.specialize = !a.no_specialize;
                 PreparedModule prep = prepare_for_scene(lowered, scene, params, mo);
                 if (a.explain) {
@@ -114,7 +120,10 @@ int run_compile(const CompileArgs& a, const CommonOptions& common) {
                 ReflectionOptions r;
                 r.env_samples = a.env_samples >= 0 ? a.env_samples : Quality{}.env_samples;
                 if (!a.env_scheme.empty()) r.env_scheme = *env_scheme_from_name(a.env_scheme);
-                m = program_module(lowered, r, &err);
+                Module source = lowered;
+                if (!a.math.empty())
+                    source.math = *policy_from_name(a.math); // the folder's and the emitter's
+                m = program_module(source, r, &err);
                 if (!err.empty()) throw glsl::EmitError(err);
             }
             glsl::ProgramShaders p = glsl::emit_program(m, opts,
@@ -223,6 +232,12 @@ void add_compile_command(CLI::App& app, const CommonOptions& common, int& exit_c
                     "program form, brdf materials: directions for the environment light (0: none; default: "
                     "the scene's, else 64)")
         ->check(CLI::Range(0, 65536));
+    cmd->add_option(
+           "--math", a.math,
+           "program form: exact (the helpers that fix lobe's order of evaluation, the default) or fast "
+           "(the driver's dot, length, mix, ... where the helper only fixes the order; hard cases "
+           "kept); default: the scene's")
+        ->check(CLI::IsMember({"exact", "fast"}));
     cmd->add_option("--env-scheme", a.env_scheme,
                     "program form, brdf materials: how those directions are chosen (docs/accuracy.md; "
                     "default: the scene's, else cosine)")

@@ -58,7 +58,7 @@ std::vector<gl::Uniform> scene_uniforms(const Scene& scene, const glm::mat4& vp)
         LightDesc d = l.desc();
         kind.push_back(d.type == LightType::Directional ? glsl::kLightDirectional
                        : d.type == LightType::Point     ? glsl::kLightPoint
-                                                              : glsl::kLightSpot);
+                                                        : glsl::kLightSpot);
         inv_sq.push_back(d.inverse_square ? 1 : 0);
         cos_outer.push_back(d.cos_outer);
         cos_inner.push_back(d.cos_inner);
@@ -151,7 +151,8 @@ GlRenderResult render_scene_gl(const Scene& scene, const std::string& scene_name
     MaterialOptions mo;
     mo.env_samples = opts.env_samples.value_or(scene.quality.env_samples);
     mo.env_scheme = scene.quality.env_scheme;
-    if (opts.math.value_or(scene.quality.math) == MathPolicy::Double)
+    mo.math = opts.math.value_or(scene.quality.math);
+    if (mo.math == MathPolicy::Double)
         throw std::runtime_error("--backend gl has no double policy (math: exact or fast)");
     mo.specialize = opts.specialize;
     std::map<std::string, CompiledMaterial> mats = compile_scene_materials(scene, scene_name, mo, diag);

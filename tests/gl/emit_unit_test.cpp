@@ -15,6 +15,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cctype>
+
 #include <limits>
 #include <random>
 #include <set>
@@ -161,6 +163,40 @@ TEST(GlEmitHelpers, OnlyTheHelpersInUseAreEmitted) {
     EXPECT_NE(vec.find("vec2 lobe_min(vec2 a, vec2 b)"), std::string::npos) << vec;
     // dependencies come first
     EXPECT_LT(vec.find("float lobe_pow("), vec.find("vec3 lobe_pow("));
+}
+
+// The fast policy hands the driver the built-ins whose helpers only fix the order of evaluation, and
+// keeps every helper that defines a hard case.
+TEST(GlEmitHelpers, TheFastPolicyUsesTheDriversBuiltInsWhereNoHardCaseIsAtStake) {
+    const std::string src = "material v { color surface() { vec3 d = normalize(P - N); "
+                            "return mix(N, P, 0.25) * dot(d, N) / length(P) + cross(P, N) + reflect(P, N) "
+                            "+ pow(P, N); } }";
+    std::string error;
+    Module m = library_module(lower_material(src, "v", &error), &error);
+    ASSERT_TRUE(error.empty()) << error;
+    const std::string exact = glsl::emit_library(m, {Target::Glsl450, {}}).text;
+    m.math = MathPolicy::Fast;
+    const std::string fast = glsl::emit_library(m, {Target::Glsl450, {}}).text;
+    // a call of the built-in itself in the material's function (not lobe_<op>, not in a comment)
+    auto calls_builtin = [](const std::string& text, const std::string& op) {
+        const std::string body =
+            text.substr(text.rfind("vec3 v_surface(")); // the definition, after the helpers
+        for (size_t at = body.find(op + "("); at != std::string::npos; at = body.find(op + "(", at + 1))
+            if (at == 0 || !(std::isalnum(static_cast<unsigned char>(body[at - 1])) || body[at - 1] == '_'))
+                return true;
+        return false;
+    };
+    for (const char* op : {"dot", "length", "mix", "cross", "reflect"}) {
+        EXPECT_NE(exact.find("lobe_" + std::string(op) + "("), std::string::npos) << op;
+        EXPECT_FALSE(calls_builtin(exact, op)) << op << "\n" << exact;
+        EXPECT_TRUE(calls_builtin(fast, op)) << op << "\n" << fast;
+    }
+    // hard cases stay lobe's: normalize(0) = 0, division by 0, pow's edge cases
+    for (const char* helper : {"lobe_normalize(", "lobe_div(", "lobe_pow("}) {
+        EXPECT_NE(exact.find(helper), std::string::npos) << helper;
+        EXPECT_NE(fast.find(helper), std::string::npos) << helper;
+    }
+    EXPECT_NE(fast, exact);
 }
 
 // Parameters and locals named like GLSL keywords, reserved words, built-ins, gl_ and __ names.

@@ -47,6 +47,26 @@ TEST(CpuVsGl, EveryExampleScene) {
     EXPECT_GE(n, 5);
 }
 
+// The fast policy on both back ends: SLEEF on the CPU, the driver's built-ins in the GLSL (dot,
+// length, mix, ... instead of the order-fixing helpers); the same thresholds hold.
+TEST(CpuVsGl, EveryExampleSceneInTheFastPolicy) {
+    int n = 0;
+    for (const auto& e : std::filesystem::directory_iterator(std::filesystem::path(LOBE_SOURCE_DIR) /
+                                                             "examples" / "scenes")) {
+        if (e.path().extension() != ".json") continue;
+        SCOPED_TRACE(e.path().filename().string());
+        Scene scene = load_scene(e.path());
+        RenderOptions o;
+        o.width = 160;
+        o.height = 120;
+        o.samples = 4;
+        o.math = MathPolicy::Fast;
+        expect_same_picture(scene, e.path().filename().string(), o);
+        ++n;
+    }
+    EXPECT_GE(n, 5);
+}
+
 std::string test_scene(const std::string& material, const std::string& params = "{}",
                        const std::string& shading = "phong") {
     return R"({ "image": { "width": 128, "height": 96, "samples": 4, "background": [0.1, 0.1, 0.1] },
