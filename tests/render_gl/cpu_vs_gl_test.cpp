@@ -30,7 +30,8 @@ void expect_same_picture(const Scene& scene, const std::string& name, RenderOpti
     EXPECT_GT(sum, 1.0) << name;
 }
 
-TEST(CpuVsGl, EveryExampleScene) {
+// Every scene of examples/scenes at 160x120, 4 spp, in one arithmetic policy.
+void every_example_scene(MathPolicy math) {
     int n = 0;
     for (const auto& e : std::filesystem::directory_iterator(std::filesystem::path(LOBE_SOURCE_DIR) /
                                                              "examples" / "scenes")) {
@@ -41,30 +42,21 @@ TEST(CpuVsGl, EveryExampleScene) {
         o.width = 160;
         o.height = 120;
         o.samples = 4;
+        o.math = math;
         expect_same_picture(scene, e.path().filename().string(), o);
         ++n;
     }
     EXPECT_GE(n, 5);
 }
 
+TEST(CpuVsGl, EveryExampleScene) {
+    every_example_scene(MathPolicy::Exact);
+}
+
 // The fast policy on both back ends: SLEEF on the CPU, the driver's built-ins in the GLSL (dot,
 // length, mix, ... instead of the order-fixing helpers); the same thresholds hold.
 TEST(CpuVsGl, EveryExampleSceneInTheFastPolicy) {
-    int n = 0;
-    for (const auto& e : std::filesystem::directory_iterator(std::filesystem::path(LOBE_SOURCE_DIR) /
-                                                             "examples" / "scenes")) {
-        if (e.path().extension() != ".json") continue;
-        SCOPED_TRACE(e.path().filename().string());
-        Scene scene = load_scene(e.path());
-        RenderOptions o;
-        o.width = 160;
-        o.height = 120;
-        o.samples = 4;
-        o.math = MathPolicy::Fast;
-        expect_same_picture(scene, e.path().filename().string(), o);
-        ++n;
-    }
-    EXPECT_GE(n, 5);
+    every_example_scene(MathPolicy::Fast);
 }
 
 std::string test_scene(const std::string& material, const std::string& params = "{}",

@@ -8,26 +8,16 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include "tests/temp_dir.h"
+
 namespace lobe {
 namespace {
 
 namespace fs = std::filesystem;
 
-struct TempDir {
-    fs::path path;
-    TempDir() {
-        path = fs::temp_directory_path() / ("lobe_image_test_" + std::to_string(::getpid()) + "_" +
-                                            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::remove_all(path);
-        fs::create_directories(path);
-    }
-    ~TempDir() {
-        std::error_code ec;
-        fs::remove_all(path, ec);
-    }
-    size_t entries() const {
-        return size_t(std::distance(fs::directory_iterator(path), fs::directory_iterator()));
-    }
+// A temporary folder per test (tests/temp_dir.h).
+struct TempDir : test::TempDir {
+    TempDir() : test::TempDir("lobe_image_test") {}
 };
 
 // A gradient with values over [0, 1.5] (and a few exact zeros and ones).

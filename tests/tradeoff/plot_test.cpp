@@ -11,6 +11,8 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include "tests/temp_dir.h"
+
 namespace lobe::tradeoff {
 namespace {
 
@@ -142,18 +144,8 @@ TEST(Svg, EmptyTableIsStillADocument) {
     EXPECT_EQ(xml_problem(write_svg(Table{}, {}, {})), "");
 }
 
-struct TempDir {
-    fs::path path;
-    TempDir() {
-        path = fs::temp_directory_path() / ("lobe_tradeoff_test_" + std::to_string(::getpid()) + "_" +
-                                            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::remove_all(path);
-        fs::create_directories(path);
-    }
-    ~TempDir() {
-        std::error_code ec;
-        fs::remove_all(path, ec);
-    }
+struct TempDir : ::lobe::test::TempDir {
+    TempDir() : ::lobe::test::TempDir("lobe_tradeoff_test") {}
 };
 
 struct Png {
