@@ -16,6 +16,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <sstream>
+#include <fstream>
+#include <algorithm>
 #include <random>
 
 #include "lang/ir/eval.h"
@@ -185,6 +188,183 @@ TEST(FloatVsDouble, StdlibMaterialsStayWithinTheirDerivedBounds) {
             RecordProperty(std::string(mc.name) + "_n" + std::to_string(int(n)),
                            std::to_string(m.worst_ratio));
         }
+}
+
+// ---- the example materials and the stdlib's surface-form phong_classic ----
+// More building blocks (c a cosine with error dc; values and errors per channel 0):
+//   Schlick's F = f0 + (1 - f0) m^5, m = 1 - saturate(c):  dm <= dc + u, and m^5 (m2·m2·m) within
+//   5 (m + dm)^4 dm + 4u (m + dm)^5, so dF <= (1 - f0)(dm5 + u m^5) + u F + u;
+//   H = normalize(L + V) within eH = (4 + 2/|L + V|) u per component, so V·H within sqrt(3) eH + 3u.
+
+struct Schlick {
+    double F, dF;
+};
+Schlick schlick(double c, double dc, double f0) {
+    const double m = 1 - std::clamp(c, 0.0, 1.0), dm = dc + u, mm = m + dm;
+    const double m5 = std::pow(m, 5), dm5 = 5 * std::pow(mm, 4) * dm + 4 * u * std::pow(mm, 5);
+    const double F = f0 + (1 - f0) * m5;
+    return {F, (1 - f0) * (dm5 + u * m5) + u * F + u};
+}
+
+struct Blinn { // K(n) · max(N·H, 0)^n and its error (the stdlib bound above)
+    double value, err;
+};
+Blinn blinn_exact(Vec L, Vec V, Vec N, double n, double eH) {
+    Vec s = add(L, V);
+    const double x = dot(N, scale(s, 1 / len(s))), dx = std::sqrt(3.0) * eH + 3 * u;
+    const double xm = std::max(x + dx, 0.0), K = exact_norm(n), lobe = std::pow(xm, n);
+    const double e_lobe = n * dx * std::pow(xm, n - 1) + 2 * u * lobe;
+    return {K * std::pow(std::max(x, 0.0), n), K * e_lobe + K * lobe * 6 * u + K * 4 * u};
+}
+
+struct Point {
+    Vec L, V, N, T, B;
+};
+
+struct ExampleCase {
+    const char* name; // examples/materials/NAME.lobe, or a stdlib material
+    std::vector<Constant> params;
+    // the bound on |float - double| of channel 0, or +inf where the point is within the error of a
+    // branch (an if, a clamp to the horizon) whose two sides differ
+    double (*bound)(const Point& p);
+};
+
+double eH_of(const Point& p) {
+    const double ls = len(add(p.L, p.V));
+    return ls < 1e-3 ? INFINITY : (4 + 2 / ls) * u;
+}
+
+// metal: F(V·H; f0 = 0.29) · blinn_exact(n = 400)
+double metal_bound(const Point& p) {
+    const double eH = eH_of(p);
+    if (!std::isfinite(eH)) return INFINITY;
+    Vec s = add(p.L, p.V);
+    const Schlick F = schlick(dot(p.V, scale(s, 1 / len(s))), std::sqrt(3.0) * eH + 3 * u, 0.29);
+    const Blinn b = blinn_exact(p.L, p.V, p.N, 400, eH);
+    return F.F * b.err + b.value * F.dF + 2 * u * F.F * b.value;
+}
+
+// plastic (ior 1.5, shininess 180, specular 1, base 0.7): (1 - F(N·L))(1 - F(N·V)) base/π + F(V·H) blinn
+double plastic_bound(const Point& p) {
+    const double eH = eH_of(p);
+    if (!std::isfinite(eH)) return INFINITY;
+    const double f0 = 0.04, base = double(0.7f);
+    const Schlick Fi = schlick(dot(p.N, p.L), 3 * u, f0), Fo = schlick(dot(p.N, p.V), 3 * u, f0);
+    const double df0 = 4 * u * f0; // f0_from_ior in float
+    const double T = (1 - Fi.F) * (1 - Fo.F), dT = Fi.dF + Fo.dF + 2 * df0 + 3 * u;
+    Vec s = add(p.L, p.V);
+    const Schlick F = schlick(dot(p.V, scale(s, 1 / len(s))), std::sqrt(3.0) * eH + 3 * u, f0);
+    const Blinn b = blinn_exact(p.L, p.V, p.N, 180, eH);
+    const double diffuse = T * base / M_PI, d_diffuse = base / M_PI * dT + 3 * u * diffuse;
+    const double high = F.F * b.value, d_high = F.F * b.err + b.value * (F.dF + df0) + 3 * u * high;
+    return d_diffuse + d_high + u * (diffuse + high);
+}
+
+// ward_brushed (rho_d 0.02, rho_s 0.85, alpha_t 0.3, alpha_b 0.05):
+//   rho_d/π + rho_s exp(-(ht² + hb²)/hn²) / (4π αt αb sqrt(N·L N·V)), ht = H·T/αt, hb = H·B/αb, hn = H·N
+double ward_bound(const Point& p) {
+    const double ndl = dot(p.N, p.L), ndv = dot(p.N, p.V);
+    if (ndl <= 4 * u || ndv <= 4 * u) return INFINITY; // the branch to 0 at the horizon
+    const double eH = eH_of(p);
+    if (!std::isfinite(eH)) return INFINITY;
+    const double at = double(0.3f), ab = double(0.05f), rd = double(0.02f), rs = double(0.85f);
+    Vec s = add(p.L, p.V), H = scale(s, 1 / len(s));
+    const double dd = std::sqrt(3.0) * eH + 3 * u; // a dot product with H
+    const double ht = dot(H, p.T) / at, hb = dot(H, p.B) / ab, hn = dot(H, p.N);
+    const double dht = dd / at + u * std::fabs(ht), dhb = dd / ab + u * std::fabs(hb);
+    const double S = ht * ht + hb * hb,
+                 dS = 2 * std::fabs(ht) * dht + dht * dht + 2 * std::fabs(hb) * dhb + dhb * dhb + 2 * u * S;
+    const double Q = hn * hn, dQ = 2 * std::fabs(hn) * dd + dd * dd + u * Q;
+    if (Q <= 2 * dQ) return INFINITY;
+    const double A = S / Q, dA = (dS + A * dQ) / (Q - dQ) + u * A;
+    const double E = std::exp(-A), dE = E * std::expm1(dA) + 2 * u * E;
+    const double D = 4 * M_PI * at * ab * std::sqrt(ndl * ndv),
+                 rel_D = (3 * u / ndl + 3 * u / ndv) / 2 + 6 * u;
+    const double spec = E / D, d_spec = (dE + E * rel_D * (1 + rel_D)) / D + u * spec;
+    return 2 * u * rd / M_PI + rs * d_spec + 2 * u * (rd / M_PI + rs * spec);
+}
+
+// phong_classic (surface form; kd 0.7, ks 0.5, n 32, one light of colour 1, no ambient):
+//   N·L > 0 ? kd N·L + ks max(R·V, 0)^n : 0, R = reflect(-L, N)
+double phong_classic_bound(const Point& p) {
+    const double ndl = dot(p.N, p.L);
+    if (std::fabs(ndl) <= 4 * u) return INFINITY; // the `if (ndl > 0)` branch
+    if (ndl < 0) return 0;
+    const double kd = double(0.7f), ks = 0.5, n = 32;
+    Vec R = add(scale(p.L, -1), scale(p.N, 2 * ndl));
+    const double x = dot(R, p.V), dx = std::sqrt(3.0) * 10 * u + 3 * u;
+    const double xm = std::max(x + dx, 0.0), lobe = std::pow(xm, n);
+    const double e_lobe = n * dx * std::pow(xm, n - 1) + 2 * u * lobe;
+    const double f = kd * ndl + ks * std::pow(std::max(x, 0.0), n);
+    return kd * 3 * u + ks * e_lobe + 3 * u * f;
+}
+
+Vec perpendicular(Vec N) {
+    Vec a = std::fabs(N.x) < 0.9 ? Vec{1, 0, 0} : Vec{0, 1, 0};
+    Vec t = add(a, scale(N, -dot(a, N)));
+    return unit_float(t);
+}
+Vec cross(Vec a, Vec b) {
+    return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+
+std::string read_file(const std::string& path) {
+    std::ifstream in(path);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+TEST(FloatVsDouble, ExampleMaterialsAndPhongClassicStayWithinTheirDerivedBounds) {
+    auto vec = [](double a, double b, double c) { return Constant{Type::Vec3, {a, b, c, 0}}; };
+    const ExampleCase cases[] = {
+        {"metal", {vec(0.29, 0.29, 0.29), Constant::f(400)}, metal_bound},
+        {"plastic", {vec(0.7, 0.7, 0.7), Constant::f(1.5), Constant::f(180), Constant::f(1)}, plastic_bound},
+        {"ward_brushed",
+         {vec(0.02, 0.02, 0.02), vec(0.85, 0.85, 0.85), Constant::f(0.3), Constant::f(0.05)},
+         ward_bound},
+        {"phong_classic",
+         {vec(0.1, 0.1, 0.1), vec(0.7, 0.7, 0.7), vec(0.5, 0.5, 0.5), Constant::f(32)},
+         phong_classic_bound},
+    };
+    const auto points = inputs(3000);
+    for (const ExampleCase& ec : cases) {
+        const std::string name = ec.name;
+        const bool stdlib = name == "phong_classic";
+        auto c = test::compile_ok(
+            stdlib ? "" : read_file(std::string(LOBE_SOURCE_DIR) + "/examples/materials/" + name + ".lobe"));
+        const MaterialDecl* mat = c->find_material(name);
+        ASSERT_NE(mat, nullptr) << name;
+        Module m = c->lower(*mat);
+        EvalInputs in;
+        for (const Constant& p : ec.params) in.params.push_back(round_to(p, MathPolicy::Exact));
+        double worst = 0;
+        int checked = 0;
+        for (const auto& [L, V, N] : points) {
+            const Vec T = perpendicular(N), B = unit_float(cross(N, T));
+            const Point p{L, V, N, T, B};
+            const double bound = ec.bound(p);
+            if (!std::isfinite(bound)) continue;
+            in.globals[static_cast<int>(GlobalId::N)] = in.globals[static_cast<int>(GlobalId::Ng)] = konst(N);
+            in.globals[static_cast<int>(GlobalId::V)] = konst(V);
+            in.globals[static_cast<int>(GlobalId::T)] = konst(T);
+            in.globals[static_cast<int>(GlobalId::B)] = konst(B);
+            if (m.form == MaterialForm::Brdf)
+                in.args = {konst(L), konst(V), konst(N)};
+            else
+                in.lights = {EvalLight{konst(L), Constant{Type::Vec3, {1, 1, 1, 0}}, Constant::f(INFINITY)}};
+            EvalResult f = evaluate(m, in, MathPolicy::Exact), d = evaluate(m, in, MathPolicy::Double);
+            ASSERT_TRUE(f.ok && d.ok) << f.error << d.error;
+            const double err = std::fabs(f.value.v[0] - d.value.v[0]);
+            EXPECT_LE(err, bound) << name << " L.N=" << dot(L, N) << " V.N=" << dot(V, N) << ": float "
+                                  << f.value.v[0] << ", double " << d.value.v[0];
+            if (bound > 0) worst = std::max(worst, err / bound);
+            ++checked;
+        }
+        EXPECT_GT(checked, 5000) << name;
+        EXPECT_GT(worst, 1e-3) << name; // not vacuous
+        RecordProperty(name, std::to_string(worst));
+    }
 }
 
 } // namespace
