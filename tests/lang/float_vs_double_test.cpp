@@ -299,6 +299,43 @@ double phong_classic_bound(const Point& p) {
     return kd * 3 * u + ks * e_lobe + 3 * u * f;
 }
 
+// gooch (kd 0.6, cool 0, warm 0.45, alpha 0.25, beta 0.5, n 60, outline 0.2; one light of colour 1):
+//   V·N < outline ? 0 : saturate(mix(k_cool, k_warm, (1 + N·L)/2) + max(R·V, 0)^n). saturate is
+//   1-Lipschitz: it never enlarges an error.
+double gooch_bound(const Point& p) {
+    const double ndv = dot(p.V, p.N);
+    if (std::fabs(ndv - double(0.2f)) <= 4 * u) return INFINITY; // the silhouette branch
+    if (ndv < double(0.2f)) return 0;
+    const double kc = 0.25 * double(0.6f), kw = double(0.45f) + 0.5 * double(0.6f);
+    const double ndl = dot(p.N, p.L), t = 0.5 * (1 + ndl), dt = 0.5 * (3 * u + u) + u * t;
+    const double mixv = kc * (1 - t) + kw * t,
+                 d_mix = std::fabs(kw - kc) * dt + 4 * u * (kc + kw) + 4 * u * mixv;
+    Vec R = add(scale(p.L, -1), scale(p.N, 2 * ndl));
+    const double x = dot(R, p.V), dx = std::sqrt(3.0) * 10 * u + 3 * u, n = 60;
+    const double xm = std::max(x + dx, 0.0);
+    const double e_lobe = n * dx * std::pow(xm, n - 1) + 2 * u * std::pow(xm, n);
+    return d_mix + e_lobe + 2 * u * (mixv + std::pow(xm, n));
+}
+
+// toon (bands 3, highlight_size 0.04, rim_width 0.25; one light of colour 1, no ambient): piecewise
+// constant in N·L, N·H and V·N, so away from its thresholds (where the two policies may rightly pick
+// different bands) only the final mix and sums round: a few u of the colour.
+double toon_bound(const Point& p) {
+    auto near = [](double x, double threshold, double dx) { return std::fabs(x - threshold) <= dx + u; };
+    const double ndl = std::clamp(dot(p.N, p.L), 0.0, 1.0), dn = 3 * u;
+    for (int i = 0; i <= 3; ++i)
+        if (near(ndl, double(float(i) / 3.0f), dn)) return INFINITY;
+    const double eH = eH_of(p);
+    if (!std::isfinite(eH)) return INFINITY;
+    Vec s = add(p.L, p.V);
+    const double ndh = dot(p.N, scale(s, 1 / len(s)));
+    if (near(ndh, double(1.0f - 0.04f), std::sqrt(3.0) * eH + 3 * u)) return INFINITY;
+    const double edge = 1 - std::clamp(dot(p.V, p.N), 0.0, 1.0);
+    if (near(edge, double(1.0f - 0.25f), 4 * u) || near(edge, double(1.0f - 1.25f * 0.25f), 4 * u))
+        return INFINITY;
+    return 8 * u * 3.0; // the colour is below 3 (base + highlight + rim)
+}
+
 Vec perpendicular(Vec N) {
     Vec a = std::fabs(N.x) < 0.9 ? Vec{1, 0, 0} : Vec{0, 1, 0};
     Vec t = add(a, scale(N, -dot(a, N)));
@@ -326,6 +363,14 @@ TEST(FloatVsDouble, ExampleMaterialsAndPhongClassicStayWithinTheirDerivedBounds)
         {"phong_classic",
          {vec(0.1, 0.1, 0.1), vec(0.7, 0.7, 0.7), vec(0.5, 0.5, 0.5), Constant::f(32)},
          phong_classic_bound},
+        {"gooch",
+         {vec(0.6, 0.6, 0.6), vec(0, 0, 0.55), vec(0.45, 0.45, 0), Constant::f(0.25), Constant::f(0.5),
+          Constant::f(60), Constant::f(0.2)},
+         gooch_bound},
+        {"toon",
+         {vec(0.25, 0.55, 0.95), vec(0.05, 0.08, 0.25), Constant::i(3), vec(1, 1, 1), Constant::f(0.04),
+          vec(0.9, 0.95, 1.0), Constant::f(0.25)},
+         toon_bound},
     };
     const auto points = inputs(3000);
     for (const ExampleCase& ec : cases) {
@@ -362,7 +407,9 @@ TEST(FloatVsDouble, ExampleMaterialsAndPhongClassicStayWithinTheirDerivedBounds)
             ++checked;
         }
         EXPECT_GT(checked, 5000) << name;
-        EXPECT_GT(worst, 1e-3) << name; // not vacuous
+        if (name != "toon") { // not vacuous (toon: piecewise constant)
+            EXPECT_GT(worst, 1e-3) << name;
+        }
         RecordProperty(name, std::to_string(worst));
     }
 }
