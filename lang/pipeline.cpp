@@ -20,6 +20,14 @@ void run_or_throw(Module& m, const std::vector<std::string>& names, std::vector<
         throw std::runtime_error("internal error: " + err);
 }
 
+// "lobe", or "cosine (the material declares no sample_brdf)" where lobe falls back
+std::string env_scheme_text(const Module& m, EnvScheme asked) {
+    const EnvScheme used = effective_env_scheme(m, asked);
+    std::string s(env_scheme_name(used));
+    if (used != asked) s += " (the material declares no sample_brdf)";
+    return s;
+}
+
 } // namespace
 
 PreparedModule prepare_material(Module m, const PipelineOptions& opts) {
@@ -27,12 +35,14 @@ PreparedModule prepare_material(Module m, const PipelineOptions& opts) {
     m.math = opts.math;
     if (m.form == MaterialForm::Brdf) {
         const ReflectionOptions& r = opts.reflection;
+        const std::string scheme = env_scheme_text(m, r.env_scheme);
         m = wrap_brdf(m, r);
         out.explain.push_back(
             std::string("reflection equation: ") + (r.lights ? "direct lights" : "no direct lights") +
             (r.ambient ? ", ambient" : ", no ambient") +
-            (r.env_samples > 0 ? ", environment integral (" + std::to_string(r.env_samples) + " directions)"
-                               : ", no environment integral"));
+            (r.env_samples > 0
+                 ? ", environment integral (" + std::to_string(r.env_samples) + " directions, " + scheme + ")"
+                 : ", no environment integral"));
     }
     run_or_throw(m, {"inline"});
     {
