@@ -59,6 +59,22 @@ TEST(CpuVsGl, EveryExampleSceneInTheFastPolicy) {
     every_example_scene(MathPolicy::Fast);
 }
 
+// Every environment scheme on both back ends: the integer generators (Park-Miller, the radical
+// inverse, the lattice's fixed point) and the sampling functions must run alike in GLSL.
+TEST(CpuVsGl, EveryEnvironmentScheme) {
+    Scene scene =
+        load_scene(std::filesystem::path(LOBE_SOURCE_DIR) / "examples" / "scenes" / "glossy_sky.json");
+    for (const std::string& name : env_scheme_list()) {
+        SCOPED_TRACE(name);
+        scene.quality.env_scheme = *env_scheme_from_name(name);
+        RenderOptions o;
+        o.width = 96;
+        o.height = 72;
+        o.env_samples = 37; // not a power of two nor a square: the stratified grid is 1 x 37
+        expect_same_picture(scene, "glossy_sky.json", o);
+    }
+}
+
 std::string test_scene(const std::string& material, const std::string& params = "{}",
                        const std::string& shading = "phong") {
     return R"({ "image": { "width": 128, "height": 96, "samples": 4, "background": [0.1, 0.1, 0.1] },
