@@ -21,7 +21,7 @@ namespace {
 struct CompileArgs {
     std::string file, target = "glsl450", material, form = "library", out, spirv, shading = "phong";
     int env_samples = -1;   // unset: the scene's, else the CPU renderer's default (Quality in scene.h)
-    std::string env_scheme; // unset: the scene's, else cosine
+    std::string env_scheme; // unset: the scene's, else kDefaultEnvScheme
     std::string math;       // unset: the scene's, else exact
     bool no_validate = false;
     std::string scene; // specialize the program to this scene (as `lobe render` does)
@@ -240,7 +240,7 @@ void add_compile_command(CLI::App& app, const CommonOptions& common, int& exit_c
         ->check(CLI::IsMember({"exact", "fast"}));
     cmd->add_option("--env-scheme", a.env_scheme,
                     "program form, brdf materials: how those directions are chosen (docs/accuracy.md; "
-                    "default: the scene's, else cosine)")
+                    "default: the scene's, else lobe)")
         ->check(CLI::IsMember(env_scheme_list()));
     cmd->add_flag("--no-validate", a.no_validate, "write the GLSL without validating it (debugging only)");
     cmd->add_option("--scene", a.scene,
