@@ -7,6 +7,7 @@ add_library(lobe_scene STATIC
   light.cpp
   mesh.cpp
   normals.cpp
+  obj_check.cpp
   obj_loader.cpp
   primitives.cpp
   quality_preset.cpp

@@ -1,9 +1,12 @@
 #include "runtime/scene/obj_loader.h"
 
 #include "runtime/scene/normals.h"
+#include "runtime/scene/obj_check.h"
 #include "runtime/scene/scene_error.h"
 
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <map>
 #include <tiny_obj_loader.h>
 #include <tuple>
@@ -19,7 +22,11 @@ Mesh load_obj(const std::filesystem::path& path) {
     auto fail = [&](const std::string& what) -> SceneError {
         return SceneError(path.string() + ": error: " + what);
     };
-    if (!reader.ParseFromFile(path.string(), config)) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw fail("cannot open the OBJ file");
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    check_obj_text(text, path); // what tinyobjloader would let through silently (obj_check.h)
+    if (!reader.ParseFromString(text, "", config)) {
         std::string err = reader.Error();
         while (!err.empty() && (err.back() == '\n' || err.back() == '\r')) err.pop_back();
         throw fail(err.empty() ? "cannot read OBJ file" : err);

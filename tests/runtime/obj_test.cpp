@@ -97,5 +97,48 @@ TEST(Obj, Errors) {
     EXPECT_THROW(load_obj(p), SceneError);
 }
 
+// What tinyobjloader reads silently (nan and inf as numbers, 1e400 as inf, an index of 10^20 wrapped
+// to a valid one) is an error with the line and column, whatever the line endings.
+std::string obj_error(const std::string& text) {
+    fs::path p = write_temp("check.obj", text);
+    try {
+        load_obj(p);
+    } catch (const SceneError& e) {
+        const std::string what = e.what();
+        return what.substr(what.find("check.obj:") + 10); // LINE:COL: error: ...
+    }
+    return "no error";
+}
+
+TEST(Obj, NonFiniteCoordinatesAndWildIndicesAreErrorsWithTheirLine) {
+    const std::string tri = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+    EXPECT_EQ(obj_error(tri + "f 1 2 3\n"), "no error");
+    EXPECT_EQ(obj_error("v 0 nan 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"),
+              "1:5: error: vertex data 'nan' is not a finite float (in 'v')");
+    EXPECT_EQ(obj_error(tri + "vn 0 0 inf\nf 1//1 2//1 3//1\n"),
+              "4:8: error: vertex data 'inf' is not a finite float (in 'vn')");
+    EXPECT_EQ(obj_error("v 0 0 0\nv 1e400 0 0\nv 0 1 0\nf 1 2 3\n"),
+              "2:3: error: vertex data '1e400' is not a finite float (in 'v')");
+    EXPECT_EQ(obj_error("v 0 0 0\nv 1e39 0 0\nv 0 1 0\nf 1 2 3\n"), // finite in double, not in float
+              "2:3: error: vertex data '1e39' is not a finite float (in 'v')");
+    EXPECT_EQ(obj_error("v 0 0 zero\n"), "1:7: error: 'zero' is not a number (in 'v')");
+    EXPECT_EQ(obj_error(tri + "f 1 2 100000000000000000000\n"),
+              "4:7: error: '100000000000000000000' is not an index");
+    EXPECT_EQ(obj_error(tri + "f 1 2 4\n"),
+              "4:7: error: vertex index 4 is outside 1..3 (the file defines 3 vertices)");
+    EXPECT_EQ(obj_error(tri + "f -1 -2 -4\n"),
+              "4:9: error: vertex index -4 reaches back past the 3 vertices defined so far");
+    EXPECT_EQ(
+        obj_error(tri + "vt 0 0\nf 1/2 2/1 3/1\n"),
+        "5:3: error: texture coordinate index 2 is outside 1..1 (the file defines 1 texture coordinates)");
+    // CR-only and CRLF line endings count lines as LF does
+    EXPECT_EQ(obj_error("v 0 0 0\rv nan 0 0\rv 0 1 0\rf 1 2 3\r"),
+              "2:3: error: vertex data 'nan' is not a finite float (in 'v')");
+    EXPECT_EQ(obj_error("v 0 0 0\r\nv 0 0 0\r\nv 0 inf 0\r\n"),
+              "3:5: error: vertex data 'inf' is not a finite float (in 'v')");
+    // comments are skipped
+    EXPECT_EQ(obj_error(tri + "# nan inf 1e400\nf 1 2 3\n"), "no error");
+}
+
 } // namespace
 } // namespace lobe
