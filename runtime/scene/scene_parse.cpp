@@ -6,6 +6,7 @@
 #include <cctype>
 #include <cmath>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 namespace lobe {
@@ -265,16 +266,79 @@ std::string strip_nlohmann_prefix(std::string msg) {
     return bracket == std::string::npos ? msg : msg.substr(bracket + 2);
 }
 
+// JSON keeps the last of two equal keys in an object; a scene that says a thing twice is an error
+// (the first value would be dropped without a word). nlohmann reports keys through its parser
+// callback, with no position: the error names the object by its JSON pointer.
+class DuplicateKeyCheck {
+  public:
+    explicit DuplicateKeyCheck(std::string name) : name_(std::move(name)) {}
+    bool operator()(int, nlohmann::json::parse_event_t event, nlohmann::json& parsed) {
+        using E = nlohmann::json::parse_event_t;
+        switch (event) {
+        case E::object_start: frames_.push_back({true}); break;
+        case E::array_start: frames_.push_back({false}); break;
+        case E::object_end:
+        case E::array_end:
+            frames_.pop_back();
+            element_done();
+            break;
+        case E::key: {
+            Frame& f = frames_.back();
+            const std::string key = parsed.get<std::string>();
+            if (!f.keys.insert(key).second)
+                throw SceneError(name_ + ": error: " + pointer() + ": duplicate key '" + key +
+                                 "' (JSON would keep only the last; write it once)");
+            f.key = key;
+            break;
+        }
+        case E::value: element_done(); break;
+        }
+        return true;
+    }
+
+  private:
+    struct Frame {
+        bool object;
+        std::set<std::string> keys{};
+        std::string key{};
+        size_t index = 0;
+    };
+    void element_done() {
+        if (!frames_.empty() && !frames_.back().object) ++frames_.back().index;
+    }
+    std::string pointer() const { // of the innermost object (RFC 6901 escapes)
+        std::string p;
+        for (size_t i = 0; i + 1 < frames_.size(); ++i) {
+            std::string c = frames_[i].object ? frames_[i].key : std::to_string(frames_[i].index);
+            std::string esc;
+            for (char ch : c) esc += ch == '~' ? "~0" : ch == '/' ? "~1" : std::string(1, ch);
+            p += "/" + esc;
+        }
+        return p.empty() ? "/" : p;
+    }
+    std::string name_;
+    std::vector<Frame> frames_;
+};
+
 } // namespace
 
 Scene parse_scene(std::string_view text, fs::path dir, std::string_view name_view) {
     std::string name(name_view);
     nlohmann::json doc;
     try {
-        doc = nlohmann::json::parse(text.begin(), text.end(), nullptr, true, /*ignore_comments=*/true);
+        doc = nlohmann::json::parse(text.begin(), text.end(), DuplicateKeyCheck(name), true,
+                                    /*ignore_comments=*/true);
     } catch (const nlohmann::json::parse_error& e) {
         throw SceneError(name + ":" + location_of(text, e.byte) +
                          ": error: " + strip_nlohmann_prefix(e.what()));
+    } catch (const nlohmann::json::out_of_range& e) {
+        // "number overflow parsing '1e400'": no position from nlohmann, so find the number's text
+        std::string msg = strip_nlohmann_prefix(e.what()), where;
+        const size_t a = msg.find('\''), b = a == std::string::npos ? a : msg.find('\'', a + 1);
+        if (b != std::string::npos)
+            if (size_t at = text.find(msg.substr(a + 1, b - a - 1)); at != std::string_view::npos)
+                where = ":" + location_of(text, at + 1);
+        throw SceneError(name + where + ": error: " + msg + " (beyond the range of a double)");
     }
     Scene scene;
     scene.dir = fs::absolute(dir.empty() ? fs::current_path() : dir).lexically_normal();

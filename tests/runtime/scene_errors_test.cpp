@@ -30,6 +30,34 @@ TEST(SceneErrors, BaseSceneIsValid) {
     EXPECT_EQ(error_of(test::base_scene()), "(no error)");
 }
 
+// JSON would keep the last of two equal keys and drop the first without a word: an error naming the
+// object; a number beyond double's range is an error at its line and column, not an internal error.
+TEST(SceneErrors, DuplicateKeysAndOverflowingNumbers) {
+    const std::string head = R"({ "camera": {"eye": [0, 0, 3], "target": [0, 0, 0]},
+  "objects": [{"mesh": "sphere"}],
+  "lights": [{"type": "point", "position": [1, 1, 1]}, )";
+    EXPECT_EQ(
+        error_of_text(head + R"({"type": "directional", "intensity": 2, "intensity": 3}] })"),
+        "scene.json: error: /lights/1: duplicate key 'intensity' (JSON would keep only the last; write it "
+        "once)");
+    EXPECT_EQ(error_of_text(R"({ "camera": {"eye": [0, 0, 3]}, "camera": {"eye": [0, 0, 4]} })"),
+              "scene.json: error: /: duplicate key 'camera' (JSON would keep only the last; write it once)");
+    EXPECT_EQ(error_of_text(R"({ "materials": {"a/b~": {"shader": "lambert", "shader": "phong"}} })"),
+              "scene.json: error: /materials/a~1b~0: duplicate key 'shader' (JSON would keep only the last; "
+              "write it once)");
+    // a top-level key given again after a nested array
+    EXPECT_EQ(error_of_text(head +
+                            R"({"type": "directional", "intensity": 2}], "objects": [{"mesh": "sphere"}] })"),
+              "scene.json: error: /: duplicate key 'objects' (JSON would keep only the last; write it once)");
+    // equal keys in sibling objects ("type" in both lights) are fine; this scene's fault is elsewhere
+    EXPECT_EQ(error_of_text(head + R"({"type": "point", "position": [2, 2, 2], "intensity": 2}] })")
+                  .find("duplicate"),
+              std::string::npos);
+    EXPECT_EQ(error_of_text(R"({ "camera": {"eye": [0, 0, 3], "target": [0, 0, 0]},
+  "objects": [{"mesh": "sphere"}], "lights": [{"type": "directional", "intensity": 1e400}] })"),
+              "scene.json:2:84: error: number overflow parsing '1e400' (beyond the range of a double)");
+}
+
 TEST(SceneErrors, UnknownKeysNameTheirPath) {
     json j = test::base_scene();
     j["objects"][1]["transform"] = {{"translat", {0, 0, 0}}};
