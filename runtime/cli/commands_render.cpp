@@ -1,6 +1,7 @@
 // lobe render: draw a scene with the CPU renderer and write the image.
 #include <CLI/CLI.hpp>
 #include <atomic>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <unistd.h>
@@ -29,10 +30,11 @@ void add_render_command(CLI::App& app, const CommonOptions& common, int& exit_co
     cmd->add_option("--samples,--spp", samples, "samples per pixel (a perfect square: 1, 4, 9, 16, ...)")
         ->check(CLI::Range(1, 256));
     cmd->add_option("--threads", threads,
-                    "worker threads (default: all cores); the image does not depend on it")
-        ->check(CLI::NonNegativeNumber);
-    cmd->add_option("--width", width, "image width (overrides the scene)")->check(CLI::PositiveNumber);
-    cmd->add_option("--height", height, "image height (overrides the scene)")->check(CLI::PositiveNumber);
+                    "worker threads (default: all cores, at most 256); the image does not depend on it")
+        ->check(CLI::Range(0, 256));
+    // the scene's own limits (docs/scene.md): width, height and width x sqrt(samples) <= 16384
+    cmd->add_option("--width", width, "image width (overrides the scene)")->check(CLI::Range(1, 16384));
+    cmd->add_option("--height", height, "image height (overrides the scene)")->check(CLI::Range(1, 16384));
     cmd->add_option("--env-samples", env_samples,
                     "directions for an environment light's integral (overrides the scene; default 64)")
         ->check(CLI::Range(1, 65536));
@@ -75,6 +77,17 @@ void add_render_command(CLI::App& app, const CommonOptions& common, int& exit_co
             if (samples > 0) opts.samples = samples;
             if (width > 0) opts.width = width;
             if (height > 0) opts.height = height;
+            {
+                const int w = opts.width.value_or(scene.image.width),
+                          h = opts.height.value_or(scene.image.height);
+                const int k = static_cast<int>(
+                    std::lround(std::sqrt(double(opts.samples.value_or(scene.image.samples)))));
+                if (std::max(w, h) * k > 16384)
+                    throw std::runtime_error("the image size " + std::to_string(w) + "x" + std::to_string(h) +
+                                             " at " + std::to_string(k * k) +
+                                             " samples per pixel is beyond the limit: width, height "
+                                             "x sqrt(samples) <= 16384 (docs/scene.md)");
+            }
             opts.threads = threads;
             if (env_samples > 0) opts.env_samples = env_samples;
             if (!math.empty()) opts.math = policy_from_name(math);
