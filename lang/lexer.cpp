@@ -58,7 +58,7 @@ struct Lexer {
             } else if (c == '/' && peek(1) == '/') {
                 uint32_t b = i;
                 i += 2;
-                while (i < src.size() && src[i] != '\n') ++i;
+                while (i < src.size() && src[i] != '\n' && src[i] != '\r') ++i; // CR-only files too
                 std::string text = src.substr(b + 2, i - b - 2);
                 size_t s = text.find_first_not_of(" \t/");
                 size_t e = text.find_last_not_of(" \t\r");
@@ -119,7 +119,7 @@ struct Lexer {
 
     void string_lit() {
         uint32_t b = i++;
-        while (i < src.size() && src[i] != '"' && src[i] != '\n') {
+        while (i < src.size() && src[i] != '"' && src[i] != '\n' && src[i] != '\r') {
             if (src[i] == '\\' && i + 1 < src.size()) ++i;
             ++i;
         }
@@ -176,7 +176,7 @@ struct Lexer {
             } else if (c == '"') {
                 string_lit();
             } else if (c == '#') {
-                while (i < src.size() && src[i] != '\n') ++i;
+                while (i < src.size() && src[i] != '\n' && src[i] != '\r') ++i; // CR-only files too
                 diags.error({file, b, i}, "preprocessor directives are not supported in lobe");
             } else if (!punct()) {
                 ++i;

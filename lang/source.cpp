@@ -10,8 +10,10 @@ SourceManager::SourceManager() {
 
 uint32_t SourceManager::add(std::string name, std::string text) {
     SourceFile f{std::move(name), std::move(text), {0}};
+    // lines end with \n, \r\n or a lone \r (classic Mac files): each of the three is one break
     for (uint32_t i = 0; i < f.text.size(); ++i)
-        if (f.text[i] == '\n') f.line_starts.push_back(i + 1);
+        if (f.text[i] == '\n' || (f.text[i] == '\r' && (i + 1 == f.text.size() || f.text[i + 1] != '\n')))
+            f.line_starts.push_back(i + 1);
     files_.push_back(std::move(f));
     return static_cast<uint32_t>(files_.size() - 1);
 }

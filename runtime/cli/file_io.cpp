@@ -22,9 +22,18 @@ std::optional<std::string> read_file(const std::string& path, std::string* error
         *error = path + ": " + std::strerror(errno);
         return std::nullopt;
     }
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
+    // read in blocks up to the limit: a device such as /dev/zero never ends
+    std::string text;
+    char block[1 << 16];
+    while (in.read(block, sizeof block) || in.gcount() > 0) {
+        text.append(block, static_cast<size_t>(in.gcount()));
+        if (text.size() > kMaxSourceBytes) {
+            *error = path + ": larger than " + std::to_string(kMaxSourceBytes >> 20) +
+                     " MiB, the most lobe reads from one source file";
+            return std::nullopt;
+        }
+    }
+    return text;
 }
 
 bool write_file_atomic(const std::string& path, const std::string& content, std::string* error) {

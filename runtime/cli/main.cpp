@@ -1,5 +1,6 @@
 // lobe: shading-language compiler and renderer. Subcommands are registered by commands_*.cpp.
 #include <CLI/CLI.hpp>
+#include <cstdio>
 #include <iostream>
 #include <unistd.h>
 
@@ -31,6 +32,12 @@ int main(int argc, char** argv) {
     } catch (const std::exception& e) {
         std::cerr << "lobe: internal error: " << e.what() << "\n";
         return lobe::kExitInternal;
+    }
+    // what went to standard output must have arrived (a full disk, /dev/full, a closed pipe)
+    std::cout.flush();
+    if (!std::cout || std::fflush(stdout) != 0) {
+        std::cerr << "lobe: error: writing to standard output failed\n";
+        return exit_code == lobe::kExitOk ? lobe::kExitErrors : exit_code;
     }
     return exit_code;
 }

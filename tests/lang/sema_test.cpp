@@ -96,4 +96,26 @@ TEST(Sema, StdlibChecksClean) {
 }
 
 } // namespace
+// Lines end with \n, \r\n or a lone \r (classic Mac files): diagnostics give the same line, column
+// and source line for all three, and a // comment ends at any of them.
+TEST(Diagnostics, EveryLineEndingCountsLines) {
+    const std::vector<std::string> lines = {"material m {",
+                                            "    param color kd = color(0.5); // the albedo",
+                                            "    color brdf(vec3 L, vec3 V, vec3 N) {",
+                                            "        return kd * undefined_name;",
+                                            "    }",
+                                            "}"};
+    std::string first;
+    for (const std::string eol : {"\n", "\r\n", "\r"}) {
+        std::string src;
+        for (const auto& l : lines) src += l + eol;
+        const std::string d = test::diagnostics_of(src);
+        EXPECT_NE(d.find("test.lobe:4:21: error:"), std::string::npos) << d;
+        EXPECT_NE(d.find("        return kd * undefined_name;\n"), std::string::npos) << d;
+        EXPECT_EQ(d.find('\r'), std::string::npos) << d;
+        if (first.empty()) first = d;
+        EXPECT_EQ(d, first); // the very same report
+    }
+}
+
 } // namespace lobe
