@@ -1,5 +1,6 @@
 // lobe compile: a material as GLSL (docs/glsl.md). Every shader is validated with glslang before it is
 // written; a rejection is an internal compiler error (exit 3) that prints glslang's log and the shader.
+#include <cstdio>
 #include <CLI/CLI.hpp>
 #include <filesystem>
 #include <iostream>
@@ -176,6 +177,9 @@ int run_compile(const CompileArgs& a, const CommonOptions& common) {
         }
     }
     if (!a.spirv.empty()) {
+        // both stages are compiled and checked before either is written, and a failed write removes
+        // what this run wrote before it: the pair is written whole or not at all
+        std::vector<std::pair<std::string, std::string>> files; // path, bytes
         for (const Output& o : outputs) {
             const std::string path = spirv_path(a.spirv, o.stage);
             glsl::SpirvResult spv = glsl::to_spirv(o.text, o.stage, *target, path);
@@ -187,11 +191,14 @@ int run_compile(const CompileArgs& a, const CommonOptions& common) {
                           << glsl::with_line_numbers(o.text);
                 return kExitInternal;
             }
-            std::string bytes(reinterpret_cast<const char*>(spv.words.data()),
-                              spv.words.size() * sizeof(uint32_t));
+            files.emplace_back(path, std::string(reinterpret_cast<const char*>(spv.words.data()),
+                                                 spv.words.size() * sizeof(uint32_t)));
+        }
+        for (size_t i = 0; i < files.size(); ++i) {
             std::string err;
-            if (!write_file_atomic(path, bytes, &err)) {
+            if (!write_file_atomic(files[i].first, files[i].second, &err)) {
                 std::cerr << "lobe: error: " << err << "\n";
+                for (size_t k = 0; k < i; ++k) std::remove(files[k].first.c_str());
                 return kExitErrors;
             }
         }
