@@ -57,6 +57,7 @@ struct Expr {
     long long ival = 0; // IntLit
     bool bval = false;  // BoolLit
     std::vector<std::unique_ptr<Expr>> args;
+    int depth = 1; // height of the tree below and including this node (parser limit, docs/limits.md)
 
     // ---- sema results ----
     Type type = Type::Error;

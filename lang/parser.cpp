@@ -219,6 +219,7 @@ StmtPtr Parser::make(StmtKind k, Span s) {
 }
 
 StmtPtr Parser::block() {
+    Nesting guard(*this, cur().span);
     Span open = expect(Tok::LBrace, "to open a block").span;
     auto b = make(StmtKind::Block, open);
     while (!at(Tok::RBrace) && !at(Tok::Eof) && !diags_.too_many()) {
@@ -253,6 +254,7 @@ StmtPtr Parser::block() {
 }
 
 StmtPtr Parser::statement() {
+    Nesting guard(*this, cur().span); // if/for/while bodies nest statements without blocks
     switch (cur().kind) {
     case Tok::LBrace: return block();
     case Tok::Semi: return make(StmtKind::Empty, advance().span);

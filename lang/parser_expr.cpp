@@ -40,6 +40,7 @@ ExprPtr Parser::make_expr(ExprKind k, Span s) {
 }
 
 ExprPtr Parser::expression(int min_prec) {
+    Nesting guard(*this, cur().span);
     ExprPtr lhs = unary();
     for (;;) {
         Tok t = cur().kind;
@@ -53,6 +54,7 @@ ExprPtr Parser::expression(int min_prec) {
             e->args.push_back(std::move(lhs));
             e->args.push_back(std::move(a));
             e->args.push_back(std::move(b));
+            finish(*e);
             lhs = std::move(e);
             continue;
         }
@@ -65,6 +67,7 @@ ExprPtr Parser::expression(int min_prec) {
         e->name_span = op.span;
         e->args.push_back(std::move(lhs));
         e->args.push_back(std::move(rhs));
+        finish(*e);
         lhs = std::move(e);
     }
     return lhs;
@@ -72,11 +75,13 @@ ExprPtr Parser::expression(int min_prec) {
 
 ExprPtr Parser::unary() {
     if (at(Tok::Minus) || at(Tok::Plus) || at(Tok::Bang)) {
+        Nesting guard(*this, cur().span);
         Token op = advance();
         ExprPtr operand = unary();
         auto e = make_expr(ExprKind::Unary, Span::join(op.span, operand->span));
         e->op = op.kind;
         e->args.push_back(std::move(operand));
+        finish(*e);
         return e;
     }
     if (at(Tok::PlusPlus) || at(Tok::MinusMinus))
@@ -95,6 +100,7 @@ ExprPtr Parser::postfix(ExprPtr e) {
             m->name = std::string(text(f));
             m->name_span = f.span;
             m->args.push_back(std::move(e));
+            finish(*m);
             e = std::move(m);
         } else if (at(Tok::LBracket)) {
             advance();
@@ -103,6 +109,7 @@ ExprPtr Parser::postfix(ExprPtr e) {
             auto ix = make_expr(ExprKind::Index, Span::join(e->span, close));
             ix->args.push_back(std::move(e));
             ix->args.push_back(std::move(idx));
+            finish(*ix);
             e = std::move(ix);
         } else if (at(Tok::LParen)) {
             fail(cur().span, "only named functions can be called");
@@ -196,6 +203,7 @@ ExprPtr Parser::name_or_call() {
         fail(after_prev(), "expected ',' between the arguments of '" + e->name + "'");
     Span close = expect(Tok::RParen, "to close the argument list").span;
     e->span = Span::join(t.span, close);
+    finish(*e);
     return e;
 }
 

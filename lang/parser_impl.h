@@ -13,6 +13,10 @@ namespace lobe::parser_detail {
 
 struct ParseError {}; // thrown to unwind to the nearest synchronization point
 
+// The deepest nesting of blocks, statements and expressions, and the tallest expression tree
+// (`a + b + ...` chains count one level per operator): far beyond real code, well within the stack.
+inline constexpr int kMaxNesting = 1024;
+
 class Parser {
   public:
     Parser(const SourceManager& sm, uint32_t file, Diagnostics& diags, bool is_stdlib)
@@ -199,6 +203,31 @@ class Parser {
     StmtPtr while_stmt();
     StmtPtr do_while_stmt();
 
+    // ---- nesting limits (docs/limits.md): the parser, sema and lowering recurse over the tree ----
+    // The recursion of the parser itself: blocks, statements, (sub)expressions, unary operators.
+    struct Nesting {
+        Parser& p;
+        explicit Nesting(Parser& parser, Span at) : p(parser) {
+            if (++p.nesting_ > kMaxNesting) p.too_deep(at, "code");
+        }
+        ~Nesting() { --p.nesting_; }
+    };
+    // Sets e's height from its operands; an expression taller than kMaxNesting is an error.
+    void finish(Expr& e) {
+        int d = 1;
+        for (const auto& a : e.args) d = std::max(d, a->depth + 1);
+        e.depth = d;
+        if (d > kMaxNesting) too_deep(e.span, "expression");
+    }
+    [[noreturn]] void too_deep(Span at, const char* what) {
+        if (!depth_reported_) { // one report: every enclosing construct is too deep as well
+            depth_reported_ = true;
+            diags_.error(at, std::string(what) + " nested more than " + std::to_string(kMaxNesting) +
+                                 " levels deep (docs/limits.md)");
+        }
+        throw ParseError{};
+    }
+
     // ---- expressions (Pratt) ----
     ExprPtr make_expr(ExprKind k, Span s);
     ExprPtr expression(int min_prec = 0);
@@ -218,6 +247,8 @@ class Parser {
         ~size_t{0};             // a missing '}' before the definition at this token was reported
     bool recovered_ = false;    // var_decl skipped to the end of its statement after an error
     uint32_t stmt_begin_ = ~0u; // where the current simple statement starts (for `i++;`)
+    int nesting_ = 0;
+    bool depth_reported_ = false;
 };
 
 } // namespace lobe::parser_detail

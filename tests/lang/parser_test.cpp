@@ -1,4 +1,5 @@
 #include "lang/parser.h"
+#include "tests/lang/test_util.h"
 
 #include <gtest/gtest.h>
 
@@ -121,4 +122,39 @@ TEST(Parser, MissingSemicolonPointsAfterThePreviousToken) {
 }
 
 } // namespace
+// Deep nesting is an error, not a stack overflow (docs/limits.md): parentheses, unary operators,
+// blocks, calls, statements without blocks, swizzle chains and long operator chains, each 20000+
+// deep, give one error and no crash; code just inside the limit compiles.
+TEST(Parser, NestingBeyondTheLimitIsOneError) {
+    auto repeat = [](const std::string& s, int n) {
+        std::string out;
+        for (int i = 0; i < n; ++i) out += s;
+        return out;
+    };
+    const std::string head = "material m { color surface() { float x = 1.0; vec3 v = vec3(1.0); ";
+    const std::vector<std::pair<std::string, std::string>> cases = {
+        {"parentheses", "return color(" + repeat("(", 20000) + "x" + repeat(")", 20000) + "); } }"},
+        {"unary operators", "return color(" + repeat("- ", 30000) + "x); } }"},
+        {"blocks", repeat("{", 20000) + repeat("}", 20000) + " return color(x); } }"},
+        {"calls", "return color(" + repeat("abs(", 20000) + "x" + repeat(")", 20000) + "); } }"},
+        {"if statements", repeat("if (x > 0.0) ", 20000) + "x = 2.0; return color(x); } }"},
+        {"swizzles", "return color(v" + repeat(".xyz", 20000) + "); } }"},
+        {"a + chain", "return color(x" + repeat(" + x", 50000) + "); } }"},
+    };
+    for (const auto& [what, body] : cases) {
+        const std::string d = test::diagnostics_of(head + body);
+        EXPECT_NE(d.find("nested more than 1024 levels deep (docs/limits.md)"), std::string::npos)
+            << what << ": " << d.substr(0, 300);
+        size_t errors = 0;
+        for (size_t at = d.find(": error: "); at != std::string::npos; at = d.find(": error: ", at + 1))
+            ++errors;
+        EXPECT_EQ(errors, 1u) << what << ": " << d.substr(0, 600);
+    }
+    // within the limit: 300 parentheses and a 500-term sum compile
+    EXPECT_EQ(
+        test::diagnostics_of(head + "return color(" + repeat("(", 300) + "x" + repeat(")", 300) + "); } }"),
+        "");
+    EXPECT_EQ(test::diagnostics_of(head + "return color(x" + repeat(" + x", 500) + "); } }"), "");
+}
+
 } // namespace lobe
