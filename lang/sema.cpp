@@ -166,6 +166,7 @@ void Sema::run() {
         for (auto& m : u.materials) check_material(*m);
     }
     check_call_graph();
+    if (!diags_.has_errors()) check_inline_budget(); // needs a sound, recursion-free call graph
 }
 
 void Sema::check_material(MaterialDecl& m) {
@@ -637,6 +638,83 @@ bool Sema::check_lvalue(Expr& e, const char* what) {
         return false;
     default: diags_.error(e.span, std::string("cannot ") + what + " '" + n + "'"); return false;
     }
+}
+
+namespace {
+
+using Size = unsigned long long;
+Size add_sat(Size a, Size b) {
+    return a > kMaxInlinedNodes * 4 - b ? kMaxInlinedNodes * 4 : a + b;
+}
+
+// Nodes of one function's own code; calls to user functions are returned in `calls` (one entry
+// per call site), to be replaced by the callee's inlined size.
+struct NodeCount {
+    Size nodes = 0;
+    std::vector<const FuncDecl*> calls;
+    void expr(const Expr* e) {
+        if (!e) return;
+        ++nodes;
+        if (e->kind == ExprKind::Call && e->ref == RefKind::UserFunc && e->func) calls.push_back(e->func);
+        for (const auto& a : e->args) expr(a.get());
+    }
+    void stmt(const Stmt* s) {
+        if (!s) return;
+        ++nodes;
+        for (const auto& b : s->body) stmt(b.get());
+        for (const auto& v : s->vars) expr(v->init.get());
+        expr(s->target.get());
+        expr(s->value.get());
+        stmt(s->then_s.get());
+        stmt(s->else_s.get());
+        stmt(s->init.get());
+        stmt(s->step.get());
+        stmt(s->loop_body.get());
+    }
+};
+
+} // namespace
+
+// The inline pass copies every callee into its caller, so a function's inlined size is its own
+// nodes plus, per call site, the callee's inlined size: exponential for functions that call the
+// next one twice. It is bounded here, before any pass runs (docs/limits.md).
+void Sema::check_inline_budget() {
+    std::map<const FuncDecl*, Size> inlined;
+    std::map<const FuncDecl*, NodeCount> own;
+    std::function<Size(const FuncDecl*)> size_of = [&](const FuncDecl* f) -> Size {
+        if (auto it = inlined.find(f); it != inlined.end()) return it->second;
+        NodeCount& n = own[f];
+        n.stmt(f->body.get());
+        Size s = n.nodes;
+        for (const FuncDecl* g : n.calls) s = add_sat(s, size_of(g));
+        return inlined[f] = s;
+    };
+    for (auto& [name, m] : prog_.materials)
+        for (auto& f : m->funcs) {
+            if (f->name != "brdf" && f->name != "surface" && f->name != "sample_brdf" &&
+                f->name != "pdf_brdf")
+                continue;
+            const Size s = size_of(f.get());
+            if (s <= kMaxInlinedNodes) continue;
+            // the callee that contributes most, to say where the growth comes from
+            const FuncDecl* worst = nullptr;
+            Size worst_size = 0;
+            for (const FuncDecl* g : own[f.get()].calls)
+                if (inlined[g] > worst_size) worst = g, worst_size = inlined[g];
+            Diagnostic& d =
+                diags_.error(f->name_span, "'" + f->name + "' would grow to " +
+                                               (s >= kMaxInlinedNodes * 4
+                                                    ? "more than " + std::to_string(kMaxInlinedNodes * 4)
+                                                    : std::to_string(s)) +
+                                               " nodes once its calls are inlined, beyond the limit of " +
+                                               std::to_string(kMaxInlinedNodes) + " (docs/limits.md)");
+            if (worst)
+                Diagnostics::note(d, call_site(*f, worst),
+                                  "the call to '" + worst->name + "' alone inlines " +
+                                      (worst_size >= kMaxInlinedNodes * 4 ? "more than " : "") +
+                                      std::to_string(worst_size) +
+                                      " nodes (a function that calls another twice doubles its size)");
+        }
 }
 
 // Recursion is forbidden (as in GLSL); brdf must not reach light loops or `ambient`.

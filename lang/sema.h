@@ -10,6 +10,10 @@
 
 namespace lobe {
 
+// The most AST nodes a material's entry may grow to once the inline pass has copied every callee
+// into it (sema checks it before any pass runs; docs/limits.md).
+inline constexpr unsigned long long kMaxInlinedNodes = 1ull << 20;
+
 // Everything visible to a compilation: the stdlib units and the user's units.
 struct AnalyzedProgram {
     std::vector<Unit> units;

@@ -53,8 +53,9 @@ bool has_calls(const Region& r) {
 
 bool inline_calls(Module& m) {
     bool changed = false;
-    // no recursion exists (sema), so each round removes one level of the call tree
-    for (int round = 0; round < 1000 && has_calls(m.functions[m.entry].body); ++round) {
+    // no recursion exists (sema), so each round removes one level of the call tree, and sema bounds
+    // the size it grows to (kMaxInlinedNodes): the loop ends after at most the call tree's depth
+    while (has_calls(m.functions[m.entry].body)) {
         Inliner in{m, m.functions[m.entry], {}};
         in.region(m.functions[m.entry].body);
         replace_uses(m.functions[m.entry], in.replace);

@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
 #include "lang/builtins.h"
+#include "lang/pipeline.h"
+#include "lang/ir/eval.h"
 #include "tests/lang/test_util.h"
 
 namespace lobe {
@@ -116,6 +118,44 @@ TEST(Diagnostics, EveryLineEndingCountsLines) {
         if (first.empty()) first = d;
         EXPECT_EQ(d, first); // the very same report
     }
+}
+
+// Inlining is bounded before any pass runs: functions that each call the next twice, 40 deep,
+// would inline 2^40 copies (and used to run for ever); a long chain of single calls is fine.
+TEST(Sema, InlinedSizeHasABudget) {
+    std::string src = "float f0(float x) { return x; }\n";
+    for (int i = 1; i <= 40; ++i)
+        src += "float f" + std::to_string(i) + "(float x) { return f" + std::to_string(i - 1) + "(x) + f" +
+               std::to_string(i - 1) + "(x * 0.5); }\n";
+    const std::string d =
+        test::diagnostics_of(src + "material m { color surface() { return color(f40(1.0)); } }");
+    EXPECT_NE(d.find("'surface' would grow to more than 4194304 nodes once its calls are inlined, beyond the "
+                     "limit of 1048576 (docs/limits.md)"),
+              std::string::npos)
+        << d;
+    EXPECT_NE(d.find("note: the call to 'f40' alone inlines more than 4194304 nodes"), std::string::npos)
+        << d;
+    // 12 levels of doubling stay inside the budget
+    std::string small = "float f0(float x) { return x; }\n";
+    for (int i = 1; i <= 12; ++i)
+        small += "float f" + std::to_string(i) + "(float x) { return f" + std::to_string(i - 1) + "(x) + f" +
+                 std::to_string(i - 1) + "(x * 0.5); }\n";
+    EXPECT_EQ(test::diagnostics_of(small + "material m { color surface() { return color(f12(1.0)); } }"), "");
+}
+
+TEST(Sema, ALongCallChainInlinesCompletely) {
+    std::string src = "float f0(float x) { return x; }\n";
+    for (int i = 1; i < 3000; ++i)
+        src +=
+            "float f" + std::to_string(i) + "(float x) { return f" + std::to_string(i - 1) + "(x) + 1.0; }\n";
+    auto c = test::compile_ok(src + "material m { color surface() { return color(f2999(1.0)); } }");
+    std::string err;
+    Module m = library_module(test::lower_first(*c), &err);
+    ASSERT_TRUE(err.empty()) << err; // the inline pass no longer gives up after 1000 levels
+    ASSERT_EQ(m.functions.size(), 1u);
+    EvalResult r = evaluate(m, {});
+    ASSERT_TRUE(r.ok) << r.error;
+    EXPECT_EQ(r.value.v[0], 3000.0);
 }
 
 } // namespace lobe
