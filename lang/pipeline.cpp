@@ -6,6 +6,42 @@
 
 namespace lobe {
 
+namespace {
+long long region_iterations(const Region& r, long long instances) {
+    long long total = 0;
+    for (const Inst& in : r.insts) {
+        long long trips = -1;
+        if (in.op == Op::Loop) trips = in.imm;
+        if (in.op == Op::ForeachLight) trips = 16; // the GLSL light loop's bound (lang/glsl/interface.h)
+        if (trips >= 0) {
+            total += instances * (trips + 1);
+            for (const Region& sub : in.regions) total += region_iterations(sub, instances * trips);
+        } else {
+            for (const Region& sub : in.regions) total += region_iterations(sub, instances);
+        }
+        if (total > (1LL << 50)) return total; // far beyond any limit: stop before overflowing
+    }
+    return total;
+}
+} // namespace
+
+long long loop_iterations(const Module& m) {
+    long long total = 0;
+    for (const Function& f : m.functions) total += region_iterations(f.body, 1);
+    return total;
+}
+
+void check_loop_budget(const Module& m, const std::string& what) {
+    const long long n = loop_iterations(m);
+    if (n > kMaxLoopIterations)
+        throw std::runtime_error(
+            what + ": its loops run " + std::to_string(n) +
+            " iterations per shading point (each loop's trips and exit test, nested loops "
+            "multiplied, with the environment integral's directions), beyond the " +
+            std::to_string(kMaxLoopIterations) +
+            " that both back ends execute (llvmpipe stops there silently; docs/limits.md)");
+}
+
 int count_ops(const Module& m) {
     int n = 0;
     for (const auto& f : m.functions) for_each_inst(f.body, [&](const Inst&) { ++n; });

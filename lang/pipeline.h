@@ -38,4 +38,14 @@ Module library_module(const Module& lowered, std::string* error);
 
 int count_ops(const Module& m);
 
+// Loop iterations per shading point, as a GL driver counts them: each loop instance runs its trip
+// count plus the test that exits it, nested loops multiply, a light loop counts as its GL form
+// (16 lights). llvmpipe stops a shader's loops after about 65535 such iterations in all, silently,
+// so both back ends refuse a material beyond kMaxLoopIterations (docs/limits.md): what one accepts,
+// the other executes identically.
+inline constexpr long long kMaxLoopIterations = 65536;
+long long loop_iterations(const Module& m);
+// Throws std::runtime_error naming `what` (the material) when loop_iterations exceeds the limit.
+void check_loop_budget(const Module& m, const std::string& what);
+
 } // namespace lobe

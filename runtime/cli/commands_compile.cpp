@@ -126,6 +126,7 @@ int run_compile(const CompileArgs& a, const CommonOptions& common) {
                     source.math = *policy_from_name(a.math); // the folder's and the emitter's
                 m = program_module(source, r, &err);
                 if (!err.empty()) throw glsl::EmitError(err);
+                check_loop_budget(m, "material '" + mats[0]->name + "'");
             }
             glsl::ProgramShaders p = glsl::emit_program(m, opts,
                                                         a.shading == "gouraud" ? glsl::Shading::Gouraud
@@ -160,6 +161,9 @@ int run_compile(const CompileArgs& a, const CommonOptions& common) {
         std::cerr << "lobe: internal compiler error: cannot emit GLSL for material '" << mats[0]->name
                   << "': " << e.what() << "\n";
         return kExitInternal;
+    } catch (const std::runtime_error& e) { // a limit (check_loop_budget)
+        std::cerr << "lobe: error: " << e.what() << "\n";
+        return kExitErrors;
     }
 
     if (program && !a.no_validate) {
@@ -238,7 +242,7 @@ void add_compile_command(CLI::App& app, const CommonOptions& common, int& exit_c
     cmd->add_option("--env-samples", a.env_samples,
                     "program form, brdf materials: directions for the environment light (0: none; default: "
                     "the scene's, else 64)")
-        ->check(CLI::Range(0, 65536));
+        ->check(CLI::Range(0, 32768));
     cmd->add_option(
            "--math", a.math,
            "program form: exact (the helpers that fix lobe's order of evaluation, the default) or fast "

@@ -37,7 +37,7 @@ void add_render_command(CLI::App& app, const CommonOptions& common, int& exit_co
     cmd->add_option("--height", height, "image height (overrides the scene)")->check(CLI::Range(1, 16384));
     cmd->add_option("--env-samples", env_samples,
                     "directions for an environment light's integral (overrides the scene; default 64)")
-        ->check(CLI::Range(1, 65536));
+        ->check(CLI::Range(1, 32768));
     cmd->add_option("--quality", quality,
                     "preset of every quality knob but the shading rate: draft, default or final "
                     "(docs/accuracy.md); the options below override it")

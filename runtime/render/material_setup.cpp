@@ -74,7 +74,9 @@ PreparedModule prepare_for_scene(Module m, const Scene& scene, const std::vector
     po.opt_level = opts.opt_level;
     if (opts.specialize) po.scene = std::move(facts);
     po.math = opts.math;
-    return prepare_material(std::move(m), po);
+    PreparedModule prep = prepare_material(std::move(m), po);
+    check_loop_budget(prep.module, "material '" + prep.module.material + "'"); // both back ends alike
+    return prep;
 }
 
 std::vector<Constant> scene_params_for(const Scene& scene, const std::string& scene_name,

@@ -19,7 +19,7 @@ namespace fs = std::filesystem;
 // The rasterizer's sample grid is limited to this many samples per side (see docs/rasterizer.md).
 constexpr int kMaxSampleGrid = 16384;
 constexpr int kMaxTessellation = 4096;
-constexpr int kMaxEnvSamples = 65536;
+constexpr int kMaxEnvSamples = 32768; // with the lobe scheme two loops of 16384: within kMaxLoopIterations
 constexpr float kInf = INFINITY;
 
 template <class E> struct Choice {

@@ -13,6 +13,7 @@
 #include "lang/ir/verify.h"
 #include "lang/passes/passes.h"
 #include "tests/lang/hard_cases.h"
+#include "lang/pipeline.h"
 #include "tests/lang/test_util.h"
 
 namespace lobe {
@@ -274,4 +275,23 @@ TEST(Verifier, RejectsBrokenModules) {
 }
 
 } // namespace
+// The loop iterations a GL driver counts (docs/limits.md): trips plus the exit test per loop
+// instance, nested loops multiplied.
+TEST(LoopBudget, CountsTripsAndExitTestsOfNestedLoops) {
+    auto iterations = [](const std::string& body) {
+        auto c = test::compile_ok("material m { color surface() { float c = 0.0; " + body +
+                                  " return color(c); } }");
+        std::string err;
+        Module m = library_module(test::lower_first(*c), &err);
+        EXPECT_TRUE(err.empty()) << err;
+        return loop_iterations(m);
+    };
+    EXPECT_EQ(iterations(""), 0);
+    EXPECT_EQ(iterations("for (int i = 0; i < 10; i++) { c += 1.0; }"), 11);
+    EXPECT_EQ(iterations("for (int i = 0; i < 200; i++) { for (int j = 0; j < 300; j++) { c += 1.0; } }"),
+              201 + 200 * 301);
+    EXPECT_EQ(
+        iterations("for (int i = 0; i < 3; i++) { c += 1.0; } for (int j = 0; j < 4; j++) { c += 2.0; }"), 9);
+}
+
 } // namespace lobe

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <unistd.h>
+#include <fstream>
 #include <sstream>
 
 #include "runtime/image/compare.h"
@@ -72,6 +74,48 @@ TEST(CpuVsGl, EveryEnvironmentScheme) {
         o.height = 72;
         o.env_samples = 37; // not a power of two nor a square: the stratified grid is 1 x 37
         expect_same_picture(scene, "glossy_sky.json", o);
+    }
+}
+
+// Loops: llvmpipe stops a shader's loops after about 65535 iterations in all, silently (300 x 300
+// nested loops gave 65101 instead of 90000). Both back ends refuse what it cannot run, and agree on
+// what they accept (200 x 300, 60401 iterations counting the exit tests).
+TEST(CpuVsGl, LoopsBeyondWhatLlvmpipeRunsAreRefusedByBoth) {
+    auto scene_with_loops = [](int outer, int inner) {
+        const std::string dir =
+            std::filesystem::temp_directory_path() / ("lobe_loops_" + std::to_string(::getpid()));
+        std::filesystem::create_directories(dir);
+        std::ofstream(dir + "/loops.lobe") << "material loops { color surface() { float c = 0.0; "
+                                              "for (int i = 0; i < "
+                                           << outer << "; i++) { for (int j = 0; j < " << inner
+                                           << "; j++) { c += 1.0; } } return color(c / 100000.0); } }";
+        return parse_scene(R"({ "image": {"width": 16, "height": 16}, "camera": {"type": "orthographic",
+            "eye": [0, 0, 3], "target": [0, 0, 0], "height": 1}, "materials": {"m": {"shader": "loops.lobe"}},
+            "objects": [{"mesh": "plane", "size": 4, "material": "m", "transform": {"rotate": [90, 0, 0]}}] })",
+                           dir, "loops.json");
+    };
+    {
+        Scene ok = scene_with_loops(200, 300);
+        RenderOptions o;
+        expect_same_picture(ok, "loops.json", o); // 60000 / 100000 on both
+        std::ostringstream diag;
+        RenderResult cpu = render_scene(ok, "loops.json", o, diag);
+        EXPECT_FLOAT_EQ(cpu.image.rgb[3 * (8 * 16 + 8)], 0.6f);
+    }
+    Scene too_many = scene_with_loops(300, 300);
+    std::ostringstream diag;
+    for (bool gl : {false, true}) {
+        try {
+            if (gl)
+                render_scene_gl(too_many, "loops.json", {}, diag);
+            else
+                render_scene(too_many, "loops.json", {}, diag);
+            ADD_FAILURE() << (gl ? "GL" : "CPU") << " rendered 300 x 300 loops";
+        } catch (const std::runtime_error& e) {
+            EXPECT_NE(std::string(e.what()).find("its loops run 90601 iterations per shading point"),
+                      std::string::npos)
+                << e.what();
+        }
     }
 }
 
