@@ -12,6 +12,7 @@
 #include "lang/ir/ir.h"
 #include "lang/passes/reflection.h"
 #include "lang/passes/specialize.h"
+#include "lang/sema.h" // kMaxLoopIterations
 
 namespace lobe {
 
@@ -43,7 +44,6 @@ int count_ops(const Module& m);
 // (16 lights). llvmpipe stops a shader's loops after about 65535 such iterations in all, silently,
 // so both back ends refuse a material beyond kMaxLoopIterations (docs/limits.md): what one accepts,
 // the other executes identically.
-inline constexpr long long kMaxLoopIterations = 65536;
 long long loop_iterations(const Module& m);
 // Throws std::runtime_error naming `what` (the material) when loop_iterations exceeds the limit.
 void check_loop_budget(const Module& m, const std::string& what);

@@ -673,6 +673,40 @@ struct NodeCount {
     }
 };
 
+// Loop iterations of one function's own code per call (as lang/pipeline.h's loop_iterations counts
+// them on the IR), and its calls with the number of times each runs.
+struct LoopCount {
+    Size iters = 0;
+    std::vector<std::pair<const FuncDecl*, Size>> calls;
+    static Size mul(Size a, Size b) { return b != 0 && a > kSizeCap / b ? kSizeCap : a * b; }
+    static constexpr Size kSizeCap = Size(1) << 62;
+    void add(Size n) { iters = iters > kSizeCap - n ? kSizeCap : iters + n; }
+    void expr(const Expr* e, Size times) {
+        if (!e) return;
+        if (e->kind == ExprKind::Call && e->ref == RefKind::UserFunc && e->func)
+            calls.push_back({e->func, times});
+        for (const auto& a : e->args) expr(a.get(), times);
+    }
+    void stmt(const Stmt* s, Size times) {
+        if (!s) return;
+        Size trips = 0;
+        const bool loop = s->kind == StmtKind::For || s->kind == StmtKind::ForLights;
+        if (s->kind == StmtKind::For) trips = Size(std::max<long long>(s->trip_count, 0));
+        if (s->kind == StmtKind::ForLights) trips = 16;
+        if (loop) add(mul(times, trips + 1));
+        const Size inner = loop ? mul(times, trips) : times;
+        for (const auto& b : s->body) stmt(b.get(), times);
+        for (const auto& v : s->vars) expr(v->init.get(), times);
+        expr(s->target.get(), times);
+        expr(s->value.get(), loop ? mul(times, trips + 1) : times); // a loop's condition: every test
+        stmt(s->then_s.get(), times);
+        stmt(s->else_s.get(), times);
+        stmt(s->init.get(), times);
+        stmt(s->step.get(), inner);
+        stmt(s->loop_body.get(), inner);
+    }
+};
+
 } // namespace
 
 // The inline pass copies every callee into its caller, so a function's inlined size is its own
@@ -689,11 +723,28 @@ void Sema::check_inline_budget() {
         for (const FuncDecl* g : n.calls) s = add_sat(s, size_of(g));
         return inlined[f] = s;
     };
+    std::map<const FuncDecl*, Size> loops;
+    std::function<Size(const FuncDecl*)> loops_of = [&](const FuncDecl* f) -> Size {
+        if (auto it = loops.find(f); it != loops.end()) return it->second;
+        LoopCount n;
+        n.stmt(f->body.get(), 1);
+        for (const auto& [g, times] : n.calls) n.add(LoopCount::mul(times, loops_of(g)));
+        return loops[f] = n.iters;
+    };
     for (auto& [name, m] : prog_.materials)
         for (auto& f : m->funcs) {
             if (f->name != "brdf" && f->name != "surface" && f->name != "sample_brdf" &&
                 f->name != "pdf_brdf")
                 continue;
+            if (const Size it = loops_of(f.get()); it > Size(kMaxLoopIterations))
+                diags_.error(
+                    f->name_span,
+                    "the loops of '" + f->name + "' run " +
+                        (it >= LoopCount::kSizeCap ? "more than 2^62" : std::to_string(it)) +
+                        " iterations per shading point (each loop's trips and exit test, nested "
+                        "loops multiplied), beyond the " +
+                        std::to_string(kMaxLoopIterations) +
+                        " that both back ends execute (llvmpipe stops there silently; docs/limits.md)");
             const Size s = size_of(f.get());
             if (s <= kMaxInlinedNodes) continue;
             // the callee that contributes most, to say where the growth comes from

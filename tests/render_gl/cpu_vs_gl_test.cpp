@@ -102,17 +102,38 @@ TEST(CpuVsGl, LoopsBeyondWhatLlvmpipeRunsAreRefusedByBoth) {
         RenderResult cpu = render_scene(ok, "loops.json", o, diag);
         EXPECT_FLOAT_EQ(cpu.image.rgb[3 * (8 * 16 + 8)], 0.6f);
     }
+    // the material's own loops: sema refuses them, so neither back end compiles the material
     Scene too_many = scene_with_loops(300, 300);
-    std::ostringstream diag;
     for (bool gl : {false, true}) {
+        std::ostringstream diag;
+        EXPECT_THROW(gl ? (void)render_scene_gl(too_many, "loops.json", {}, diag)
+                        : (void)render_scene(too_many, "loops.json", {}, diag),
+                     SceneError);
+        EXPECT_NE(diag.str().find("the loops of 'surface' run 90601 iterations per shading point"),
+                  std::string::npos)
+            << diag.str();
+    }
+    // a brdf's loop inside the environment integral: 4096 directions x (32 + 1) is the pipeline's to refuse
+    const std::string dir =
+        std::filesystem::temp_directory_path() / ("lobe_loops_" + std::to_string(::getpid()));
+    std::ofstream(dir + "/looped_brdf.lobe")
+        << "material looped { color brdf(vec3 L, vec3 V, vec3 N) { float c = 0.0; "
+           "for (int i = 0; i < 32; i++) { c += 0.01; } return color(c / PI); } }";
+    Scene env =
+        parse_scene(R"({ "image": {"width": 16, "height": 16}, "env_samples": 4096, "env_scheme": "cosine",
+        "camera": {"eye": [0, 0, 3], "target": [0, 0, 0]}, "lights": [{"type": "environment"}],
+        "materials": {"m": {"shader": "looped_brdf.lobe"}}, "objects": [{"mesh": "sphere", "material": "m"}] })",
+                    dir, "env.json");
+    for (bool gl : {false, true}) {
+        std::ostringstream diag;
         try {
             if (gl)
-                render_scene_gl(too_many, "loops.json", {}, diag);
+                render_scene_gl(env, "env.json", {}, diag);
             else
-                render_scene(too_many, "loops.json", {}, diag);
-            ADD_FAILURE() << (gl ? "GL" : "CPU") << " rendered 300 x 300 loops";
+                render_scene(env, "env.json", {}, diag);
+            ADD_FAILURE() << (gl ? "GL" : "CPU") << " rendered 4096 x 33 loop iterations";
         } catch (const std::runtime_error& e) {
-            EXPECT_NE(std::string(e.what()).find("its loops run 90601 iterations per shading point"),
+            EXPECT_NE(std::string(e.what()).find("its loops run 139265 iterations per shading point"),
                       std::string::npos)
                 << e.what();
         }
