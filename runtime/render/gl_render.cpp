@@ -1,6 +1,7 @@
 #include "runtime/render/gl_render.h"
 
 #include <chrono>
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <ostream>
@@ -147,6 +148,14 @@ GlRenderResult render_scene_gl(const Scene& scene, const std::string& scene_name
     if (k * k != samples)
         throw SceneError(scene_name + ": error: /image/samples: " + std::to_string(samples) +
                          " is not a perfect square");
+
+    // the light limit before any material is compiled (specializing to 1000 lights takes minutes)
+    const auto direct = std::count_if(scene.lights.begin(), scene.lights.end(), [](const Light& l) {
+        return l.type != LightType::Ambient && l.type != LightType::Environment;
+    });
+    if (direct > glsl::kMaxLights)
+        throw std::runtime_error("--backend gl draws at most " + std::to_string(glsl::kMaxLights) +
+                                 " direct lights; the scene has " + std::to_string(direct));
 
     MaterialOptions mo;
     mo.env_samples = opts.env_samples.value_or(scene.quality.env_samples);

@@ -140,6 +140,27 @@ TEST(CpuVsGl, LoopsBeyondWhatLlvmpipeRunsAreRefusedByBoth) {
     }
 }
 
+// The GL back end's 16 direct lights are counted before any material is compiled (specializing a
+// material to 1000 lights first took minutes, then failed).
+TEST(CpuVsGl, TheGlLightLimitIsCheckedBeforeCompiling) {
+    std::string lights;
+    for (int i = 0; i < 1000; ++i)
+        lights += std::string(i ? ", " : "") + R"({"type": "directional", "direction": [0, -1, -1]})";
+    Scene s = parse_scene(
+        R"({ "image": {"width": 8, "height": 8}, "camera": {"eye": [0, 0, 3], "target": [0, 0, 0]},
+        "lights": [)" +
+            lights + R"(], "materials": {"m": {"shader": "blinn_phong"}},
+        "objects": [{"mesh": "sphere", "material": "m"}] })",
+        LOBE_SOURCE_DIR, "many.json");
+    std::ostringstream diag;
+    try {
+        render_scene_gl(s, "many.json", {}, diag);
+        ADD_FAILURE() << "rendered 1000 lights on GL";
+    } catch (const std::runtime_error& e) {
+        EXPECT_EQ(std::string(e.what()), "--backend gl draws at most 16 direct lights; the scene has 1000");
+    }
+}
+
 std::string test_scene(const std::string& material, const std::string& params = "{}",
                        const std::string& shading = "phong") {
     return R"({ "image": { "width": 128, "height": 96, "samples": 4, "background": [0.1, 0.1, 0.1] },
