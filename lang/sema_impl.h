@@ -1,4 +1,5 @@
 // Internal to sema: the analyzer's state, split over sema.cpp (declarations and statements),
+// sema_calls.cpp (the call graph and its budgets),
 // sema_expr.cpp (expressions and calls) and sema_const.cpp (constant evaluation, loop bounds).
 #pragma once
 #include <optional>

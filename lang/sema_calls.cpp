@@ -1,0 +1,243 @@
+// Sema over the call graph: recursion, what brdf may reach, and the budgets a material's calls
+// must keep before any pass runs (inlined size, loop iterations; docs/limits.md).
+#include <algorithm>
+#include <functional>
+#include <map>
+
+#include "lang/sema_impl.h"
+
+namespace lobe {
+
+namespace {
+
+// The first call of `to` inside an expression / statement (for diagnostics about call edges).
+const Expr* find_call(const Expr& e, const FuncDecl* to) {
+    if (e.kind == ExprKind::Call && e.ref == RefKind::UserFunc && e.func == to) return &e;
+    for (const auto& a : e.args)
+        if (const Expr* r = find_call(*a, to)) return r;
+    return nullptr;
+}
+const Expr* find_call(const Stmt& s, const FuncDecl* to) {
+    const Expr* r = nullptr;
+    auto ex = [&](const ExprPtr& e) {
+        if (!r && e) r = find_call(*e, to);
+    };
+    auto st = [&](const StmtPtr& x) {
+        if (!r && x) r = find_call(*x, to);
+    };
+    for (const auto& b : s.body) st(b);
+    for (const auto& v : s.vars) ex(v->init);
+    ex(s.target), ex(s.value), st(s.then_s), st(s.else_s), st(s.init), st(s.step), st(s.loop_body);
+    return r;
+}
+Span call_site(const FuncDecl& from, const FuncDecl* to) {
+    const Expr* e = from.body ? find_call(*from.body, to) : nullptr;
+    return e ? e->name_span : from.name_span;
+}
+
+} // namespace
+
+namespace {
+
+using Size = unsigned long long;
+Size add_sat(Size a, Size b) {
+    return a > kMaxInlinedNodes * 4 - b ? kMaxInlinedNodes * 4 : a + b;
+}
+
+// Nodes of one function's own code; calls to user functions are returned in `calls` (one entry
+// per call site), to be replaced by the callee's inlined size.
+struct NodeCount {
+    Size nodes = 0;
+    std::vector<const FuncDecl*> calls;
+    void expr(const Expr* e) {
+        if (!e) return;
+        ++nodes;
+        if (e->kind == ExprKind::Call && e->ref == RefKind::UserFunc && e->func) calls.push_back(e->func);
+        for (const auto& a : e->args) expr(a.get());
+    }
+    void stmt(const Stmt* s) {
+        if (!s) return;
+        ++nodes;
+        for (const auto& b : s->body) stmt(b.get());
+        for (const auto& v : s->vars) expr(v->init.get());
+        expr(s->target.get());
+        expr(s->value.get());
+        stmt(s->then_s.get());
+        stmt(s->else_s.get());
+        stmt(s->init.get());
+        stmt(s->step.get());
+        stmt(s->loop_body.get());
+    }
+};
+
+// Loop iterations of one function's own code per call (as lang/pipeline.h's loop_iterations counts
+// them on the IR), and its calls with the number of times each runs.
+struct LoopCount {
+    Size iters = 0;
+    std::vector<std::pair<const FuncDecl*, Size>> calls;
+    static Size mul(Size a, Size b) { return b != 0 && a > kSizeCap / b ? kSizeCap : a * b; }
+    static constexpr Size kSizeCap = Size(1) << 62;
+    void add(Size n) { iters = iters > kSizeCap - n ? kSizeCap : iters + n; }
+    void expr(const Expr* e, Size times) {
+        if (!e) return;
+        if (e->kind == ExprKind::Call && e->ref == RefKind::UserFunc && e->func)
+            calls.push_back({e->func, times});
+        for (const auto& a : e->args) expr(a.get(), times);
+    }
+    void stmt(const Stmt* s, Size times) {
+        if (!s) return;
+        Size trips = 0;
+        const bool loop = s->kind == StmtKind::For || s->kind == StmtKind::ForLights;
+        if (s->kind == StmtKind::For) trips = Size(std::max<long long>(s->trip_count, 0));
+        if (s->kind == StmtKind::ForLights) trips = 16;
+        if (loop) add(mul(times, trips + 1));
+        const Size inner = loop ? mul(times, trips) : times;
+        for (const auto& b : s->body) stmt(b.get(), times);
+        for (const auto& v : s->vars) expr(v->init.get(), times);
+        expr(s->target.get(), times);
+        expr(s->value.get(), loop ? mul(times, trips + 1) : times); // a loop's condition: every test
+        stmt(s->then_s.get(), times);
+        stmt(s->else_s.get(), times);
+        stmt(s->init.get(), times);
+        stmt(s->step.get(), inner);
+        stmt(s->loop_body.get(), inner);
+    }
+};
+
+} // namespace
+
+// The inline pass copies every callee into its caller, so a function's inlined size is its own
+// nodes plus, per call site, the callee's inlined size: exponential for functions that call the
+// next one twice. It is bounded here, before any pass runs (docs/limits.md).
+void Sema::check_inline_budget() {
+    std::map<const FuncDecl*, Size> inlined;
+    std::map<const FuncDecl*, NodeCount> own;
+    std::function<Size(const FuncDecl*)> size_of = [&](const FuncDecl* f) -> Size {
+        if (auto it = inlined.find(f); it != inlined.end()) return it->second;
+        NodeCount& n = own[f];
+        n.stmt(f->body.get());
+        Size s = n.nodes;
+        for (const FuncDecl* g : n.calls) s = add_sat(s, size_of(g));
+        return inlined[f] = s;
+    };
+    std::map<const FuncDecl*, Size> loops;
+    std::function<Size(const FuncDecl*)> loops_of = [&](const FuncDecl* f) -> Size {
+        if (auto it = loops.find(f); it != loops.end()) return it->second;
+        LoopCount n;
+        n.stmt(f->body.get(), 1);
+        for (const auto& [g, times] : n.calls) n.add(LoopCount::mul(times, loops_of(g)));
+        return loops[f] = n.iters;
+    };
+    for (auto& [name, m] : prog_.materials)
+        for (auto& f : m->funcs) {
+            if (f->name != "brdf" && f->name != "surface" && f->name != "sample_brdf" &&
+                f->name != "pdf_brdf")
+                continue;
+            if (const Size it = loops_of(f.get()); it > Size(kMaxLoopIterations))
+                diags_.error(
+                    f->name_span,
+                    "the loops of '" + f->name + "' run " +
+                        (it >= LoopCount::kSizeCap ? "more than 2^62" : std::to_string(it)) +
+                        " iterations per shading point (each loop's trips and exit test, nested "
+                        "loops multiplied), beyond the " +
+                        std::to_string(kMaxLoopIterations) +
+                        " that both back ends execute (llvmpipe stops there silently; docs/limits.md)");
+            const Size s = size_of(f.get());
+            if (s <= kMaxInlinedNodes) continue;
+            // the callee that contributes most, to say where the growth comes from
+            const FuncDecl* worst = nullptr;
+            Size worst_size = 0;
+            for (const FuncDecl* g : own[f.get()].calls)
+                if (inlined[g] > worst_size) worst = g, worst_size = inlined[g];
+            Diagnostic& d =
+                diags_.error(f->name_span, "'" + f->name + "' would grow to " +
+                                               (s >= kMaxInlinedNodes * 4
+                                                    ? "more than " + std::to_string(kMaxInlinedNodes * 4)
+                                                    : std::to_string(s)) +
+                                               " nodes once its calls are inlined, beyond the limit of " +
+                                               std::to_string(kMaxInlinedNodes) + " (docs/limits.md)");
+            if (worst)
+                Diagnostics::note(d, call_site(*f, worst),
+                                  "the call to '" + worst->name + "' alone inlines " +
+                                      (worst_size >= kMaxInlinedNodes * 4 ? "more than " : "") +
+                                      std::to_string(worst_size) +
+                                      " nodes (a function that calls another twice doubles its size)");
+        }
+}
+
+// Recursion is forbidden (as in GLSL); brdf must not reach light loops or `ambient`.
+void Sema::check_call_graph() {
+    std::vector<FuncDecl*> all;
+    for (auto& u : prog_.units) {
+        for (auto& f : u.funcs) all.push_back(f.get());
+        for (auto& m : u.materials)
+            for (auto& f : m->funcs) all.push_back(f.get());
+    }
+    std::map<const FuncDecl*, int> state; // 0 new, 1 on stack, 2 done
+    std::vector<const FuncDecl*> path;    // the call chain being explored
+    std::function<void(const FuncDecl*)> dfs = [&](const FuncDecl* f) {
+        state[f] = 1;
+        path.push_back(f);
+        for (const FuncDecl* g : f->callees) {
+            if (state[g] == 1) {
+                // the cycle is path[g..f] -> g; report it at the call that closes it
+                std::vector<const FuncDecl*> cycle(std::find(path.begin(), path.end(), g), path.end());
+                if (cycle.size() == 1) {
+                    diags_.error(call_site(*f, g),
+                                 "'" + f->name + "' calls itself: lobe functions cannot be recursive");
+                } else {
+                    std::string chain;
+                    for (const FuncDecl* c : cycle) chain += "'" + c->name + "' -> ";
+                    Diagnostic& d =
+                        diags_.error(call_site(*f, g), "recursive call cycle " + chain + "'" + g->name +
+                                                           "': lobe functions cannot be recursive");
+                    for (size_t k = 0; k + 1 < cycle.size(); ++k)
+                        Diagnostics::note(d, call_site(*cycle[k], cycle[k + 1]),
+                                          "'" + cycle[k]->name + "' calls '" + cycle[k + 1]->name + "' here");
+                }
+            } else if (state[g] == 0) {
+                dfs(g);
+            }
+        }
+        path.pop_back();
+        state[f] = 2;
+    };
+    for (FuncDecl* f : all)
+        if (state[f] == 0) dfs(f);
+
+    for (auto& [name, m] : prog_.materials)
+        for (auto& f : m->funcs) {
+            if (f->name != "brdf") continue;
+            // breadth first, remembering who called whom, to show the path from brdf
+            std::map<const FuncDecl*, const FuncDecl*> caller = {{f.get(), nullptr}};
+            std::vector<const FuncDecl*> queue = {f.get()};
+            for (size_t q = 0; q < queue.size(); ++q) {
+                const FuncDecl* g = queue[q];
+                if (g->uses_surface_only) {
+                    bool is_ambient = sm_.text(g->surface_only_span) == "ambient";
+                    Diagnostic& d = diags_.error(
+                        g->surface_only_span, std::string(is_ambient ? "'ambient' is" : "a light loop is") +
+                                                  " only available in the surface form");
+                    std::vector<const FuncDecl*> chain;
+                    for (const FuncDecl* c = g; c; c = caller[c]) chain.insert(chain.begin(), c);
+                    for (size_t k = 0; k + 1 < chain.size(); ++k)
+                        Diagnostics::note(d, call_site(*chain[k], chain[k + 1]),
+                                          "'" + chain[k]->name + "' calls '" + chain[k + 1]->name + "' here");
+                    Diagnostics::note(d, f->name_span,
+                                      "material '" + m->name +
+                                          "' has the brdf form: the renderer sums the lights; "
+                                          "write 'color surface()' to loop over them yourself");
+                    break;
+                }
+                for (const FuncDecl* h : g->callees)
+                    if (caller.emplace(h, g).second) queue.push_back(h);
+            }
+        }
+}
+
+void analyze(AnalyzedProgram& prog, const SourceManager& sm, Diagnostics& diags) {
+    Sema s(prog, sm, diags);
+    s.run();
+}
+
+} // namespace lobe
