@@ -122,26 +122,25 @@ TEST(EnvSampling, LobeFallsBackToCosineWithoutSamplingFunctions) {
     EXPECT_NEAR(estimate(lambert(), EnvScheme::Lobe, 64), 0.8, 1e-6);
 }
 
-TEST(EnvSampling, RandomConvergesAtTheMonteCarloRate) {
+// A seeded scheme's RMS error over 48 seeds falls with every N and at the rate theory gives, on a
+// Lambert furnace and on an n = 20 lobe.
+void expect_convergence(EnvScheme scheme, double theory) {
     const std::vector<int> Ns = {16, 64, 256, 1024};
     for (const Case& s : {lambert(), blinn_exact(20)}) {
         const double exact = s.material == "lambert" ? 0.8 : 1.0;
         std::vector<double> err;
-        for (int K : Ns) err.push_back(rms_error(s, EnvScheme::Random, K, exact, 48));
+        for (int K : Ns) err.push_back(rms_error(s, scheme, K, exact, 48));
         for (size_t i = 1; i < err.size(); ++i) EXPECT_LT(err[i], err[i - 1]) << s.material << " N=" << Ns[i];
-        EXPECT_NEAR(slope(Ns, err), -0.5, 0.1) << s.material;
+        EXPECT_NEAR(slope(Ns, err), theory, 0.1) << s.material;
     }
 }
 
+TEST(EnvSampling, RandomConvergesAtTheMonteCarloRate) {
+    expect_convergence(EnvScheme::Random, -0.5);
+}
+
 TEST(EnvSampling, StratifiedConvergesAtNToTheMinusOne) {
-    const std::vector<int> Ns = {16, 64, 256, 1024};
-    for (const Case& s : {lambert(), blinn_exact(20)}) {
-        const double exact = s.material == "lambert" ? 0.8 : 1.0;
-        std::vector<double> err;
-        for (int K : Ns) err.push_back(rms_error(s, EnvScheme::Stratified, K, exact, 48));
-        for (size_t i = 1; i < err.size(); ++i) EXPECT_LT(err[i], err[i - 1]) << s.material << " N=" << Ns[i];
-        EXPECT_NEAR(slope(Ns, err), -1.0, 0.1) << s.material;
-    }
+    expect_convergence(EnvScheme::Stratified, -1.0); // a smooth integrand in two dimensions
 }
 
 TEST(EnvSampling, DeterministicSchemesConvergeOnAGlossyLobe) {
