@@ -10,6 +10,18 @@ namespace lobe {
 
 namespace {
 
+// Calls on_stmt / on_expr for each child statement and expression of s that is present.
+template <class OnStmt, class OnExpr> void for_each_child(const Stmt& s, OnStmt&& on_stmt, OnExpr&& on_expr) {
+    for (const auto& b : s.body)
+        if (b) on_stmt(*b);
+    for (const auto& v : s.vars)
+        if (v->init) on_expr(*v->init);
+    if (s.target) on_expr(*s.target);
+    if (s.value) on_expr(*s.value);
+    for (const StmtPtr* c : {&s.then_s, &s.else_s, &s.init, &s.step, &s.loop_body})
+        if (*c) on_stmt(**c);
+}
+
 // The first call of `to` inside an expression / statement (for diagnostics about call edges).
 const Expr* find_call(const Expr& e, const FuncDecl* to) {
     if (e.kind == ExprKind::Call && e.ref == RefKind::UserFunc && e.func == to) return &e;
@@ -19,25 +31,15 @@ const Expr* find_call(const Expr& e, const FuncDecl* to) {
 }
 const Expr* find_call(const Stmt& s, const FuncDecl* to) {
     const Expr* r = nullptr;
-    auto ex = [&](const ExprPtr& e) {
-        if (!r && e) r = find_call(*e, to);
-    };
-    auto st = [&](const StmtPtr& x) {
-        if (!r && x) r = find_call(*x, to);
-    };
-    for (const auto& b : s.body) st(b);
-    for (const auto& v : s.vars) ex(v->init);
-    ex(s.target), ex(s.value), st(s.then_s), st(s.else_s), st(s.init), st(s.step), st(s.loop_body);
+    for_each_child(
+        s, [&](const Stmt& c) { r = r ? r : find_call(c, to); },
+        [&](const Expr& e) { r = r ? r : find_call(e, to); });
     return r;
 }
 Span call_site(const FuncDecl& from, const FuncDecl* to) {
     const Expr* e = from.body ? find_call(*from.body, to) : nullptr;
     return e ? e->name_span : from.name_span;
 }
-
-} // namespace
-
-namespace {
 
 using Size = unsigned long long;
 Size add_sat(Size a, Size b) {
@@ -49,27 +51,19 @@ Size add_sat(Size a, Size b) {
 struct NodeCount {
     Size nodes = 0;
     std::vector<const FuncDecl*> calls;
-    void expr(const Expr* e) {
-        if (!e) return;
+    void expr(const Expr& e) {
         ++nodes;
-        if (e->kind == ExprKind::Call && e->ref == RefKind::UserFunc && e->func) calls.push_back(e->func);
-        for (const auto& a : e->args) expr(a.get());
+        if (e.kind == ExprKind::Call && e.ref == RefKind::UserFunc && e.func) calls.push_back(e.func);
+        for (const auto& a : e.args) expr(*a);
     }
-    void stmt(const Stmt* s) {
-        if (!s) return;
+    void stmt(const Stmt& s) {
         ++nodes;
-        for (const auto& b : s->body) stmt(b.get());
-        for (const auto& v : s->vars) expr(v->init.get());
-        expr(s->target.get());
-        expr(s->value.get());
-        stmt(s->then_s.get());
-        stmt(s->else_s.get());
-        stmt(s->init.get());
-        stmt(s->step.get());
-        stmt(s->loop_body.get());
+        for_each_child(
+            s, [&](const Stmt& c) { stmt(c); }, [&](const Expr& e) { expr(e); });
     }
 };
 
+// (LoopCount walks the children itself: how often each runs depends on which child it is.)
 // Loop iterations of one function's own code per call (as lang/pipeline.h's loop_iterations counts
 // them on the IR), and its calls with the number of times each runs.
 struct LoopCount {
@@ -115,7 +109,7 @@ void Sema::check_inline_budget() {
     std::function<Size(const FuncDecl*)> size_of = [&](const FuncDecl* f) -> Size {
         if (auto it = inlined.find(f); it != inlined.end()) return it->second;
         NodeCount& n = own[f];
-        n.stmt(f->body.get());
+        if (f->body) n.stmt(*f->body);
         Size s = n.nodes;
         for (const FuncDecl* g : n.calls) s = add_sat(s, size_of(g));
         return inlined[f] = s;
