@@ -20,7 +20,8 @@ struct Frame {
 
 class Evaluator {
   public:
-    Evaluator(const Module& m, const EvalInputs& in, MathPolicy p) : m_(m), in_(in), p_(p) {}
+    Evaluator(const Module& m, const EvalInputs& in, MathPolicy p, EvalObserver* obs)
+        : m_(m), in_(in), p_(p), obs_(obs) {}
 
     Constant call(const Function& f, const std::vector<Constant>& args) {
         if (++depth_ > 64) throw std::runtime_error("call depth exceeded (recursion?)");
@@ -30,7 +31,10 @@ class Evaluator {
             fr.values[k + 1] =
                 k < args.size() ? args[k] : Constant::zero(f.type_of(static_cast<ValueId>(k + 1)));
         for (const auto& v : f.vars) fr.vars.push_back(Constant::zero(v.type));
+        const Function* outer = fn_;
+        fn_ = &f;
         run(f.body, fr);
+        fn_ = outer;
         --depth_;
         return fr.ret;
     }
@@ -45,6 +49,19 @@ class Evaluator {
     }
 
     Flow step(const Inst& i, Frame& fr) {
+        Flow fl = exec(i, fr);
+        if (obs_) {
+            std::vector<Constant> args;
+            for (ValueId a : i.args) args.push_back(fr.values[a]);
+            const Constant* res = i.op == Op::Store ? &fr.vars[i.imm]
+                                  : i.result        ? &fr.values[i.result]
+                                                    : nullptr;
+            obs_->on_inst(*fn_, i, args, res);
+        }
+        return fl;
+    }
+
+    Flow exec(const Inst& i, Frame& fr) {
         auto arg = [&](size_t k) -> const Constant& { return fr.values[i.args[k]]; };
         switch (i.op) {
         case Op::Const: fr.values[i.result] = i.konst; return Flow::Next;
@@ -111,18 +128,20 @@ class Evaluator {
     const Module& m_;
     const EvalInputs& in_;
     MathPolicy p_;
+    EvalObserver* obs_;
+    const Function* fn_ = nullptr;
     const EvalLight* light_ = nullptr;
     int depth_ = 0;
 };
 
 } // namespace
 
-EvalResult evaluate(const Module& m, const EvalInputs& in, MathPolicy p) {
+EvalResult evaluate(const Module& m, const EvalInputs& in, MathPolicy p, EvalObserver* observer) {
     EvalResult r;
     try {
         std::vector<Constant> args;
         for (const auto& a : in.args) args.push_back(round_to(a, p));
-        r.value = Evaluator(m, in, p).call(m.functions[m.entry], args);
+        r.value = Evaluator(m, in, p, observer).call(m.functions[m.entry], args);
         r.ok = true;
     } catch (const std::exception& e) {
         r.error = e.what();

@@ -3,6 +3,7 @@
 // before and after optimization) and for the batched interpreter. Not fast, and not meant to be.
 #pragma once
 #include <array>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -35,6 +36,19 @@ struct EvalResult {
     std::string error; // a broken module (the verifier should have caught it) or a loop past its bound
 };
 
-EvalResult evaluate(const Module& m, const EvalInputs& in, MathPolicy p = MathPolicy::Exact);
+// Sees every instruction the evaluator executes, in execution order (a loop body once per trip), for
+// tools that study one shading point: --debug-nan's origin tracing, --accuracy's per-op error.
+// `args` are the operand values; `result` is the value the instruction defined, or for a store the
+// value stored (variable `inst.imm`); null for control flow, which is reported after its regions ran.
+// `fn` is the function being run.
+class EvalObserver {
+  public:
+    virtual ~EvalObserver() = default;
+    virtual void on_inst(const Function& fn, const Inst& inst, std::span<const Constant> args,
+                         const Constant* result) = 0;
+};
+
+EvalResult evaluate(const Module& m, const EvalInputs& in, MathPolicy p = MathPolicy::Exact,
+                    EvalObserver* observer = nullptr);
 
 } // namespace lobe
