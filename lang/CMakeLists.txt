@@ -2,7 +2,8 @@
 file(GLOB LOBE_LANG_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/ir/*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/passes/*.cpp)
+     ${CMAKE_CURRENT_SOURCE_DIR}/passes/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/analysis/*.cpp)
 add_library(lobe_lang STATIC ${LOBE_LANG_SOURCES})
 target_include_directories(lobe_lang PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(lobe_lang PUBLIC glm::glm PRIVATE PkgConfig::SLEEF)
