@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "lang/passes/clamp_output.h"
 #include "lang/passes/passes.h"
 
 namespace lobe {
@@ -79,6 +80,10 @@ PreparedModule prepare_material(Module m, const PipelineOptions& opts) {
             (r.env_samples > 0
                  ? ", environment integral (" + std::to_string(r.env_samples) + " directions, " + scheme + ")"
                  : ", no environment integral"));
+    }
+    if (opts.clamp_negative) {
+        clamp_negative_output(m);
+        out.explain.push_back("negative radiance clamped to 0 (scene key negative_radiance; NaN kept)");
     }
     run_or_throw(m, {"inline"});
     {

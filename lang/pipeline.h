@@ -21,6 +21,7 @@ struct PipelineOptions {
     int opt_level = 2;
     std::optional<SceneFacts> scene; // set: specialize to it
     MathPolicy math = MathPolicy::Exact;
+    bool clamp_negative = false; // negative_radiance: clamp (lang/passes/clamp_output.h)
 };
 
 struct PreparedModule {

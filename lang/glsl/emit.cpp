@@ -158,6 +158,8 @@ struct Unit {
         e.helpers = &helpers;
         e.locate = locate;
         e.math = math;
+        // GLSL 4.00's `precise`; glsl330 and essl300 have none (docs/glsl.md)
+        if (target == Target::Glsl450 && math != MathPolicy::Fast) e.precise = "precise ";
         return e;
     }
 };

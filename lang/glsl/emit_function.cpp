@@ -4,6 +4,7 @@
 #include "lang/glsl/literal.h"
 
 #include <algorithm>
+#include <cctype>
 #include <set>
 
 namespace lobe::glsl {
@@ -71,7 +72,8 @@ class Emitter {
         for (const Var& v : f_.vars) {
             std::string name = names_.unique("l_" + v.name);
             vars_.push_back(name);
-            line(std::string(glsl_type(v.type)) + " " + name + " = " + zero(v.type) + ";", {});
+            line(qualifier(v.type) + std::string(glsl_type(v.type)) + " " + name + " = " + zero(v.type) + ";",
+                 {});
         }
         region(f_.body);
         out_ += "}\n";
@@ -250,9 +252,19 @@ class Emitter {
             return;
         }
         const std::string t = names_.unique("t" + std::to_string(++temps_));
-        line(std::string(glsl_type(i.type)) + " " + t + " = " + e.text + ";", i.loc);
+        line(qualifier(i.type) + std::string(glsl_type(i.type)) + " " + t + " = " + e.text + ";", i.loc);
         expr_[v] = {t, true};
     }
+
+    // The value is a name or a literal: no arithmetic for `precise` to protect.
+    bool is_name(ValueId v) const {
+        const std::string& t = expr_[v].text;
+        return !t.empty() && std::all_of(t.begin(), t.end(), [](char c) {
+            return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.';
+        });
+    }
+
+    std::string qualifier(Type t) const { return is_float_based(t) ? env_.precise : std::string(); }
 
     void region(const Region& r) {
         for (const Inst& i : r.insts) statement(i);
@@ -321,7 +333,22 @@ class Emitter {
             if (!loops_.empty() && !loops_.back().light && !loops_.back().in_latch) latch();
             line("continue;", i.loc);
             return;
-        case Op::Ret: line(i.args.empty() ? "return;" : "return " + arg(i.args[0]) + ";", i.loc); return;
+        case Op::Ret: {
+            if (i.args.empty()) {
+                line("return;", i.loc);
+                return;
+            }
+            const Type t = f_.type_of(i.args[0]);
+            if (qualifier(t).empty() || is_name(i.args[0])) {
+                line("return " + arg(i.args[0]) + ";", i.loc);
+                return;
+            }
+            // through a precise temporary: an expression in `return` is not qualified
+            const std::string r = names_.unique("t" + std::to_string(++temps_));
+            line(qualifier(t) + std::string(glsl_type(t)) + " " + r + " = " + arg(i.args[0]) + ";", i.loc);
+            line("return " + r + ";", i.loc);
+            return;
+        }
         default: value(i); return;
         }
     }

@@ -33,6 +33,9 @@ struct FunctionEnv {
     HelperSet* helpers = nullptr;
     std::function<std::string(Span)> locate; // "file:line" for comments; may be empty
     MathPolicy math = MathPolicy::Exact;     // Fast: op_glsl_fast's built-ins (lang/glsl/helpers.h)
+    // "precise " (glsl450, exact policy) or "": the qualifier of every float temporary, local and
+    // returned value, so that the driver keeps lobe's order of evaluation (docs/glsl.md, "precise")
+    std::string precise;
 };
 
 // `signature` followed by the body in braces, indented by 4 spaces per level.

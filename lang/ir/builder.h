@@ -22,7 +22,8 @@ class Builder {
     }
     // a float constant, rounded as the policy the module will run in computes (float or double)
     ValueId f(double x) {
-        return konst(Constant::f(literals_ == MathPolicy::Double ? x : static_cast<double>(static_cast<float>(x))));
+        return konst(
+            Constant::f(literals_ == MathPolicy::Double ? x : static_cast<double>(static_cast<float>(x))));
     }
     ValueId vec3(double x, double y, double z) {
         return konst({Type::Vec3, {float(x), float(y), float(z), 0}});
@@ -47,6 +48,9 @@ class Builder {
         return push(make(Op::Construct, t, std::move(parts)));
     }
     ValueId convert(ValueId v, Type t) { return push(make(Op::Convert, t, {v})); }
+    ValueId swizzle(ValueId v, int code) { // code: make_swizzle (ir/ops.h)
+        return push(make(Op::Swizzle, vec_type(swizzle_count(code)), {v}, code));
+    }
     int var(const std::string& name, Type t) {
         f_.vars.push_back({name, t});
         return static_cast<int>(f_.vars.size() - 1);

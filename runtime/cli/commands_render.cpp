@@ -3,6 +3,7 @@
 #include <atomic>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <unistd.h>
 
@@ -13,14 +14,58 @@
 #include "runtime/scene/quality_preset.h"
 
 namespace lobe {
+namespace {
+
+// out.png -> out.nonfinite.png
+std::string nonfinite_aov_path(const std::string& out) {
+    std::filesystem::path p(out);
+    return (p.parent_path() / (p.stem().string() + ".nonfinite" + p.extension().string())).string();
+}
+
+// Never silent: a material that produced NaN, Inf or negative colours says so.
+void warn_bad_samples(std::ostream& err, const std::vector<MaterialNumerics>& numerics, bool debug_nan) {
+    for (const MaterialNumerics& n : numerics) {
+        if (!n.any()) continue;
+        err << "lobe: warning: material '" << n.material << "': " << n.nan << " NaN, " << n.inf << " Inf and "
+            << n.negative << " negative sample colours of " << n.shaded << " shaded"
+            << (debug_nan ? "" : " (--debug-nan finds the op)") << "\n";
+    }
+}
+
+// A light whose colour x intensity overflows float makes every material it lights non-finite.
+void warn_bad_lights(std::ostream& err, const std::string& scene_path, const Scene& scene) {
+    for (size_t i = 0; i < scene.lights.size(); ++i) {
+        const glm::vec3 r = scene.lights[i].radiance();
+        if (!(std::isfinite(r.x) && std::isfinite(r.y) && std::isfinite(r.z)))
+            err << "lobe: warning: " << scene_path << ": /lights/" << i
+                << ": colour x intensity is not finite in float (" << r.x << ", " << r.y << ", " << r.z
+                << "): what it lights will be too\n";
+    }
+}
+
+void warn_bad_pixels(std::ostream& err, const std::string& out, const raster::Framebuffer& image) {
+    size_t nonfinite = 0, negative = 0;
+    for (size_t i = 0; i + 2 < image.rgb.size(); i += 3) {
+        const float* p = &image.rgb[i];
+        if (!(std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2])))
+            ++nonfinite;
+        else if (p[0] < 0 || p[1] < 0 || p[2] < 0)
+            ++negative;
+    }
+    if (nonfinite + negative > 0)
+        err << "lobe: warning: " << out << ": " << nonfinite << " pixels NaN or Inf, " << negative
+            << " negative (of " << image.rgb.size() / 3 << ")\n";
+}
+
+} // namespace
 
 void add_render_command(CLI::App& app, const CommonOptions& common, int& exit_code) {
     auto* cmd =
         app.add_subcommand("render", "Render a scene (JSON) with the CPU renderer and write an image");
-    static std::string scene_path, out_path, shading, backend = "cpu", math, env_scheme, quality;
+    static std::string scene_path, out_path, shading, backend = "cpu", math, env_scheme, quality, aov;
     static int samples = 0, threads = 0, width = 0, height = 0, env_samples = 0;
     static double tessellation = 0;
-    static bool cull_back = false, quiet = false, explain = false, no_specialize = false;
+    static bool cull_back = false, quiet = false, explain = false, no_specialize = false, debug_nan = false;
     cmd->add_option("scene", scene_path, "scene file (docs/scene.md)")->required()->check(CLI::ExistingFile);
     cmd->add_option("-o,--output", out_path,
                     "output image: .png .jpg .tif (sRGB 8-bit), .exr .hdr (linear float)")
@@ -61,12 +106,31 @@ void add_render_command(CLI::App& app, const CommonOptions& common, int& exit_co
     cmd->add_flag("-q,--quiet", quiet, "no summary line");
     cmd->add_flag("--explain", explain,
                   "print, per material, the effects simulated and removed, op counts and globals needed");
+    cmd->add_flag("--debug-nan", debug_nan,
+                  "for each material whose colour is NaN, Inf or negative somewhere: the first such "
+                  "pixel, the op that made it so, its source line and operand values (CPU; "
+                  "docs/debugging.md)");
+    cmd->add_option("--aov", aov,
+                    "nonfinite[=FILE]: also write a mask, red where a sample was NaN or Inf, blue where "
+                    "one was negative (default FILE: the output's name with .nonfinite before the "
+                    "extension; CPU)");
     cmd->add_flag("--no-specialize", no_specialize,
                   "render with the generic shaders (same pixels; for tests and benchmarks)");
     cmd->callback([&] {
         try {
             check_output_path(out_path); // refuse before rendering, not after
+            std::string aov_path;
+            if (!aov.empty()) {
+                if (aov != "nonfinite" && aov.rfind("nonfinite=", 0) != 0)
+                    throw std::runtime_error("--aov " + aov +
+                                             ": the one AOV is `nonfinite` (or nonfinite=FILE)");
+                if (backend == "gl") throw std::runtime_error("--aov needs the CPU back end");
+                aov_path = aov.size() > 10 ? aov.substr(10) : nonfinite_aov_path(out_path);
+                check_output_path(aov_path);
+            }
+            if (debug_nan && backend == "gl") throw std::runtime_error("--debug-nan needs the CPU back end");
             Scene scene = load_scene(scene_path);
+            warn_bad_lights(std::cerr, scene_path, scene);
             if (!quality.empty()) apply_quality_preset(scene, *quality_preset(quality));
             if (tessellation > 0) scene.quality.tessellation = tessellation;
             if (!env_scheme.empty()) scene.quality.env_scheme = *env_scheme_from_name(env_scheme);
@@ -93,6 +157,8 @@ void add_render_command(CLI::App& app, const CommonOptions& common, int& exit_co
             if (!math.empty()) opts.math = policy_from_name(math);
             opts.cull_back = cull_back;
             opts.specialize = !no_specialize;
+            opts.debug_nan = debug_nan;
+            opts.nonfinite_aov = !aov_path.empty();
             // a progress bar on stderr when it is a terminal (quiet otherwise)
             std::atomic<int> shown{-1};
             if (isatty(2) && !quiet)
@@ -109,6 +175,7 @@ void add_render_command(CLI::App& app, const CommonOptions& common, int& exit_co
             if (backend == "gl") {
                 GlRenderResult g = render_scene_gl(scene, scene_path, opts, std::cerr);
                 write_image(out_path, g.image.width, g.image.height, g.image.rgb.data());
+                warn_bad_pixels(std::cerr, out_path, g.image);
                 if (explain)
                     for (const auto& line : g.stats.explain) std::cout << line << "\n";
                 if (!quiet)
@@ -122,6 +189,11 @@ void add_render_command(CLI::App& app, const CommonOptions& common, int& exit_co
             }
             RenderResult r = render_scene(scene, scene_path, opts, std::cerr);
             write_image(out_path, r.image.width, r.image.height, r.image.rgb.data());
+            if (!aov_path.empty())
+                write_image(aov_path, r.nonfinite.width, r.nonfinite.height, r.nonfinite.rgb.data());
+            warn_bad_samples(std::cerr, r.stats.numerics, debug_nan);
+            warn_bad_pixels(std::cerr, out_path, r.image);
+            for (const auto& report : r.stats.debug_nan) std::cerr << report;
             if (explain)
                 for (const auto& line : r.stats.explain) std::cout << line << "\n";
             if (!quiet) {

@@ -1,5 +1,5 @@
 # The CPU renderer: scene + materials -> rasterizer + batched interpreter -> image.
-add_library(lobe_render STATIC material_setup.cpp shade_lanes.cpp object_draw.cpp scene_renderer.cpp)
+add_library(lobe_render STATIC material_setup.cpp shade_lanes.cpp object_draw.cpp scene_renderer.cpp debug_nan.cpp)
 target_link_libraries(lobe_render PUBLIC lobe_interp lobe_scene lobe_raster lobe_stdlib)
 target_compile_options(lobe_render PRIVATE -O3)
 if(LOBE_NATIVE)

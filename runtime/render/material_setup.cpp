@@ -74,6 +74,7 @@ PreparedModule prepare_for_scene(Module m, const Scene& scene, const std::vector
     po.opt_level = opts.opt_level;
     if (opts.specialize) po.scene = std::move(facts);
     po.math = opts.math;
+    po.clamp_negative = scene.clamp_negative;
     PreparedModule prep = prepare_material(std::move(m), po);
     check_loop_budget(prep.module, "material '" + prep.module.material + "'"); // both back ends alike
     return prep;
@@ -175,6 +176,7 @@ CompiledMaterial compile_material(const Scene& scene, const std::string& key, co
     out.program = interp::compile(m, out.params);
     out.math = opts.math;
     out.module = std::move(m);
+    if (opts.keep_sources) out.sources = std::make_shared<const SourceManager>(comp.sources());
     return out;
 }
 

@@ -21,6 +21,7 @@ struct MaterialOptions {
     int opt_level = 2;
     bool specialize = true;              // compile against the scene (lang/passes/specialize.h)
     MathPolicy math = MathPolicy::Exact; // the arithmetic both the folder and the interpreter use
+    bool keep_sources = false;           // keep the source text for locations (--debug-nan)
 };
 
 struct CompiledMaterial {
@@ -29,9 +30,10 @@ struct CompiledMaterial {
     Module module;      // after wrapping and optimization (what both back ends run)
     std::vector<Constant> params;
     interp::Bytecode program;
-    MathPolicy math = MathPolicy::Exact; // what the program's frames run in
-    int ops_before = 0, ops_after = 0;   // generic (inlined) and final instruction counts
-    std::vector<std::string> explain;    // what was kept and removed, for --explain
+    MathPolicy math = MathPolicy::Exact;          // what the program's frames run in
+    int ops_before = 0, ops_after = 0;            // generic (inlined) and final instruction counts
+    std::vector<std::string> explain;             // what was kept and removed, for --explain
+    std::shared_ptr<const SourceManager> sources; // module.loc's files; MaterialOptions::keep_sources
 };
 
 // The material pipeline (lang/pipeline.h) for this scene: the reflection equation's terms for the

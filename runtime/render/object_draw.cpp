@@ -9,7 +9,7 @@ namespace lobe {
 
 Draw prepare_draw(const Object& obj, const Scene& scene, const CompiledMaterial& mat, Shading shading,
                   const FrameConsts& fc, const glm::mat4& view_proj, const NativeShader* native,
-                  RenderStats& stats) {
+                  RenderStats& stats, bool debug_nan) {
     Draw d;
     d.mat = &mat;
     d.shading = shading;
@@ -60,7 +60,7 @@ Draw prepare_draw(const Object& obj, const Scene& scene, const CompiledMaterial&
             Ng[v] = N[v];
         }
         shade_points(*d.mat, fc, mesh.positions, N, Ng, has_uv ? &mesh.uvs : nullptr,
-                     has_tan ? &mesh.tangents : nullptr, colors, native);
+                     has_tan ? &mesh.tangents : nullptr, colors, native, debug_nan ? &d.probe : nullptr);
         stats.vertices_shaded += nv;
         d.oC = 0;
         d.nvary = 3;
@@ -82,7 +82,7 @@ Draw prepare_draw(const Object& obj, const Scene& scene, const CompiledMaterial&
             if (has_tan) tan[t] = f.tangent;
         }
         shade_points(*d.mat, fc, P, N, N, has_uv ? &uv : nullptr, has_tan ? &tan : nullptr, d.face_color,
-                     native);
+                     native, debug_nan ? &d.probe : nullptr);
         stats.faces_shaded += nt;
         d.nvary = 0;
         d.indices = mesh.indices;
@@ -93,7 +93,7 @@ Draw prepare_draw(const Object& obj, const Scene& scene, const CompiledMaterial&
 }
 
 void shade_fragments(const Draw& d, const FrameConsts& fc, interp::Frame& frame, Scratch& s,
-                     const raster::FragmentBatch& b, const NativeShader* native) {
+                     const raster::FragmentBatch& b, const NativeShader* native, BadSample* probe) {
     const int n = b.count;
     float* N[3] = {s.buf[0], s.buf[1], s.buf[2]};
     float* Ng[3] = {s.buf[13], s.buf[14], s.buf[15]};
@@ -121,6 +121,7 @@ void shade_fragments(const Draw& d, const FrameConsts& fc, interp::Frame& frame,
     if (d.oUV >= 0) in.uv[0] = b.vary[d.oUV], in.uv[1] = b.vary[d.oUV + 1];
     if (d.oT >= 0)
         for (int c = 0; c < 4; ++c) in.tangent[c] = b.vary[d.oT + c];
+    if (probe && !native) in.x = b.x, in.y = b.y, in.probe = probe;
     auto t0 = std::chrono::steady_clock::now();
     shade_lanes(frame, fc, in, b.rgb, native, s);
     s.material_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();

@@ -21,17 +21,19 @@ struct Draw {
     std::vector<uint32_t> indices;
     std::vector<glm::vec3> face_normal; // per triangle, unit (zero for degenerate triangles)
     std::vector<glm::vec3> face_color;  // flat shading: per triangle
+    BadSample probe;                    // Gouraud/flat with --debug-nan: the first bad vertex/face
 };
 
 // Builds the object's mesh and prepares it; Gouraud and flat draws are shaded here (counted in
 // stats.vertices_shaded / faces_shaded), stats.triangles counts the mesh.
 Draw prepare_draw(const Object& obj, const Scene& scene, const CompiledMaterial& mat, Shading shading,
                   const FrameConsts& fc, const glm::mat4& view_proj, const NativeShader* native,
-                  RenderStats& stats);
+                  RenderStats& stats, bool debug_nan = false);
 
 // Shades a batch of a Phong draw's fragments: N from the interpolated normal, Ng from the face,
-// both turned toward the viewer on back faces; then the material (or `native`).
+// both turned toward the viewer on back faces; then the material (or `native`). `probe` (--debug-nan)
+// keeps the batch's first bad sample.
 void shade_fragments(const Draw& d, const FrameConsts& fc, interp::Frame& frame, Scratch& s,
-                     const raster::FragmentBatch& b, const NativeShader* native);
+                     const raster::FragmentBatch& b, const NativeShader* native, BadSample* probe = nullptr);
 
 } // namespace lobe

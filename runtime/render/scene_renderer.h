@@ -18,13 +18,24 @@ namespace lobe {
 struct RenderOptions {
     std::optional<Shading> shading; // overrides the scene and every object
     std::optional<int> samples, width, height;
-    int threads = 0;      // 0: all cores
+    int threads = 0; // 0: all cores
     // Override the scene's quality keys (Scene::quality) when set.
-    std::optional<int> env_samples;   // directions for an environment light
-    std::optional<MathPolicy> math;   // arithmetic policy of every material
+    std::optional<int> env_samples; // directions for an environment light
+    std::optional<MathPolicy> math; // arithmetic policy of every material
     bool cull_back = false;
     bool specialize = true; // compile each material against the scene (--no-specialize)
+    // --debug-nan: find each material's first bad sample and trace the op that made it bad
+    bool debug_nan = false;
+    bool nonfinite_aov = false;                        // fill RenderResult::nonfinite (--aov nonfinite)
     std::function<void(int done, int total)> progress; // tiles done (called from worker threads)
+};
+
+// Per material: the image samples it shaded whose colour had a NaN, an Inf or a negative component
+// (a sample may count in several). Never silent: the CLI warns when any is non-zero.
+struct MaterialNumerics {
+    std::string material; // the scene's key
+    uint64_t shaded = 0, nan = 0, inf = 0, negative = 0;
+    bool any() const { return nan > 0 || inf > 0 || negative > 0; }
 };
 
 struct RenderStats {
@@ -36,13 +47,18 @@ struct RenderStats {
     // Of frame.shade_ms: the per-pixel material evaluation (globals the program reads, the program),
     // summed over threads; the rest of shade_ms is barycentrics and varying interpolation.
     double material_ms = 0;
-    std::vector<std::string> materials; // "key (shader): ops before -> after"
-    std::vector<std::string> explain;   // per material: what was simulated and what was not
+    std::vector<std::string> materials;     // "key (shader): ops before -> after"
+    std::vector<std::string> explain;       // per material: what was simulated and what was not
+    std::vector<MaterialNumerics> numerics; // per material, in key order
+    std::vector<std::string> debug_nan;     // RenderOptions::debug_nan: a report per bad material
 };
 
 struct RenderResult {
     raster::Framebuffer image;
     RenderStats stats;
+    // RenderOptions::nonfinite_aov: per pixel, red 1 where a sample was NaN or Inf, blue 1 where one
+    // was negative (else 0)
+    raster::Framebuffer nonfinite;
 };
 
 // A custom shading function can replace the interpreter for a material (the C++ baseline of the
@@ -71,7 +87,8 @@ class SceneRenderer {
 
     // Draws one frame into `out` (resized if its size differs). The stats are the preparation's
     // (compile_ms, mesh_ms, counts, explain) plus this frame's (frame, total_ms = this frame).
-    RenderStats render(raster::Framebuffer& out);
+    // `nonfinite` (RenderOptions::nonfinite_aov) receives the mask of RenderResult::nonfinite.
+    RenderStats render(raster::Framebuffer& out, raster::Framebuffer* nonfinite = nullptr);
 
   private:
     struct State;

@@ -1,5 +1,6 @@
 #include "runtime/render/shade_lanes.h"
 
+#include <cmath>
 #include <cstring>
 #include <memory>
 
@@ -13,6 +14,47 @@ constexpr int kLanes = interp::kLanes;
 
 void fill(float* dst, float v, int n) {
     for (int i = 0; i < n; ++i) dst[i] = v;
+}
+
+bool bad_color(float r, float g, float b) {
+    return !(std::isfinite(r) && std::isfinite(g) && std::isfinite(b)) || r < 0 || g < 0 || b < 0;
+}
+
+// Keeps the first bad lane of this batch in the probe, with the globals the program read there.
+void probe_lanes(interp::Frame& f, const FrameConsts& fc, const Lanes& in, float* const out[3],
+                 float* const V[3], float* const T[3], float* const B[3]) {
+    const float* const* sources[kGlobalCount] = {};
+    sources[static_cast<int>(GlobalId::P)] = in.P;
+    sources[static_cast<int>(GlobalId::N)] = in.N;
+    sources[static_cast<int>(GlobalId::Ng)] = in.Ng;
+    sources[static_cast<int>(GlobalId::V)] = V;
+    sources[static_cast<int>(GlobalId::UV)] = in.uv;
+    sources[static_cast<int>(GlobalId::T)] = T;
+    sources[static_cast<int>(GlobalId::B)] = B;
+    const glm::vec3 consts[2] = {fc.ambient, fc.environment};
+    for (int i = 0; i < in.count; ++i) {
+        if (!bad_color(out[0][i], out[1][i], out[2][i])) continue;
+        BadSample s;
+        s.found = true;
+        s.pixel = in.x != nullptr;
+        if (s.pixel) s.x = in.x[i], s.y = in.y[i];
+        s.index = in.index_base + static_cast<size_t>(i);
+        if (!s.before(*in.probe)) continue;
+        s.color = {out[0][i], out[1][i], out[2][i]};
+        for (int g = 0; g < kGlobalCount; ++g) {
+            const GlobalId id = static_cast<GlobalId>(g);
+            const Type t = g == static_cast<int>(GlobalId::UV) ? Type::Vec2 : Type::Vec3;
+            if (!f.global(id, 0)) continue; // the program does not read it
+            Constant c = Constant::zero(t);
+            for (int k = 0; k < width(t); ++k)
+                if (id == GlobalId::Ambient || id == GlobalId::Environment)
+                    c.v[k] = consts[id == GlobalId::Environment][k];
+                else if (sources[g] && sources[g][k])
+                    c.v[k] = sources[g][k][i];
+            s.globals[g] = c;
+        }
+        *in.probe = s;
+    }
 }
 
 } // namespace
@@ -75,6 +117,7 @@ void shade_lanes(interp::Frame& f, const FrameConsts& fc, const Lanes& in, float
     }
     f.run(n, fc.lights);
     for (int c = 0; c < 3; ++c) std::memcpy(out[c], f.result(c), sizeof(float) * n);
+    if (in.probe) probe_lanes(f, fc, in, out, V, T, B);
 }
 
 FrameConsts frame_consts(const Scene& scene) {
@@ -95,7 +138,7 @@ FrameConsts frame_consts(const Scene& scene) {
 void shade_points(const CompiledMaterial& mat, const FrameConsts& fc, const std::vector<glm::vec3>& P,
                   const std::vector<glm::vec3>& N, const std::vector<glm::vec3>& Ng,
                   const std::vector<glm::vec2>* uv, const std::vector<glm::vec4>* tangent,
-                  std::vector<glm::vec3>& out, const NativeShader* native) {
+                  std::vector<glm::vec3>& out, const NativeShader* native, BadSample* probe) {
     interp::Frame frame(mat.program, mat.math);
     auto s = std::make_unique<Scratch>();
     auto soa = std::make_unique<float[][kLanes]>(18);
@@ -118,6 +161,8 @@ void shade_points(const CompiledMaterial& mat, const FrameConsts& fc, const std:
         if (uv) in.uv[0] = soa[9], in.uv[1] = soa[10];
         if (tangent)
             for (int c = 0; c < 4; ++c) in.tangent[c] = soa[11 + c];
+        in.index_base = base;
+        in.probe = probe;
         float* rgb[3] = {soa[15], soa[16], soa[17]};
         shade_lanes(frame, fc, in, rgb, native, *s);
         for (int i = 0; i < n; ++i) out[base + i] = {rgb[0][i], rgb[1][i], rgb[2][i]};

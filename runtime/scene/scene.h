@@ -77,6 +77,9 @@ struct Scene {
     Quality quality;
     Camera camera;
     Shading shading = Shading::Phong;
+    // "negative_radiance": what a material's negative colour components become: kept (the default;
+    // the render warns) or clamped to 0 at the material's output on both back ends
+    bool clamp_negative = false;
     std::vector<Light> lights;
     std::map<std::string, MaterialRef> materials;
     std::vector<Object> objects;

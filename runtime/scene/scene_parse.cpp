@@ -344,7 +344,7 @@ Scene parse_scene(std::string_view text, fs::path dir, std::string_view name_vie
     scene.dir = fs::absolute(dir.empty() ? fs::current_path() : dir).lexically_normal();
     JsonReader root(doc, "", name);
     root.expect_keys({"image", "camera", "shading", "math", "env_samples", "env_scheme", "tessellation",
-                      "lights", "materials", "objects"});
+                      "negative_radiance", "lights", "materials", "objects"});
     if (auto v = root.find("image")) scene.image = parse_image(*v);
     if (auto v = root.find("math"))
         scene.quality.math = choose<MathPolicy>(
@@ -364,6 +364,8 @@ Scene parse_scene(std::string_view text, fs::path dir, std::string_view name_vie
         if (!(scene.quality.tessellation >= 0.125 && scene.quality.tessellation <= 16))
             v->fail("tessellation must be in [0.125, 16]");
     }
+    if (auto v = root.find("negative_radiance"))
+        scene.clamp_negative = choose<bool>(*v, {{"keep", false}, {"clamp", true}}, "negative_radiance");
     scene.camera = parse_camera(root.at("camera"));
     if (auto v = root.find("shading")) scene.shading = parse_shading(*v);
     if (auto v = root.find("lights"))

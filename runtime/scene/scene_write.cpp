@@ -76,6 +76,7 @@ json scene_to_json(const Scene& s) {
     j["env_samples"] = s.quality.env_samples;
     j["env_scheme"] = std::string(env_scheme_name(s.quality.env_scheme));
     j["tessellation"] = s.quality.tessellation;
+    j["negative_radiance"] = s.clamp_negative ? "clamp" : "keep";
     j["lights"] = json::array();
     for (const Light& l : s.lights) j["lights"].push_back(light_to_json(l));
     j["materials"] = json::object();

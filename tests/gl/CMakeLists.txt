@@ -37,6 +37,7 @@ add_executable(gl_emit_tests
     emit_hard_cases_test.cpp
     emit_semantics_test.cpp
     emit_unit_test.cpp
+    emit_precise_test.cpp
 )
 target_link_libraries(gl_emit_tests PRIVATE lobe_glsl lobe_gl lobe_stdlib GTest::gtest_main)
 target_compile_definitions(gl_emit_tests PRIVATE LOBE_SPIRV_VAL="${LOBE_SPIRV_VAL_EXE}" LOBE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -3,7 +3,9 @@
 // thresholds (fail 0.004, hardfail 0.01, failpercent 0.02 %), at every shading rate.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <iostream>
 #include <unistd.h>
 #include <fstream>
 #include <sstream>
@@ -208,6 +210,34 @@ TEST(CpuVsGl, HardCasesAtRunTime) {
                { "mesh": "plane", "size": 6, "material": "b", "transform": { "rotate": [90, 0, 0], "translate": [0, 0, -2] } } ] })";
     Scene s = parse_scene(json, LOBE_SOURCE_DIR, "hard.json");
     expect_same_picture(s, "hard cases", {});
+}
+
+// Specialization puts the bound parameter beside a literal; without `precise` Mesa regroups the
+// constants into an infinity (measured: 148 of 256 pixels Inf). Both back ends keep lobe's order.
+TEST(CpuVsGl, ConstantsAreNotRegroupedIntoAnOverflow) {
+    std::string json = R"({ "image": { "width": 32, "height": 32 },
+  "camera": { "type": "orthographic", "eye": [0, 0, 5], "target": [0, 0, 0], "height": 2.4 },
+  "lights": [ { "type": "directional", "direction": [0, 0, -1], "intensity": 3 } ],
+  "materials": { "r": { "shader": "tests/render_gl/reassociation.lobe", "params": { "k": 3.18e37 } } },
+  "objects": [ { "mesh": "sphere", "segments": 32, "rings": 16, "material": "r" } ] })";
+    Scene s = parse_scene(json, LOBE_SOURCE_DIR, "reassociation.json");
+    expect_same_picture(s, "reassociation", {});
+}
+
+// negative_radiance: clamp is part of the module, so llvmpipe clamps exactly where the CPU does.
+TEST(CpuVsGl, NegativeRadianceIsClampedAlike) {
+    std::string json = R"({ "image": { "width": 48, "height": 48 }, "negative_radiance": "clamp",
+  "camera": { "type": "orthographic", "eye": [0, 0, 5], "target": [0, 0, 0], "height": 2.4 },
+  "lights": [ { "type": "directional", "direction": [-0.3, -0.2, -1], "intensity": 3 } ],
+  "materials": { "n": { "shader": "tests/render_gl/negative_lobe.lobe" } },
+  "objects": [ { "mesh": "sphere", "segments": 32, "rings": 16, "material": "n" } ] })";
+    Scene s = parse_scene(json, LOBE_SOURCE_DIR, "clamp.json");
+    expect_same_picture(s, "clamped", {});
+    RenderResult cpu = render_scene(s, "clamp.json", {}, std::cerr);
+    for (float v : cpu.image.rgb) EXPECT_GE(v, 0.0f);
+    s.clamp_negative = false; // the same scene kept: negative pixels exist, so the clamp did something
+    RenderResult kept = render_scene(s, "clamp.json", {}, std::cerr);
+    EXPECT_LT(*std::min_element(kept.image.rgb.begin(), kept.image.rgb.end()), 0.0f);
 }
 
 } // namespace
