@@ -82,11 +82,14 @@ TEST(SceneErrors, UnknownKeysNameTheirPath) {
     j["renderer"] = "fast";
     EXPECT_EQ(error_of(j),
               "scene.json: error: /renderer: unknown key (expected one of: image, camera, shading, "
-              "math, env_samples, env_scheme, tessellation, lights, materials, objects)");
+              "math, env_samples, env_scheme, tessellation, negative_radiance, lights, materials, objects)");
     j = test::base_scene();
     j["materials"]["a/b"] = {{"shader", "lambert"}, {"param", json::object()}};
     EXPECT_EQ(error_of(j),
               "scene.json: error: /materials/a~1b/param: unknown key (expected one of: shader, params)");
+    j = test::base_scene();
+    j["negative_radiance"] = "zero";
+    EXPECT_NE(error_of(j).find("scene.json: error: /negative_radiance: "), std::string::npos) << error_of(j);
 }
 
 TEST(SceneErrors, WrongTypesAndLengths) {

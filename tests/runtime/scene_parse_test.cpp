@@ -115,6 +115,7 @@ TEST(SceneParse, Defaults) {
     EXPECT_EQ(s.camera.up, glm::vec3(0, 1, 0));
     EXPECT_EQ(s.camera.fov, 40.0f);
     EXPECT_EQ(s.shading, Shading::Phong);
+    EXPECT_FALSE(s.clamp_negative); // negative radiance kept (and warned about)
     EXPECT_TRUE(s.lights.empty());
     Scene spot = parse_scene(R"({"camera": {"eye": [1, 2, 3]}, "objects": [],
                                  "lights": [{"type": "spot", "position": [0, 1, 0],
@@ -143,6 +144,12 @@ TEST(SceneParse, RoundTrip) {
     // The comparison is not vacuous.
     again.lights[2].inner_angle += 1.0f;
     EXPECT_NE(again, s);
+    // negative_radiance survives the trip too
+    s.clamp_negative = true;
+    EXPECT_EQ(parse_scene(scene_to_json(s).dump(), "/x", "rt").clamp_negative, true);
+    EXPECT_TRUE(parse_scene(R"({"camera": {"eye": [1, 2, 3]}, "objects": [], "negative_radiance": "clamp"})",
+                            "/tmp", "s")
+                    .clamp_negative);
 }
 
 TEST(SceneParse, BuildMeshAppliesTransform) {
