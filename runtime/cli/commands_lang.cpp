@@ -8,6 +8,7 @@
 #include "lang/ir/verify.h"
 #include "lang/passes/passes.h"
 #include "runtime/cli/commands.h"
+#include "runtime/cli/commands_accuracy.h"
 #include "runtime/render/material_setup.h"
 #include "runtime/cli/compile_helpers.h"
 
@@ -37,12 +38,15 @@ void add_lang_commands(CLI::App& app, const CommonOptions& common, int& exit_cod
     static bool werror = false;
     check->add_option("files", check_files, "lobe source files")->required()->check(CLI::ExistingFile);
     check->add_flag("--Werror", werror, "treat warnings as errors");
+    static AccuracyOptions accuracy;
+    add_accuracy_options(*check, accuracy);
     check->callback([&] {
         int rc = kExitOk;
         for (const auto& f : check_files) {
             Compilation comp;
             int r = load_files(comp, {f}, common, check_files);
             if (r == kExitOk && werror && comp.diagnostics().warning_count() > 0) r = kExitErrors;
+            if (r == kExitOk && accuracy.enabled) r = run_accuracy(comp, f, accuracy);
             rc = std::max(rc, r);
         }
         exit_code = rc;
