@@ -29,8 +29,15 @@ double dot(const V3& a, const V3& b) {
 V3 axpy(double a, const V3& x, double b, const V3& y) {
     return {a * x[0] + b * y[0], a * x[1] + b * y[1], a * x[2] + b * y[2]};
 }
+// x rounded to float, through the evaluator's own rounding (round_to), one component at a time: g++
+// 12.2's SLP vectorizer (-O2 and up) drops the round trip double(float(x)) on two lanes of straight-line
+// code such as {double(float(a)), double(float(b)), double(float(c))}, which would hand the material
+// inputs that are not floats.
+double to_float(double x) {
+    return round_to(Constant::f(x), MathPolicy::Exact).v[0];
+}
 V3 to_float(const V3& v) {
-    return {double(float(v[0])), double(float(v[1])), double(float(v[2]))};
+    return {to_float(v[0]), to_float(v[1]), to_float(v[2])};
 }
 
 // An orthonormal basis (t, b, a) around the unit vector a (Duff et al. 2017, as the renderer builds T, B).
@@ -86,7 +93,7 @@ double param_component(const IrParam& p, Rng& r, int k) {
                : (lo > 0 && hi >= 100 * lo) ? std::exp(r.range(std::log(lo), std::log(hi)))
                                             : r.range(lo, hi);
     if (p.type == Type::Int) return std::min(hi, std::floor(x + 0.5));
-    return double(float(x));
+    return to_float(x);
 }
 
 Constant param_value(const IrParam& p, Rng& r) {
@@ -139,13 +146,13 @@ void fill_inputs(const Module& m, Rng& r, AccuracySample& s) {
     set(GlobalId::T, vec3(to_float(T)));
     set(GlobalId::B, vec3(to_float(B)));
     set(GlobalId::P, vec3(unit_box(-1, 1)));
-    set(GlobalId::UV, Constant{Type::Vec2, {double(float(r.uniform())), double(float(r.uniform())), 0, 0}});
+    set(GlobalId::UV, Constant{Type::Vec2, {to_float(r.uniform()), to_float(r.uniform()), 0, 0}});
     set(GlobalId::Ambient, vec3(unit_box(0, 1)));
     set(GlobalId::Environment, vec3(unit_box(0, 1)));
     EvalLight light;
     light.L = vec3(L);
     light.color = vec3(unit_box(0, 1));
-    light.distance = Constant::f(double(float(std::exp(r.range(std::log(1e-2), std::log(1e2))))));
+    light.distance = Constant::f(to_float(std::exp(r.range(std::log(1e-2), std::log(1e2)))));
     in.lights = {light};
     if (m.form == MaterialForm::Brdf) in.args = {vec3(L), vec3(V), vec3(N)};
     for (const IrParam& p : m.params) in.params.push_back(param_value(p, r));

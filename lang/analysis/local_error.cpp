@@ -123,8 +123,12 @@ bool ranks_before(const OpLocalError& a, const OpLocalError& b) {
 }
 
 LocalErrorReport measure_local_error(const Module& m, const LocalErrorOptions& opts) {
+    return measure_local_error(m, accuracy_samples(m, opts.samples, opts.seed));
+}
+
+LocalErrorReport measure_local_error(const Module& m, std::vector<AccuracySample> samples) {
     LocalErrorReport rep;
-    rep.samples = accuracy_samples(m, opts.samples, opts.seed);
+    rep.samples = std::move(samples);
     Recorder rec;
     for (size_t i = 0; i < rep.samples.size(); ++i) {
         rec.sample = static_cast<int>(i);

@@ -61,7 +61,7 @@ struct LocalErrorOptions {
 struct LocalErrorReport {
     std::vector<AccuracySample> samples;
     int failed = 0;                // samples whose evaluation failed (a loop past its bound)
-    std::vector<OpLocalError> ops; // ranked: the worst first (rank_key)
+    std::vector<OpLocalError> ops; // ranked: the worst first (ranks_before)
 };
 
 // The ranking: by max bits lost, then mean bits lost, then source order. The max says how bad the op
@@ -70,6 +70,8 @@ bool ranks_before(const OpLocalError& a, const OpLocalError& b);
 
 // Measures `m`, a module lowered with double literals (the reference) and inlined (analysis_module).
 LocalErrorReport measure_local_error(const Module& m, const LocalErrorOptions& opts = {});
+// The same at chosen shading points (e.g. a subset of accuracy_samples).
+LocalErrorReport measure_local_error(const Module& m, std::vector<AccuracySample> samples);
 
 // The module --accuracy measures: `lowered` (lowered with MathPolicy::Double literals) in the double
 // policy, inlined and folded to a fixed point (-O2), without the renderer's reflection equation: the
