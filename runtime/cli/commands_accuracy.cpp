@@ -102,6 +102,33 @@ void print_table(const SourceManager& sm, const Module& m, const LocalErrorRepor
                   << fixed1(rep.ops[shown].max_bits) << " bits; --top 0 lists every op)\n";
 }
 
+nlohmann::ordered_json value_json(const Constant& c) {
+    if (!is_float_based(c.type) || c.type == Type::Float) return c.v[0];
+    nlohmann::ordered_json a = nlohmann::ordered_json::array();
+    for (int k = 0; k < width(c.type); ++k) a.push_back(c.v[k]);
+    return a;
+}
+
+// The worst evaluation: where (the hard case approached, the cosines, the parameters) and its values.
+nlohmann::ordered_json worst_json(const Module& m, const LocalErrorReport& rep, const OpLocalError& e) {
+    const AccuracySample& s = rep.samples[e.worst_sample];
+    auto dot = [](const double* a, const double* b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; };
+    nlohmann::ordered_json w;
+    w["case"] = std::string(sample_kind_text(s.kind));
+    w["distance_rad"] = s.distance;
+    w["N.L"] = dot(s.N, s.L);
+    w["N.V"] = dot(s.N, s.V);
+    w["L.V"] = dot(s.L, s.V);
+    w["params"] = nlohmann::ordered_json::object();
+    for (size_t k = 0; k < m.params.size() && k < s.inputs.params.size(); ++k)
+        w["params"][m.params[k].name] = value_json(s.inputs.params[k]);
+    w["operands"] = nlohmann::ordered_json::array();
+    for (const Constant& c : e.worst_operands) w["operands"].push_back(value_json(c));
+    w["double"] = value_json(e.worst_double);
+    w["float"] = value_json(e.worst_float);
+    return w;
+}
+
 nlohmann::ordered_json to_json(const SourceManager& sm, const Module& m, const LocalErrorReport& rep,
                                size_t shown) {
     nlohmann::ordered_json jm;
@@ -122,10 +149,7 @@ nlohmann::ordered_json to_json(const SourceManager& sm, const Module& m, const L
         j["in_material_file"] = e.in_material_file;
         j["op"] = std::string(op_name(e.op));
         j["source"] = source_text(sm, e.loc);
-        if (e.max_bits > 0) {
-            j["worst"] = worst_where(m, rep, e);
-            j["worst_values"] = worst_values(e);
-        }
+        if (e.max_bits > 0) j["worst"] = worst_json(m, rep, e);
         jm["ops"].push_back(j);
     }
     return jm;
@@ -134,16 +158,18 @@ nlohmann::ordered_json to_json(const SourceManager& sm, const Module& m, const L
 } // namespace
 
 void add_accuracy_options(CLI::App& check, AccuracyOptions& o) {
-    check.add_flag("--accuracy", o.enabled,
-                   "rank the material's float ops by the bits each loses (local error against double, "
-                   "docs/local_error.md)");
+    CLI::Option* acc = check.add_flag("--accuracy", o.enabled,
+                                      "rank the material's float ops by the bits each loses (local error "
+                                      "against double, docs/local_error.md)");
     check.add_option("--samples", o.samples, "with --accuracy: shading points to sample (default 4096)")
-        ->check(CLI::Range(1, 1 << 20));
-    check.add_option("--seed", o.seed, "with --accuracy: the seed of the sample set (default 1)");
+        ->check(CLI::Range(1, 1 << 20))
+        ->needs(acc);
+    check.add_option("--seed", o.seed, "with --accuracy: the seed of the sample set (default 1)")->needs(acc);
     check.add_option("--top", o.top, "with --accuracy: ops to list (default 10; 0: all)")
-        ->check(CLI::NonNegativeNumber);
-    check.add_flag("--json", o.json, "with --accuracy: print the report as JSON");
-    check.add_option("--material,-m", o.material, "with --accuracy: only this material");
+        ->check(CLI::NonNegativeNumber)
+        ->needs(acc);
+    check.add_flag("--json", o.json, "with --accuracy: print the report as JSON")->needs(acc);
+    check.add_option("--material,-m", o.material, "with --accuracy: only this material")->needs(acc);
 }
 
 int run_accuracy(const Compilation& comp, const std::string& file, const AccuracyOptions& o) {

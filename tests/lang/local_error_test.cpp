@@ -174,34 +174,45 @@ TEST(LocalError, MovedCancellationMovesTheReport) {
     }
 }
 
-// The samples approaching V = N from 1e-4 to 1e-2 rad: where 1 - c² has lost 13 to 26 bits' worth.
-std::vector<AccuracySample> near_normal(const Measured& m) {
+// The samples approaching V = N at theta/1.5 to theta*1.5 radians, of 65536 for the planted
+// material's inputs (about 430 each; every spelling of s2 has the same inputs, so the same points).
+std::vector<AccuracySample> near_normal(double theta) {
+    static const std::vector<AccuracySample> all = accuracy_samples(measure(planted(), "", 1).module, 65536);
     std::vector<AccuracySample> out;
-    for (const auto& s : accuracy_samples(m.module, 8192))
-        if (s.kind == SampleKind::VtoN && s.distance >= 1e-4 && s.distance <= 1e-2) out.push_back(s);
-    EXPECT_GE(out.size(), 50u);
+    for (const auto& s : all)
+        if (s.kind == SampleKind::VtoN && s.distance >= theta / 1.5 && s.distance <= theta * 1.5)
+            out.push_back(s);
+    EXPECT_GE(out.size(), 300u);
     return out;
 }
 
-double worst(const LocalErrorReport& r) {
-    return r.ops.empty() ? 0 : r.ops[0].max_bits;
+// The max bits lost near normal incidence by the op `op` of s2's line (line 8) in the planted material.
+double bits_near_normal(const std::string& s2, Op op, double theta) {
+    const Measured m = measure(planted(s2), "", 1);
+    const LocalErrorReport r = measure_local_error(m.module, near_normal(theta));
+    for (const OpLocalError& e : r.ops)
+        if (e.op == op && where(m, e).line == 8) return e.max_bits;
+    ADD_FAILURE() << "no " << op_name(op) << " on line 8";
+    return -1;
 }
 
+// docs/local_error.md's table (recorded as properties): 1 - c² loses 2 log2(1/θ) bits, so does
+// (1 - c)(1 + c) (c = dot(N, V) is already rounded: 1 - c cancels that rounding as 1 - c*c does),
+// and |N × V|² about half as many (cross's error grows as 1/θ, and nothing cancels after it).
 TEST(LocalError, RewriteLosesFewerBits) {
-    const Measured cancelling = measure(planted(), "", 16);
-    const LocalErrorReport a = measure_local_error(cancelling.module, near_normal(cancelling));
-    EXPECT_EQ(a.ops.at(0).op, Op::Sub);
-    EXPECT_GE(worst(a), 15);
-    // sin²θ as |N × V|²: cross's error grows as 1/θ, not 1/θ², and nothing cancels after it
-    const Measured sine = measure(planted("dot(cross(N, V), cross(N, V))"), "", 16);
-    const LocalErrorReport b = measure_local_error(sine.module, near_normal(sine));
-    EXPECT_LE(worst(b), worst(a) - 6);
-    EXPECT_LE(worst(b), 12);
-    // (1 - c)(1 + c) does not help here: c = dot(N, V) is already rounded, and 1 - c cancels it as
-    // 1 - c*c does (the bits are lost in c; only a formula that avoids c recovers them)
-    const Measured factored = measure(planted("(1.0 - c) * (1.0 + c)"), "", 16);
-    const LocalErrorReport f = measure_local_error(factored.module, near_normal(factored));
-    EXPECT_GE(worst(f), 15);
+    for (double theta : {1e-2, 1e-3, 1e-4}) {
+        const double sub = bits_near_normal("1.0 - c * c", Op::Sub, theta);
+        const double fac = bits_near_normal("(1.0 - c) * (1.0 + c)", Op::Sub, theta);
+        const double sine = bits_near_normal("dot(cross(N, V), cross(N, V))", Op::Cross, theta);
+        const std::string at = " at " + std::to_string(theta);
+        RecordProperty("one_minus_c2" + at, std::to_string(sub));
+        RecordProperty("factored" + at, std::to_string(fac));
+        RecordProperty("cross" + at, std::to_string(sine));
+        EXPECT_NEAR(sub, std::min(24.0, 2 * std::log2(1 / theta) + 0.5), 2.5) << at; // 1/θ²
+        EXPECT_GE(fac, sub - 1) << at;
+        EXPECT_LE(sine, sub - 6) << at;
+        EXPECT_NEAR(sine, std::log2(1 / theta) - 0.5, 3) << at; // 1/θ
+    }
 }
 
 TEST(LocalError, ExactOpsLoseNothing) {
