@@ -80,13 +80,12 @@ Constant vec3(const V3& v) {
     return Constant{Type::Vec3, {v[0], v[1], v[2], 0}};
 }
 
-// One component of a parameter: its range's ends one time in eight each, else across the range
+// One component of a non-bool parameter: its range's ends one time in eight each, else across the range
 // (log-uniform where it spans two decades or more of positive values), rounded as the type holds it.
 double param_component(const IrParam& p, Rng& r, int k) {
     const bool has_range = p.lo && p.hi;
     double lo = has_range ? p.lo->v[0] : 0, hi = has_range ? p.hi->v[0] : 1;
     if (!has_range && !p.is_color) return p.def.v[k]; // unbounded: the default
-    if (p.type == Type::Bool) return double(r.next() & 1);
     const uint64_t pick = r.next() % 8;
     double x = pick == 0                    ? lo
                : pick == 1                  ? hi
@@ -108,7 +107,7 @@ bool directions(SampleKind kind, Rng& r, AccuracySample& s) {
     const V3 N = on_sphere(r);
     V3 L = on_hemisphere(N, r), V = on_hemisphere(N, r);
     const double alpha = kind == SampleKind::Uniform ? 0 : approach_angle(r);
-    auto facing = [&](V3 w) { return dot(N, w) < 0 ? axpy(-1, w, 0, w) : w; }; // w or -w, N·w >= 0
+    auto facing = [&](const V3& w) { return dot(N, w) < 0 ? V3{-w[0], -w[1], -w[2]} : w; }; // N·w >= 0
     switch (kind) {
     case SampleKind::Uniform: break;
     case SampleKind::GrazingL: L = toward(perpendicular(N, r), alpha, N); break;
