@@ -44,10 +44,16 @@ Vec scale(Vec a, double s) {
 double len(Vec a) {
     return std::sqrt(dot(a, a));
 }
+// x rounded to float through round_to, one component at a time: g++ 12.2's SLP vectorizer drops
+// the round trip double(float(x)) on two lanes of straight-line code like {double(float(a)), ...}
+// (found by lang/analysis/accuracy_sampling.cpp; the inputs here were not float before)
+double to_float(double x) {
+    return round_to(Constant::f(x), MathPolicy::Exact).v[0];
+}
 // float-exact unit vector (what the rasterizer hands both policies)
 Vec unit_float(Vec a) {
     Vec n = scale(a, 1 / len(a));
-    return {double(float(n.x)), double(float(n.y)), double(float(n.z))};
+    return {to_float(n.x), to_float(n.y), to_float(n.z)};
 }
 Constant konst(Vec a) {
     return Constant{Type::Vec3, {a.x, a.y, a.z, 0}};
