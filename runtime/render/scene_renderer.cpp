@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <memory>
 #include <thread>
@@ -46,6 +47,13 @@ struct SceneRenderer::State {
     void check(size_t draw, const raster::FragmentBatch& b) {
         SampleCounts& c = counts[draw][size_t(b.thread)];
         c.shaded += uint64_t(b.count);
+        // the common case in one vectorizable pass: every component in [0, FLT_MAX] (NaN is not)
+        constexpr float kMax = std::numeric_limits<float>::max();
+        int bad = 0;
+        for (int i = 0; i < b.count; ++i)
+            bad += !((b.rgb[0][i] >= 0.0f) & (b.rgb[0][i] <= kMax) & (b.rgb[1][i] >= 0.0f) &
+                     (b.rgb[1][i] <= kMax) & (b.rgb[2][i] >= 0.0f) & (b.rgb[2][i] <= kMax));
+        if (bad == 0) return;
         for (int i = 0; i < b.count; ++i) {
             const float r = b.rgb[0][i], g = b.rgb[1][i], bl = b.rgb[2][i];
             const bool nan = std::isnan(r) || std::isnan(g) || std::isnan(bl);
