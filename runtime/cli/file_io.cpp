@@ -1,5 +1,7 @@
 #include "runtime/cli/file_io.h"
 
+#include "runtime/io/atomic_write.h"
+
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -37,36 +39,8 @@ std::optional<std::string> read_file(const std::string& path, std::string* error
 }
 
 bool write_file_atomic(const std::string& path, const std::string& content, std::string* error) {
-    namespace fs = std::filesystem;
-    fs::path target(path);
-    fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
-    std::string tmpl = (dir / ("." + target.filename().string() + ".tmpXXXXXX")).string();
-    int fd = mkstemp(tmpl.data());
-    if (fd < 0) {
-        *error = path + ": cannot create a file in '" + dir.string() + "': " + std::strerror(errno);
-        return false;
-    }
-    const char* p = content.data();
-    size_t left = content.size();
-    while (left > 0) {
-        ssize_t n = ::write(fd, p, left);
-        if (n < 0) {
-            if (errno == EINTR) continue;
-            *error = path + ": write failed: " + std::strerror(errno);
-            ::close(fd);
-            ::unlink(tmpl.c_str());
-            return false;
-        }
-        p += n;
-        left -= static_cast<size_t>(n);
-    }
-    ::fchmod(fd, 0644);
-    if (::close(fd) != 0 || std::rename(tmpl.c_str(), path.c_str()) != 0) {
-        *error = path + ": " + std::strerror(errno);
-        ::unlink(tmpl.c_str());
-        return false;
-    }
-    return true;
+    return write_bytes_atomic(path, {reinterpret_cast<const unsigned char*>(content.data()), content.size()},
+                              error);
 }
 
 } // namespace lobe

@@ -11,6 +11,7 @@ namespace lobe {
 constexpr size_t kMaxSourceBytes = size_t(16) << 20;
 // The file's bytes, or nullopt with *error = "PATH: why" (missing, a directory, over kMaxSourceBytes).
 std::optional<std::string> read_file(const std::string& path, std::string* error);
+// runtime/io/atomic_write.h for text: complete or absent, fsync'd.
 bool write_file_atomic(const std::string& path, const std::string& content, std::string* error);
 
 } // namespace lobe

@@ -1,4 +1,5 @@
 // lobe: shading-language compiler and renderer. Subcommands are registered by commands_*.cpp.
+#include <csignal>
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <iostream>
@@ -7,6 +8,9 @@
 #include "runtime/cli/commands.h"
 
 int main(int argc, char** argv) {
+    // past a file-size limit (ulimit -f) a write fails with EFBIG and lobe reports it, instead of
+    // being killed with a half-written temporary left behind
+    std::signal(SIGXFSZ, SIG_IGN);
     CLI::App app{"lobe: a shading language for illumination models, with a CPU renderer and a GLSL back end"};
     app.set_version_flag("--version", std::string("lobe 0.1.0"));
     app.require_subcommand(1);

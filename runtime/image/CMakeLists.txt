@@ -5,4 +5,4 @@ add_library(lobe_image STATIC
   srgb.cpp)
 target_include_directories(lobe_image PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_features(lobe_image PUBLIC cxx_std_20)
-target_link_libraries(lobe_image PRIVATE PkgConfig::OIIO)
+target_link_libraries(lobe_image PUBLIC lobe_io PRIVATE PkgConfig::OIIO)

@@ -1,11 +1,16 @@
 #include "runtime/image/image_io.h"
 
 #include "runtime/image/srgb.h"
+#include "runtime/io/atomic_write.h"
 
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 #include <algorithm>
 #include <atomic>
 #include <cctype>
+#include <cerrno>
+#include <cstring>
+#include <fcntl.h>
 #include <system_error>
 #include <unistd.h>
 
@@ -31,22 +36,13 @@ Encoding encoding_for(const fs::path& path) {
                      "' (expected .png, .jpg, .jpeg, .tif, .tiff, .exr or .hdr)");
 }
 
-// ".name.tmp-<pid>-<n>.ext" beside the target: same folder (so rename is atomic), same extension (so OIIO
-// picks the same format), hidden and unique per process and call.
-fs::path temporary_path(const fs::path& path) {
-    static std::atomic<unsigned> counter{0};
-    std::string name(1, '.'); // appended piecewise: `"." + string` trips a GCC 12 -Wrestrict false positive
-    name += path.stem().string();
-    name += ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
-    name += path.extension().string();
-    return path.parent_path() / name;
-}
-
-void write_with_oiio(const fs::path& file, const fs::path& shown, int width, int height, Encoding enc,
-                     const float* rgb) {
+// Encodes the image with OIIO into `file`, or into memory when `memory` is given (a proxy).
+void encode_with_oiio(const fs::path& file, const fs::path& shown, int width, int height, Encoding enc,
+                      const float* rgb, OIIO::Filesystem::IOProxy* memory) {
     auto fail = [&](const std::string& why) { return ImageError(shown.string() + ": cannot write: " + why); };
     auto out = OIIO::ImageOutput::create(file.string());
     if (!out) throw fail(OIIO::geterror());
+    if (memory && !out->set_ioproxy(memory)) throw fail(out->geterror());
     size_t n = size_t(width) * size_t(height) * 3;
     bool ok;
     if (enc == Encoding::Srgb8) {
@@ -67,6 +63,40 @@ void write_with_oiio(const fs::path& file, const fs::path& shown, int width, int
     }
 }
 
+// ".name.tmp-<pid>-<n>.ext" beside the target: same folder (so rename is atomic), same extension (so OIIO
+// picks the same format), hidden and unique per process and call.
+fs::path temporary_path(const fs::path& path) {
+    static std::atomic<unsigned> counter{0};
+    std::string name(1, '.'); // appended piecewise: `"." + string` trips a GCC 12 -Wrestrict false positive
+    name += path.stem().string();
+    name += ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
+    name += path.extension().string();
+    return path.parent_path() / name;
+}
+
+// TIFF through a file: OIIO 2.4's TIFF writer into a memory proxy produces a file without its
+// ImageLength field. libtiff reports write errors itself; the file is fsync'd before the rename.
+void write_through_file(const fs::path& path, int width, int height, Encoding enc, const float* rgb) {
+    const fs::path tmp = temporary_path(path);
+    try {
+        encode_with_oiio(tmp, path, width, height, enc, rgb, nullptr);
+        const int fd = ::open(tmp.c_str(), O_RDONLY);
+        const bool synced = fd >= 0 && ::fsync(fd) == 0;
+        const int err = errno;
+        if (fd >= 0) ::close(fd);
+        if (!synced) throw ImageError(path.string() + ": write failed: " + std::strerror(err));
+        fs::rename(tmp, path);
+    } catch (const fs::filesystem_error& e) {
+        std::error_code ec;
+        fs::remove(tmp, ec);
+        throw ImageError(path.string() + ": cannot write: " + e.code().message());
+    } catch (...) {
+        std::error_code ec;
+        fs::remove(tmp, ec);
+        throw;
+    }
+}
+
 } // namespace
 
 void check_output_path(const fs::path& path) {
@@ -81,19 +111,15 @@ void write_image(const fs::path& path, int width, int height, const float* rgb_l
     Encoding enc = encoding_for(path);
     if (width <= 0 || height <= 0 || !rgb_linear)
         throw ImageError(path.string() + ": cannot write: empty image");
-    fs::path tmp = temporary_path(path);
-    try {
-        write_with_oiio(tmp, path, width, height, enc, rgb_linear);
-        fs::rename(tmp, path);
-    } catch (const fs::filesystem_error& e) {
-        std::error_code ec;
-        fs::remove(tmp, ec);
-        throw ImageError(path.string() + ": cannot write: " + e.code().message());
-    } catch (...) {
-        std::error_code ec;
-        fs::remove(tmp, ec);
-        throw;
-    }
+    const std::string ext = lower_extension(path);
+    if (ext == ".tif" || ext == ".tiff") return write_through_file(path, width, height, enc, rgb_linear);
+    // the other formats are encoded in memory, so the encoder never meets a full disk (PNG's
+    // reported success with a truncated file; libjpeg exited the process), then written by
+    // write_bytes_atomic's checked, fsync'd writes
+    OIIO::Filesystem::IOVecOutput memory;
+    encode_with_oiio(path, path, width, height, enc, rgb_linear, &memory);
+    std::string error;
+    if (!write_bytes_atomic(path.string(), memory.buffer(), &error)) throw ImageError(error);
 }
 
 void write_image(const fs::path& path, const ImageData& image) {

@@ -20,4 +20,4 @@ target_link_libraries(lobe_tradeoff PUBLIC lobe_image PRIVATE PkgConfig::OIIO)
 # The measuring side: renders a scene under each configuration (needs the renderer).
 add_library(lobe_tradeoff_sweep STATIC sweep.cpp)
 target_include_directories(lobe_tradeoff_sweep PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(lobe_tradeoff_sweep PUBLIC lobe_tradeoff lobe_render nlohmann_json::nlohmann_json)
+target_link_libraries(lobe_tradeoff_sweep PUBLIC lobe_tradeoff lobe_render lobe_io nlohmann_json::nlohmann_json)

@@ -1,5 +1,7 @@
 #include "runtime/tradeoff/sweep.h"
 
+#include "runtime/io/atomic_write.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -54,25 +56,11 @@ bool all_numeric(const std::vector<std::string>& vals) {
 }
 
 void write_text(const std::filesystem::path& path, const std::string& text) {
-    // through a temporary file in the same folder, renamed into place only when complete
-    auto tmp = path;
-    tmp += ".tmp";
-    {
-        std::ofstream out(tmp, std::ios::binary);
-        out << text;
-        out.flush();
-        if (!out) {
-            std::error_code ec;
-            std::filesystem::remove(tmp, ec);
-            throw ImageError(path.string() + ": cannot write");
-        }
-    }
-    std::error_code ec;
-    std::filesystem::rename(tmp, path, ec);
-    if (ec) {
-        std::filesystem::remove(tmp, ec);
-        throw ImageError(path.string() + ": cannot write: " + ec.message());
-    }
+    // complete or absent, fsync'd (runtime/io/atomic_write.h)
+    std::string error;
+    if (!write_bytes_atomic(path.string(), {reinterpret_cast<const unsigned char*>(text.data()), text.size()},
+                            &error))
+        throw ImageError(error);
 }
 
 std::string file_safe(std::string s) {

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <filesystem>
 #include <gtest/gtest.h>
+#include <csignal>
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include "tests/temp_dir.h"
@@ -117,6 +119,41 @@ TEST(ImageIo, FailedWritesLeaveNoFile) {
     write_image(dir.path / "ok.exr", img);
     EXPECT_EQ(dir.entries(), 2u);
     EXPECT_THROW(read_image(dir.path / "none.png"), ImageError);
+}
+
+// A full disk, simulated by a file-size limit (RLIMIT_FSIZE's soft limit: writes past it fail with
+// EFBIG, SIGXFSZ ignored as lobe's main does): every format fails with an ImageError naming the
+// file, and leaves nothing behind. Before the encoders wrote to memory, PNG reported success with a
+// truncated file and libjpeg exited the process, leaving its temporary.
+TEST(ImageIo, AFullDiskLeavesNoFileInAnyFormat) {
+    TempDir dir;
+    ImageData img = gradient(256, 256); // noise: every format's file is well over the 4 KiB allowed
+    uint32_t bits = 12345;
+    for (float& v : img.rgb) v = float((bits = bits * 1664525u + 1013904223u) >> 8) / float(1 << 24);
+    rlimit saved{};
+    ASSERT_EQ(getrlimit(RLIMIT_FSIZE, &saved), 0);
+    auto old_handler = std::signal(SIGXFSZ, SIG_IGN);
+    rlimit small = saved;
+    small.rlim_cur = 4096;
+    ASSERT_EQ(setrlimit(RLIMIT_FSIZE, &small), 0);
+    for (const char* ext : {".png", ".jpg", ".tif", ".exr", ".hdr"}) {
+        const fs::path out = dir.path / (std::string("full") + ext);
+        try {
+            write_image(out, img);
+            ADD_FAILURE() << ext << ": no error";
+        } catch (const ImageError& e) {
+            const std::string msg = e.what(); // libtiff words its own error
+            EXPECT_EQ(msg.rfind(out.string() + ": ", 0), 0u) << msg;
+            EXPECT_TRUE(msg.find("File too large") != std::string::npos ||
+                        (std::string(ext) == ".tif" && msg.find("Write error") != std::string::npos))
+                << msg;
+        }
+        EXPECT_EQ(dir.entries(), 0u) << ext;
+    }
+    ASSERT_EQ(setrlimit(RLIMIT_FSIZE, &saved), 0);
+    std::signal(SIGXFSZ, old_handler);
+    write_image(dir.path / "fine.png", img); // the same image without the limit
+    EXPECT_EQ(read_image(dir.path / "fine.png").width, 256);
 }
 
 TEST(Compare, OslThresholds) {
