@@ -8,6 +8,7 @@
 #include "lang/ir/verify.h"
 #include "lang/passes/passes.h"
 #include "runtime/cli/commands.h"
+#include "runtime/cli/commands_numerics.h"
 #include "runtime/render/material_setup.h"
 #include "runtime/cli/compile_helpers.h"
 
@@ -34,15 +35,25 @@ void add_lang_commands(CLI::App& app, const CommonOptions& common, int& exit_cod
     // ---- check ----
     auto* check = app.add_subcommand("check", "Parse and type-check lobe files (exit 0 when clean)");
     static std::vector<std::string> check_files;
-    static bool werror = false;
+    static bool werror = false, numerics = false;
+    static std::string numerics_scene;
     check->add_option("files", check_files, "lobe source files")->required()->check(CLI::ExistingFile);
     check->add_flag("--Werror", werror, "treat warnings as errors");
+    check->add_flag("--numerics", numerics,
+                    "prove every material's output finite and non-negative, or name the op that may "
+                    "overflow, be NaN or go negative (interval analysis, docs/numerics.md)");
+    check
+        ->add_option("--scene", numerics_scene,
+                     "with --numerics: analyse what `lobe render` runs for this scene (its lights and "
+                     "parameter values)")
+        ->check(CLI::ExistingFile);
     check->callback([&] {
         int rc = kExitOk;
         for (const auto& f : check_files) {
             Compilation comp;
             int r = load_files(comp, {f}, common, check_files);
             if (r == kExitOk && werror && comp.diagnostics().warning_count() > 0) r = kExitErrors;
+            if (r == kExitOk && numerics) r = check_numerics_of(comp, f, numerics_scene, common, werror);
             rc = std::max(rc, r);
         }
         exit_code = rc;
