@@ -152,7 +152,13 @@ class Analyzer {
         case GlobalId::Ambient:
         case GlobalId::Environment: return range::splat_of(Type::Vec3, Itv::of(0, as_.light_max));
         case GlobalId::UV: return range::splat_of(Type::Vec2, Itv::of(-math_.max, math_.max));
-        case GlobalId::P: return range::splat_of(Type::Vec3, Itv::of(-math_.max, math_.max));
+        case GlobalId::P: {
+            AbsVal p = range::splat_of(Type::Vec3, Itv::of(-math_.max, math_.max));
+            if (as_.position)
+                for (int k = 0; k < 3; ++k) p.c[k] = (*as_.position)[k];
+            range::tighten(math_, p);
+            return p;
+        }
         }
         return range::top(math_, Type::Vec3);
     }

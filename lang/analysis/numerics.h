@@ -5,6 +5,7 @@
 // abstract light. Every value's result is the join over all the times it is computed, and each
 // value records where its possible infinity, NaN or negativity came from (its origin op).
 #pragma once
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -25,6 +26,8 @@ struct NumericsAssumptions {
     // Per module parameter: the values it may take instead of its declared range (the report's search
     // for the inputs that cause a problem); unset: the declared range, or the whole type range.
     std::vector<std::optional<range::Itv>> params;
+    // The shaded point P, per component (a scene's bounding box); unset: any finite position.
+    std::optional<std::array<range::Itv, 3>> position;
     int unroll_limit = 256; // loops with at most this many trips are analysed trip by trip
 };
 

@@ -69,6 +69,7 @@ class Checker {
         const bool brdf = m_.form == MaterialForm::Brdf;
         NumericsAssumptions a;
         a.light_max = opts_.light_max;
+        a.position = opts_.position;
         a.params.resize(m_.params.size());
         if (brdf) a.n_dot_l = NdotL::NonNegative;
         // first without N·V >= 0 (the phong rate's interpolated normals may face slightly away)
@@ -157,11 +158,11 @@ class Checker {
     }
 
     // The join of two pieces' results; the origins of the first piece that is not clean.
+    // The join of two pieces' outputs; origins and values (what the warnings quote) of the first
+    // piece that is not clean, so that a warning's operand ranges are those that cause it.
     static NumericsResult merge(NumericsResult a, const NumericsResult& b, bool sign) {
-        if (clean(a, sign) && !clean(b, sign)) a.output_origins = b.output_origins;
+        if (clean(a, sign) && !clean(b, sign)) a.output_origins = b.output_origins, a.values = b.values;
         a.output = range::join(a.output, b.output);
-        for (size_t v = 0; v < a.values.size() && v < b.values.size(); ++v)
-            a.values[v] = range::join(a.values[v], b.values[v]);
         for (int k : b.unranged_params)
             if (std::find(a.unranged_params.begin(), a.unranged_params.end(), k) == a.unranged_params.end())
                 a.unranged_params.push_back(k);
@@ -172,7 +173,7 @@ class Checker {
     std::string assumptions_text(const NumericsAssumptions& a, const NumericsResult& r) const {
         std::string s;
         if (opts_.prepared)
-            s = "scene " + opts_.scene_name + ": its lights and parameters; N, V unit";
+            s = "scene " + opts_.scene_name + ": its lights, parameters and surfaces; N, V unit";
         else if (m_.form == MaterialForm::Brdf)
             s = "L, V, N unit; N·L ≥ 0";
         else
@@ -243,6 +244,30 @@ class Checker {
         return out;
     }
 
+    // A normalize upstream of the origin that may return a vector longer than 1 (its argument may be
+    // so short that the squares of dot(v, v) are subnormal) explains a cosine above 1: say so.
+    void explain_normalize(Diagnostic& d, const NumericsResult& r, const Inst& origin) const {
+        std::vector<const Inst*> def(m_.functions[m_.entry].values.size(), nullptr);
+        for_each_inst(m_.functions[m_.entry].body, [&](const Inst& i) {
+            if (i.result) def[i.result] = &i;
+        });
+        std::vector<ValueId> todo(origin.args.begin(), origin.args.end());
+        for (size_t n = 0; n < todo.size() && n < 64; ++n) {
+            const Inst* i = def[todo[n]];
+            if (!i || !op_is_pure(i->op)) continue;
+            if (i->op == Op::Normalize && r.values[i->result].len > 1.01) {
+                Diagnostics::note(
+                    d, i->loc,
+                    "this normalize may return a vector up to " +
+                        format_number(static_cast<float>(r.values[i->result].len), true) +
+                        " long: where its argument is shorter than about 1e-19 (L ≈ -V at grazing "
+                        "angles), the squares in dot(v, v) are subnormal and lose their precision");
+                return;
+            }
+            todo.insert(todo.end(), i->args.begin(), i->args.end());
+        }
+    }
+
     bool uses(size_t param) const {
         bool used = false;
         for_each_inst(m_.functions[m_.entry].body, [&](const Inst& i) {
@@ -261,10 +286,15 @@ class Checker {
             d.span = o && o->loc.valid() ? o->loc : m_.loc;
             d.message =
                 (o ? describe(*o, r, h) : std::string("the output may be Inf, NaN or negative")) + when;
+            // an op the pipeline built (reflection equation, lights) carries the material's name or nothing
+            if (o && (!o->loc.valid() || (o->loc.file == m_.loc.file && o->loc.begin == m_.loc.begin)))
+                d.message =
+                    "in the renderer's part of the shader (reflection equation, lights): " + d.message;
             const std::string what = h == Hazard::Inf ? "Inf" : h == Hazard::NaN ? "NaN" : "negative";
             Diagnostics::note(d, {},
                               "so the output of '" + m_.material + "' may be " + what + ": it is " +
                                   range::to_string(r.output));
+            if (o) explain_normalize(d, r, *o);
             const std::string inputs = blame(a, h, o);
             if (!inputs.empty()) Diagnostics::note(d, {}, "inputs that lead to it: " + inputs);
             for (int k : r.unranged_params)

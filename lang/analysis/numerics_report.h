@@ -17,6 +17,8 @@ struct NumericsOptions {
     // analysed as it is, with the scene's lights and parameters already in it.
     bool prepared = false;
     std::string scene_name; // for the summary line
+    // With a scene: where its surfaces are (the box of every mesh, slightly widened); P lies inside.
+    std::optional<std::array<range::Itv, 3>> position;
 };
 
 struct NumericsCheck {

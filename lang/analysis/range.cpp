@@ -187,6 +187,28 @@ Itv div(const Math& m, const Itv& a, const Itv& b) {
     return r;
 }
 
+// The IEEE quotient (smoothstep divides with C++'s `/`, not lobe's div): ±inf and NaN stay.
+Itv ieee_div(const Math& m, const Itv& a, const Itv& b) {
+    auto raw = [&](double x, double y) {
+        double q = x / y;
+        return m.is_double ? q : static_cast<double>(static_cast<float>(q));
+    };
+    Itv r = Itv::none();
+    r.nan = a.nan || b.nan || (a.may_inf() && b.may_inf()) || (a.may_zero() && b.may_zero());
+    const Pieces pa = pieces(a), pb = pieces(b);
+    for (int i = 0; i < pa.n; ++i)
+        for (int j = 0; j < pb.n; ++j) {
+            const Piece &x = pa.p[i], &y = pb.p[j];
+            double qlo = x.mlo == 0 ? 0.0 : raw(x.mlo, y.mhi), qhi = y.mlo == 0 ? kInf : raw(x.mhi, y.mlo);
+            if (qlo != qlo) qlo = 0;
+            if (qhi != qhi) qhi = kInf;
+            r = join(r, signed_itv(x.sign * y.sign, qlo, qhi));
+        }
+    if (pa.zero && (pb.n > 0)) r = join(r, Itv::point(0));
+    if (pb.zero && pa.n > 0) r = join(r, Itv::of(-kInf, kInf)); // x / 0 = ±inf
+    return r;
+}
+
 Itv min_max(const Itv& a, const Itv& b, bool is_min) {
     Itv r = Itv::none();
     if (!a.empty() && !b.empty())
@@ -243,8 +265,12 @@ Itv pow_itv(const Math& m, const Itv& x, const Itv& y) {
     if (x.may_neg()) { // x < 0: 0 for a non-integer y; the signed power |x|^y for an integer y
         const double alo = std::max(-x.hi, m.min_pos), ahi = -x.lo;
         const bool one_int = ny == 1 && ys[0][0] == ys[0][1] && is_integer(ys[0][0]);
+        bool any_int = false;
+        for (int k = 0; k < ny; ++k)
+            any_int =
+                any_int || std::floor(ys[k][1]) >= std::ceil(ys[k][0]) || std::isinf(ys[k][1] - ys[k][0]);
         if (!one_int) r = join(r, Itv::point(0));
-        Itv mag = corners(alo, ahi);
+        Itv mag = any_int ? corners(alo, ahi) : Itv::none();
         if (!mag.empty()) {
             const bool odd = one_int && std::fmod(std::fabs(ys[0][0]), 2.0) == 1.0;
             const bool even = one_int && !odd;
@@ -267,8 +293,9 @@ Itv mod_itv(const Math& m, const Itv& x, const Itv& y) {
     if (!x.finite() || !y.finite() || x.empty() || y.empty()) return Itv::of(-kInf, kInf, true);
     const double ymax = std::max(std::fabs(y.lo), std::fabs(y.hi));
     const double xmax = std::max(std::fabs(x.lo), std::fabs(x.hi));
-    if (xmax / std::max(m.min_pos, std::min(std::fabs(y.lo), std::fabs(y.hi))) > m.max / 4 && y.may_zero())
-        return Itv::of(-kInf, kInf, true); // x / y may overflow: floor(inf) makes inf - inf
+    const double ymin = y.may_zero() ? m.min_pos : std::min(std::fabs(y.lo), std::fabs(y.hi));
+    if (xmax / ymin > m.max / 4 || xmax > m.max / 4) // x / y or y * floor(x / y) may overflow: inf - inf
+        return Itv::of(-kInf, kInf, true);
     const double slack = 4 * xmax * m.u + ymax * 4 * m.u;
     double lo = -ymax - slack, hi = ymax + slack;
     if (y.lo > 0) lo = -slack; // y > 0: [0, y) up to rounding
@@ -288,7 +315,7 @@ Itv smoothstep_itv(const Math& m, const Itv& e0, const Itv& e1, const Itv& x) {
     const Itv d = sub(m, e1, e0);
     if (d.may_zero()) r = join(r, step_itv(e0, x));
     if (d.may_neg() || d.may_pos() || d.nan) {
-        Itv t = div(m, sub(m, x, e0), d); // never NaN
+        Itv t = ieee_div(m, sub(m, x, e0), d); // clamp makes NaN 0 and ±inf 0 or 1
         t = min_max(min_max(t, Itv::point(0), false), Itv::point(1), true);
         if (!t.empty()) {
             // t*t*(3 - 2t) increases on [0, 1]; the three roundings stay within 8u of it
@@ -443,12 +470,13 @@ Itv int_op(const Math& m, Op op, std::span<const Itv> args) {
         double c[] = {a.lo * b.lo, a.lo * b.hi, a.hi * b.lo, a.hi * b.hi};
         return int_checked(*std::min_element(c, c + 4), *std::max_element(c, c + 4));
     }
-    case Op::Div: { // truncated; x / 0 = 0; INT_MIN / -1 = INT_MIN: monotone on each sign of b
+    case Op::Div: { // truncated, monotone on each sign of b; x / 0 = 0; INT_MIN / -1 = INT_MIN
         Itv r = b.may_zero() ? Itv::point(0) : Itv::none();
         for (auto [blo, bhi] : {std::pair{b.lo, std::min(b.hi, -1.0)}, std::pair{std::max(b.lo, 1.0), b.hi}})
             if (blo <= bhi)
                 for (double x : {a.lo, a.hi})
-                    for (double y : {blo, bhi}) r = join(r, Itv::point(m.eval_int(Op::Div, x, y)));
+                    for (double y : {blo, bhi}) r = join(r, Itv::point(std::min(std::trunc(x / y), kIntMax)));
+        if (a.lo == kIntMin && b.contains(-1)) r = join(r, Itv::point(m.eval_int(Op::Div, kIntMin, -1)));
         return r;
     }
     case Op::Rem: { // |a % b| < |b|, with the sign of a; x % 0 = 0

@@ -95,6 +95,10 @@ AbsVal meet(const AbsVal& a, const AbsVal& b) {
 
 void tighten(const Math& m, AbsVal& v) {
     if (!is_float_based(v.type) || v.bottom()) return;
+    if (v.may_inf()) { // an infinite component: no length bound (a real bound of a sum need not hold)
+        v.len = kInf;
+        return;
+    }
     double s = 0;
     for (int k = 0; k < v.n(); ++k) {
         const Itv& c = v.c[k];
@@ -160,7 +164,8 @@ Itv dot_itv(const Math& m, const AbsVal& a, const AbsVal& b, bool same) {
     for (int k = 1; k < a.n(); ++k)
         s = sc(m, Op::Add, {s, same ? square(m, a.c[k]) : sc(m, Op::Mul, {a.c[k], b.c[k]})});
     if (same && !s.empty()) s.lo = std::max(s.lo, 0.0);
-    if (a.len < kInf && b.len < kInf) { // |fl(a·b)| <= (1 + γn) |a| |b| (Cauchy-Schwarz)
+    // |fl(a·b)| <= (1 + γn) |a| |b| (Cauchy-Schwarz), where no product or partial sum can overflow
+    if (a.len < kInf && b.len < kInf && a.len * b.len * a.n() < m.max / 2) {
         const double bound = m.round_up(a.len * b.len * (1 + gamma(m, a.n())) * (1 + 1e-15));
         s = meet(s, Itv::of(-bound, bound, s.nan));
     }
@@ -181,12 +186,16 @@ AbsVal normalize(const Math& m, const AbsVal& a) {
     const bool may_ok = !l2.empty() && l2.hi > 0 && l2.lo <= m.max;
     const bool may_zero = l2.nan || l2.may_zero() || l2.hi > m.max;
     AbsVal r = bottom(a.type);
-    const double one = m.round_up(1 + 4 * m.u);
+    // Where dot(a, a) may be tiny, its squares may be subnormal and round by up to a third, so
+    // a_k / sqrt(l2) reaches sqrt(1.5) and |result| sqrt(1 + n/2): normalize((0, 0, 4.47e-23)) is
+    // (0, 0, 1.194). Above 2^10 times the smallest normal the rounding is the usual relative one.
+    const bool tiny = !(l2.lo >= m.min_normal * 1024);
+    const double one = m.round_up(tiny ? 1.2248 * (1 + 4 * m.u) : 1 + 4 * m.u);
     for (int k = 0; k < a.n(); ++k) {
         Itv c = Itv::none();
         if (may_ok) {
             double b = one; // |a_k| / sqrt(l2) <= 1 up to rounding, smaller where l2 is known larger
-            if (l2.lo > 0) b = std::min(b, m.round_up(maxabs(a.c[k]) / std::sqrt(l2.lo) * (1 + 4 * m.u)));
+            if (!tiny) b = std::min(b, m.round_up(maxabs(a.c[k]) / std::sqrt(l2.lo) * (1 + 4 * m.u)));
             c = Itv::of(a.c[k].lo < 0 || a.c[k].nan ? -b : 0.0, a.c[k].hi > 0 || a.c[k].nan ? b : 0.0);
             if (!a.c[k].empty() && a.c[k].lo > 0 && l2.hi < kInf) // a_k > 0: at least a_k / sqrt(l2.hi)
                 c.lo = m.round_down(a.c[k].lo / std::sqrt(l2.hi) * (1 - 4 * m.u));
@@ -196,7 +205,7 @@ AbsVal normalize(const Math& m, const AbsVal& a) {
         if (may_zero) c = join(c, Itv::point(0));
         r.c[k] = c;
     }
-    r.len = may_ok ? 1 + 8 * m.u : 0.0;
+    r.len = !may_ok ? 0.0 : tiny ? std::sqrt(1 + 0.5 * a.n()) * (1 + 8 * m.u) : 1 + 8 * m.u;
     return r;
 }
 
@@ -204,16 +213,19 @@ AbsVal geometric(const Math& m, Op op, Type result, std::span<const AbsVal> a, b
     const int n = a[0].n();
     switch (op) {
     case Op::Dot: return vec_of(Type::Float, {dot_itv(m, a[0], a[1], same)});
-    case Op::Length: {
-        Itv l = sc(m, Op::Sqrt, {dot_itv(m, a[0], a[0], true)});
-        if (a[0].len < kInf) l = meet(l, Itv::of(0, m.round_up(a[0].len * (1 + gamma(m, n + 1))), l.nan));
+    case Op::Length: { // std::sqrt of dot(a, a) >= 0: NaN stays NaN
+        const Itv dd = dot_itv(m, a[0], a[0], true);
+        Itv l = sc(m, Op::Sqrt, {dd});
+        l.nan = dd.nan;
+        if (a[0].len < kInf && a[0].len * a[0].len * n < m.max / 2) // dot(a, a) cannot overflow
+            l = meet(l, Itv::of(0, m.round_up(a[0].len * (1 + gamma(m, n + 1))), l.nan));
         return vec_of(Type::Float, {l});
     }
     case Op::Distance: {
         AbsVal d = bottom(a[0].type);
         for (int k = 0; k < n; ++k) d.c[k] = sc(m, Op::Sub, {a[0].c[k], a[1].c[k]});
         if (a[0].len < kInf && a[1].len < kInf) d.len = (a[0].len + a[1].len) * (1 + 2 * m.u);
-        tighten(m, d);
+        tighten(m, d); // an overflowing difference drops the bound
         return geometric(m, Op::Length, result, std::span(&d, 1), true);
     }
     case Op::Normalize: return normalize(m, a[0]);
@@ -224,6 +236,7 @@ AbsVal geometric(const Math& m, Op op, Type result, std::span<const AbsVal> a, b
         };
         AbsVal r = vec_of(Type::Vec3, {c(1, 2), c(2, 0), c(0, 1)});
         if (a[0].len < kInf && a[1].len < kInf) r.len = a[0].len * a[1].len * (1 + 8 * m.u);
+        tighten(m, r);
         return r;
     }
     case Op::Reflect: { // I - 2 dot(N, I) N
@@ -244,7 +257,9 @@ AbsVal geometric(const Math& m, Op op, Type result, std::span<const AbsVal> a, b
         const Itv kk =
             k.empty() ? Itv::nan_only() : Itv::of(std::max(k.lo, 0.0), k.hi, k.nan); // NaN < 0 is false
         const bool lit = k.nan || (!k.empty() && k.hi >= 0);
-        const Itv s = sc(m, Op::Add, {sc(m, Op::Mul, {eta, d}), sc(m, Op::Sqrt, {kk})});
+        Itv root = sc(m, Op::Sqrt, {kk}); // std::sqrt: NaN stays NaN
+        root.nan = kk.nan;
+        const Itv s = sc(m, Op::Add, {sc(m, Op::Mul, {eta, d}), root});
         for (int c = 0; c < n; ++c) {
             r.c[c] = lit ? sc(m, Op::Sub, {sc(m, Op::Mul, {eta, i.c[c]}), sc(m, Op::Mul, {s, nrm.c[c]})})
                          : Itv::none();

@@ -1,6 +1,7 @@
 #include "runtime/cli/commands_numerics.h"
 
 #include <iostream>
+#include <cmath>
 #include <optional>
 
 #include "lang/analysis/numerics_report.h"
@@ -8,6 +9,25 @@
 #include "runtime/scene/scene_error.h"
 
 namespace lobe {
+namespace {
+
+// Every point the scene shades lies in the box of its meshes: widened by a thousandth of its size
+// for the rounding of interpolated positions.
+std::array<range::Itv, 3> scene_box(const Scene& scene) {
+    glm::vec3 lo(INFINITY), hi(-INFINITY);
+    for (const Object& o : scene.objects)
+        for (const glm::vec3& p : build_mesh(o, scene).positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
+    std::array<range::Itv, 3> box;
+    for (int k = 0; k < 3; ++k) {
+        if (!(lo[k] <= hi[k])) return {range::Itv::of(0, 0), range::Itv::of(0, 0), range::Itv::of(0, 0)};
+        const double pad =
+            1e-3 * (hi[k] - lo[k]) + 1e-6 * std::max(std::fabs(lo[k]), std::fabs(hi[k])) + 1e-6;
+        box[k] = range::Itv::of(static_cast<float>(lo[k] - pad), static_cast<float>(hi[k] + pad));
+    }
+    return box;
+}
+
+} // namespace
 
 int check_numerics_of(const Compilation& comp, const std::string& file, const std::string& scene_path,
                       const CommonOptions& common, bool werror) {
@@ -15,6 +35,15 @@ int check_numerics_of(const Compilation& comp, const std::string& file, const st
     if (!scene_path.empty()) {
         try {
             scene = load_scene(scene_path);
+        } catch (const SceneError& e) {
+            std::cerr << e.what() << "\n";
+            return kExitErrors;
+        }
+    }
+    std::optional<std::array<range::Itv, 3>> box;
+    if (scene) {
+        try {
+            box = scene_box(*scene);
         } catch (const SceneError& e) {
             std::cerr << e.what() << "\n";
             return kExitErrors;
@@ -43,6 +72,7 @@ int check_numerics_of(const Compilation& comp, const std::string& file, const st
             }
             opts.prepared = true;
             opts.scene_name = scene_path;
+            opts.position = box;
         }
         const NumericsCheck check = check_numerics(mod, opts);
         Diagnostics diags(comp.sources());
