@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <optional>
+#include <set>
 #include <algorithm>
 
 #include "lang/pipeline.h"
@@ -277,10 +278,18 @@ class Checker {
     }
 
     void report(NumericsCheck& out, const NumericsResult& r, const NumericsAssumptions& a, bool sign_matters,
-                const std::string& when) const {
+                const std::string& when) {
+        std::optional<size_t> inf_warning;
         for (Hazard h : kHazards) {
             if (!has(r.output, h) || (h == Hazard::Neg && !sign_matters)) continue;
             const Inst* o = origin_of(r.output_origins, h);
+            if (o && !reported_.insert({o, h}).second) continue; // the same origin, already said (N·L >= 0)
+            if (h == Hazard::NaN && inf_warning && o && nan_from_inf(r, *o)) { // 0 · Inf, inf - inf: a note
+                Diagnostics::note(out.warnings[*inf_warning], o->loc.valid() ? o->loc : m_.loc,
+                                  "where it reaches this '" + op_text(o->op) + "', it makes NaN");
+                continue;
+            }
+            if (h == Hazard::Inf) inf_warning = out.warnings.size();
             Diagnostic d;
             d.severity = Severity::Warning;
             d.span = o && o->loc.valid() ? o->loc : m_.loc;
@@ -306,9 +315,17 @@ class Checker {
         }
     }
 
+    // The NaN starts at an op one of whose operands may be infinite (0 · Inf, Inf - Inf, ...).
+    static bool nan_from_inf(const NumericsResult& r, const Inst& o) {
+        for (ValueId a : o.args)
+            if (a < r.values.size() && r.values[a].may_inf()) return true;
+        return false;
+    }
+
     const Module& m_;
     const NumericsOptions& opts_;
     range::Math math_;
+    std::set<std::pair<const Inst*, Hazard>> reported_;
 };
 
 } // namespace

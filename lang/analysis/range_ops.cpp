@@ -66,6 +66,11 @@ AbsVal of_constant(const Constant& c) {
         v.c[k] = Itv::point(c.v[k]);
         v.uniform = v.uniform && (c.v[k] == c.v[0] || (c.v[k] != c.v[k] && c.v[0] != c.v[0]));
     }
+    if (is_vector(c.type)) { // its length, up to double rounding (NaN or inf: none)
+        double s = 0;
+        for (int k = 0; k < v.n(); ++k) s += c.v[k] * c.v[k];
+        v.len = std::isfinite(s) ? std::sqrt(s) * (1 + 1e-15) : kInf;
+    }
     return v;
 }
 AbsVal splat_of(Type t, const Itv& x) {

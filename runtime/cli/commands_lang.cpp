@@ -39,14 +39,17 @@ void add_lang_commands(CLI::App& app, const CommonOptions& common, int& exit_cod
     static std::string numerics_scene;
     check->add_option("files", check_files, "lobe source files")->required()->check(CLI::ExistingFile);
     check->add_flag("--Werror", werror, "treat warnings as errors");
-    check->add_flag("--numerics", numerics,
-                    "prove every material's output finite and non-negative, or name the op that may "
-                    "overflow, be NaN or go negative (interval analysis, docs/numerics.md)");
+    auto* numerics_opt = check->add_flag(
+        "--numerics", numerics,
+        "prove every material's output finite and non-negative, or name the op that may "
+        "overflow, be NaN or go negative (interval analysis, docs/numerics.md); not proven is "
+        "a warning: exit 0, or 1 with --Werror");
     check
         ->add_option("--scene", numerics_scene,
                      "with --numerics: analyse what `lobe render` runs for this scene (its lights and "
                      "parameter values)")
-        ->check(CLI::ExistingFile);
+        ->check(CLI::ExistingFile)
+        ->needs(numerics_opt);
     check->callback([&] {
         int rc = kExitOk;
         for (const auto& f : check_files) {
