@@ -245,30 +245,6 @@ class Checker {
         return out;
     }
 
-    // A normalize upstream of the origin that may return a vector longer than 1 (its argument may be
-    // so short that the squares of dot(v, v) are subnormal) explains a cosine above 1: say so.
-    void explain_normalize(Diagnostic& d, const NumericsResult& r, const Inst& origin) const {
-        std::vector<const Inst*> def(m_.functions[m_.entry].values.size(), nullptr);
-        for_each_inst(m_.functions[m_.entry].body, [&](const Inst& i) {
-            if (i.result) def[i.result] = &i;
-        });
-        std::vector<ValueId> todo(origin.args.begin(), origin.args.end());
-        for (size_t n = 0; n < todo.size() && n < 64; ++n) {
-            const Inst* i = def[todo[n]];
-            if (!i || !op_is_pure(i->op)) continue;
-            if (i->op == Op::Normalize && r.values[i->result].len > 1.01) {
-                Diagnostics::note(
-                    d, i->loc,
-                    "this normalize may return a vector up to " +
-                        format_number(static_cast<float>(r.values[i->result].len), true) +
-                        " long: where its argument is shorter than about 1e-19 (L ≈ -V at grazing "
-                        "angles), the squares in dot(v, v) are subnormal and lose their precision");
-                return;
-            }
-            todo.insert(todo.end(), i->args.begin(), i->args.end());
-        }
-    }
-
     bool uses(size_t param) const {
         bool used = false;
         for_each_inst(m_.functions[m_.entry].body, [&](const Inst& i) {
@@ -303,7 +279,6 @@ class Checker {
             Diagnostics::note(d, {},
                               "so the output of '" + m_.material + "' may be " + what + ": it is " +
                                   range::to_string(r.output));
-            if (o) explain_normalize(d, r, *o);
             const std::string inputs = blame(a, h, o);
             if (!inputs.empty()) Diagnostics::note(d, {}, "inputs that lead to it: " + inputs);
             for (int k : r.unranged_params)

@@ -186,31 +186,36 @@ AbsVal vec_of(Type t, std::initializer_list<Itv> comps) {
 }
 
 AbsVal normalize(const Math& m, const AbsVal& a) {
+    // lobe's normalize (lang/ir/semantics.h): a / |a| for every finite a != 0, rescaled by a power of
+    // two first where dot(a, a) would under- or overflow, so the result is unit up to rounding; the
+    // zero vector when a is 0 or has a NaN or infinite component
     const Itv l2 = dot_itv(m, a, a, true);
-    // ok = l2 > 0 && l2 <= max; a NaN or infinite l2 gives the zero vector
-    const bool may_ok = !l2.empty() && l2.hi > 0 && l2.lo <= m.max;
-    const bool may_zero = l2.nan || l2.may_zero() || l2.hi > m.max;
+    bool may_ok = false, all_may_zero = true, may_bad = false;
+    for (int k = 0; k < a.n(); ++k) {
+        const Itv& c = a.c[k];
+        if (!c.empty() && !(c.lo == 0 && c.hi == 0) && c.lo < kInf && c.hi > -kInf) may_ok = true;
+        all_may_zero = all_may_zero && (c.empty() ? c.nan : c.may_zero());
+        may_bad = may_bad || c.nan || c.hi == kInf || c.lo == -kInf;
+    }
+    const bool may_zero = all_may_zero || may_bad;
+    const double one = m.round_up(1 + 4 * m.u);
     AbsVal r = bottom(a.type);
-    // Where dot(a, a) may be tiny, its squares may be subnormal and round by up to a third, so
-    // a_k / sqrt(l2) reaches sqrt(1.5) and |result| sqrt(1 + n/2): normalize((0, 0, 4.47e-23)) is
-    // (0, 0, 1.194). Above 2^10 times the smallest normal the rounding is the usual relative one.
-    const bool tiny = !(l2.lo >= m.min_normal * 1024);
-    const double one = m.round_up(tiny ? 1.2248 * (1 + 4 * m.u) : 1 + 4 * m.u);
     for (int k = 0; k < a.n(); ++k) {
         Itv c = Itv::none();
         if (may_ok) {
-            double b = one; // |a_k| / sqrt(l2) <= 1 up to rounding, smaller where l2 is known larger
-            if (!tiny) b = std::min(b, m.round_up(maxabs(a.c[k]) / std::sqrt(l2.lo) * (1 + 4 * m.u)));
-            c = Itv::of(a.c[k].lo < 0 || a.c[k].nan ? -b : 0.0, a.c[k].hi > 0 || a.c[k].nan ? b : 0.0);
-            if (!a.c[k].empty() && a.c[k].lo > 0 && l2.hi < kInf) // a_k > 0: at least a_k / sqrt(l2.hi)
-                c.lo = m.round_down(a.c[k].lo / std::sqrt(l2.hi) * (1 - 4 * m.u));
-            if (!a.c[k].empty() && a.c[k].hi < 0 && l2.hi < kInf)
-                c.hi = m.round_up(a.c[k].hi / std::sqrt(l2.hi) * (1 - 4 * m.u));
+            c = Itv::of(a.c[k].lo < 0 || a.c[k].nan ? -one : 0.0, a.c[k].hi > 0 || a.c[k].nan ? one : 0.0);
+            // a_k > 0: at least a_k / |a|, less rounding (relative) and a subnormal step (absolute: a
+            // component far below the largest may become subnormal once rescaled)
+            if (!a.c[k].empty() && !a.c[k].nan && a.c[k].lo > 0 && l2.hi < kInf)
+                c.lo =
+                    std::max(0.0, m.round_down(a.c[k].lo / std::sqrt(l2.hi) * (1 - 4 * m.u) - m.min_normal));
+            if (!a.c[k].empty() && !a.c[k].nan && a.c[k].hi < 0 && l2.hi < kInf)
+                c.hi = std::min(0.0, m.round_up(a.c[k].hi / std::sqrt(l2.hi) * (1 - 4 * m.u) + m.min_normal));
         }
         if (may_zero) c = join(c, Itv::point(0));
         r.c[k] = c;
     }
-    r.len = !may_ok ? 0.0 : tiny ? std::sqrt(1 + 0.5 * a.n()) * (1 + 8 * m.u) : 1 + 8 * m.u;
+    r.len = may_ok ? 1 + 8 * m.u : 0.0;
     return r;
 }
 

@@ -165,11 +165,21 @@ std::string gen_distance(int n) {
     return with_type("float lobe_distance($T a, $T b) {\n    return lobe_length(a - b);\n}\n", n);
 }
 std::string gen_normalize(int n) {
+    // the largest |component|: NaN was excluded before (l2 != l2), so GLSL's max is defined
+    std::string m = n == 1 ? "b" : "b.x";
+    for (int k = 1; k < n; ++k) m = "max(" + m + ", b." + std::string(1, "xyzw"[k]) + ")";
     return with_type(R"($T lobe_normalize($T a) {
-    // lobe: 0 when dot(a, a) is 0 or not finite
+    // lobe: a / length(a), rescaled by a power of two when dot(a, a) would under- or overflow
+    // (llvmpipe flushes the tiny squares to 0); 0 when a is 0 or not finite
     float l2 = lobe_dot(a, a);
-    if (!(l2 > 0.0 && l2 <= 3.40282347e38)) return $T(0.0);
-    return a / sqrt(l2);
+    if (l2 >= 7.88860905e-31 && l2 <= 3.40282347e38) return a / sqrt(l2);
+    if (l2 != l2) return $T(0.0);
+    $T b = abs(a);
+    float m = )" + m + R"(;
+    if (!(m > 0.0 && m <= 3.40282347e38)) return $T(0.0);
+    int e = (floatBitsToInt(m) >> 23) & 255;
+    $T c = a * intBitsToFloat(max(254 - e, 1) << 23);
+    return c / sqrt(lobe_dot(c, c));
 }
 )",
                      n);

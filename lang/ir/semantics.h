@@ -19,9 +19,13 @@
 //   smoothstep(e, e, x) step(e, x)
 //   sign(NaN)           0
 //   fract(x)            x - floor(x), at most the largest value below 1
-//   normalize(v)        v / length(v); 0 when dot(v, v) is 0 or not finite
+//   normalize(v)        v / length(v), rescaled by a power of two first when dot(v, v) would
+//                       underflow or overflow (so the result is unit for every finite v != 0);
+//                       0 when v is 0 or has a NaN or infinite component
 //   float -> int        truncation, NaN -> 0, saturating at the int range
 #pragma once
+#include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -251,11 +255,35 @@ template <class T> inline T distance(const T* a, const T* b, int n) {
     for (int k = 0; k < n; ++k) d[k] = a[k] - b[k];
     return length(d, n);
 }
+// The power of two s with s * m in [1, 2) for a positive finite m (2^-126 or 2^-1022 at the top,
+// where s * m < 4): from the exponent bits, so it is exact and the same in GLSL (lobe_normalize).
+template <class T> inline T pow2_inverse_scale(T m) {
+    if constexpr (sizeof(T) == 4) {
+        const int32_t e = static_cast<int32_t>((std::bit_cast<uint32_t>(m) >> 23) & 0xffu);
+        return std::bit_cast<float>(static_cast<uint32_t>(std::max(254 - e, 1)) << 23);
+    } else {
+        const int64_t e = static_cast<int64_t>((std::bit_cast<uint64_t>(m) >> 52) & 0x7ffu);
+        return std::bit_cast<double>(static_cast<uint64_t>(std::max<int64_t>(2046 - e, 1)) << 52);
+    }
+}
 template <class T> inline void normalize(const T* a, T* out, int n) {
     T l2 = dot(a, a, n);
-    bool ok = l2 > T(0) && l2 <= std::numeric_limits<T>::max();
-    T len = ok ? std::sqrt(l2) : T(1);
-    for (int k = 0; k < n; ++k) out[k] = ok ? a[k] / len : T(0);
+    // dot(a, a) in [2^-100, max]: every square that underflowed is below rounding, as is
+    constexpr T kLow = T(7.888609052210118e-31); // 2^-100
+    if (l2 >= kLow && l2 <= std::numeric_limits<T>::max()) {
+        T len = std::sqrt(l2);
+        for (int k = 0; k < n; ++k) out[k] = a[k] / len;
+        return;
+    }
+    // else scaled by a power of two (exact; for ordinary vectors it would give the same bits)
+    T m = T(0);
+    for (int k = 0; k < n; ++k) m = std::fabs(a[k]) > m ? std::fabs(a[k]) : m;
+    const bool ok = l2 == l2 && m > T(0) && m <= std::numeric_limits<T>::max(); // no NaN, no inf, not 0
+    const T s = ok ? pow2_inverse_scale(m) : T(0);
+    T c[4] = {};
+    for (int k = 0; k < n; ++k) c[k] = a[k] * s;
+    const T len = ok ? std::sqrt(dot(c, c, n)) : T(1);
+    for (int k = 0; k < n; ++k) out[k] = ok ? c[k] / len : T(0);
 }
 template <class T> inline void cross(const T* a, const T* b, T* out) {
     T x = a[1] * b[2] - a[2] * b[1];

@@ -116,40 +116,37 @@ std::string all_text(const NumericsCheck& c) {
 
 // ---- what the analysis proves and flags ----
 
-TEST(NumericsMaterials, StdlibIsProvenExceptWhereTheHalfVectorCanOverflow) {
-    for (const char* name : {"lambert", "phong", "phong_normalized", "phong_classic"}) {
+TEST(NumericsMaterials, TheWholeStdlibIsProven) {
+    for (const char* name :
+         {"lambert", "phong", "phong_normalized", "phong_classic", "blinn_phong", "blinn_phong_exact"}) {
         const NumericsCheck c = check(name);
         EXPECT_TRUE(c.proven) << name << "\n" << all_text(c);
         EXPECT_TRUE(c.output.finite() && !c.output.may_neg()) << name;
     }
-    // Not a weakness of the analysis: normalize(L + V) of unit L, V at grazing angles with L ≈ -V can be
-    // longer than 1 (BlinnPhongOverflowIsReal below), and max(N·H, 0)^n then overflows.
-    for (const char* name : {"blinn_phong", "blinn_phong_exact"}) {
-        const NumericsCheck c = check(name);
-        EXPECT_FALSE(c.proven) << name;
-        EXPECT_NE(all_text(c).find("this normalize may return a vector up to"), std::string::npos)
-            << all_text(c);
-        EXPECT_NE(all_text(c).find("shininess in ["), std::string::npos) << all_text(c);
-    }
 }
 
-TEST(NumericsMaterials, ExamplesAreProvenExceptTheHalfVector) {
-    for (const char* name : {"gooch", "toon", "ward_brushed"}) EXPECT_TRUE(check(name).proven) << name;
-    for (const char* name : {"metal", "plastic"}) EXPECT_FALSE(check(name).proven) << name;
+TEST(NumericsMaterials, EveryExampleIsProven) {
+    for (const char* name : {"gooch", "toon", "ward_brushed", "metal", "plastic"})
+        EXPECT_TRUE(check(name).proven) << name << "\n" << all_text(check(name));
 }
 
-TEST(NumericsMaterials, BlinnPhongOverflowIsReal) {
+// What the analysis found before normalize rescaled tiny vectors (lang/ir/semantics.h): unit L and V
+// with N·L = 2e-23 and N·V = 2.47e-23 give L + V = (0, 0, 4.47e-23), whose squares are subnormal;
+// normalize returned (0, 0, 1.194) and the Blinn-Phong lobe max(N·H, 0)^1000 overflowed to Inf.
+TEST(NumericsMaterials, TheTinyHalfVectorIsUnitSoBlinnPhongStaysFinite) {
     const Material& m = material("blinn_phong");
     Module mod = library_module(m.comp->lower(*m.decl), nullptr);
     EvalInputs in;
     in.params = {Constant::splat(Type::Vec3, 0.5), Constant::splat(Type::Vec3, 0.5), Constant::f(1000)};
-    // unit L and V, N·L = 2e-23 >= 0 and N·V = 2.47e-23 >= 0: L + V = (0, 0, 4.47e-23), |H| = 1.194
     in.args = {{Type::Vec3, {0.6f, 0.8f, 2e-23f, 0}},
                {Type::Vec3, {-0.6f, -0.8f, 2.47e-23f, 0}},
                {Type::Vec3, {0, 0, 1, 0}}};
     const EvalResult r = evaluate(mod, in);
     ASSERT_TRUE(r.ok) << r.error;
-    EXPECT_TRUE(std::isinf(r.value.v[0])) << r.value.to_string();
+    EXPECT_TRUE(std::isfinite(r.value.v[0])) << r.value.to_string();
+    const Constant H =
+        eval_pure_op(Op::Normalize, 0, Type::Vec3, std::array{Constant{Type::Vec3, {0, 0, 4.47e-23f, 0}}});
+    EXPECT_EQ(H.v[2], 1.0);
 }
 
 TEST(NumericsMaterials, PlantedOverflowIsFlaggedAtItsLine) {

@@ -270,10 +270,10 @@ TEST(Numerics, SqrtLogNormalizeNeverNaN) {
     for (int k = 0; k < 3; ++k) EXPECT_EQ(n.c[k], Itv::point(0)); // normalize(0) = 0
     AbsVal any = range::top(m, Type::Vec3);
     n = range::apply_op(m, Op::Normalize, 0, Type::Vec3, std::array{any});
-    EXPECT_TRUE(n.finite());  // a NaN or infinite length gives 0
-    EXPECT_LE(n.len, 1.5812); // sqrt(2.5): subnormal squares of a tiny argument (below)
+    EXPECT_TRUE(n.finite());    // a NaN or infinite length gives 0
+    EXPECT_LE(n.len, 1.000001); // unit up to rounding, tiny and huge arguments included (rescaled)
     const Constant tiny{Type::Vec3, {0, 0, 4.47e-23, 0}};
-    EXPECT_GT(eval_pure_op(Op::Normalize, 0, Type::Vec3, std::array{tiny}).v[2], 1.19);
+    EXPECT_EQ(eval_pure_op(Op::Normalize, 0, Type::Vec3, std::array{tiny}).v[2], 1.0);
 }
 
 TEST(Numerics, MinMaxClampNaNRules) {

@@ -102,9 +102,37 @@ TYPED_TEST(Semantics, NormalizeZeroAndTinyVectors) {
     sem::normalize(v, out, 3);
     EXPECT_NEAR(out[0], 0.6, 1e-6);
     EXPECT_NEAR(out[2], 0.8, 1e-6);
-    T huge[3] = {std::numeric_limits<T>::max(), 0, 0};
+    // dot(v, v) overflows or underflows: v is rescaled by a power of two, so the result is unit
+    const T big = std::numeric_limits<T>::max();
+    T huge[3] = {big, 0, big};
     sem::normalize(huge, out, 3);
-    EXPECT_TRUE(std::isfinite(out[0])); // dot overflows: defined as 0, never NaN
+    EXPECT_EQ(out[0], out[2]);
+    EXPECT_NEAR(out[0], 0.70710678118654752, 1e-7);
+    T tiny[3] = {T(0.6e-23), T(-0.8e-23), 0}; // squares subnormal in float
+    sem::normalize(tiny, out, 3);
+    EXPECT_NEAR(out[0], 0.6, 1e-6);
+    EXPECT_NEAR(out[1], -0.8, 1e-6);
+    T denormal[3] = {std::numeric_limits<T>::denorm_min(), 0, 0};
+    sem::normalize(denormal, out, 3);
+    EXPECT_EQ(out[0], 1);
+    // 0 for a NaN or infinite component
+    T nan[3] = {1, std::numeric_limits<T>::quiet_NaN(), 0},
+      inf[3] = {1, std::numeric_limits<T>::infinity(), 0};
+    sem::normalize(nan, out, 3);
+    EXPECT_EQ(out[0], 0);
+    EXPECT_EQ(out[1], 0);
+    sem::normalize(inf, out, 3);
+    EXPECT_EQ(out[0], 0);
+    EXPECT_EQ(out[1], 0);
+    // ordinary vectors: the same bits as v / sqrt(dot(v, v)), with or without the rescaling path
+    uint32_t bits = 7;
+    for (int k = 0; k < 10000; ++k) {
+        T w[3], o[3];
+        for (T& c : w) c = T(int32_t(bits = bits * 1664525u + 1013904223u)) * T(1e-6);
+        sem::normalize(w, o, 3);
+        const T len = std::sqrt(sem::dot(w, w, 3));
+        for (int c = 0; c < 3; ++c) ASSERT_EQ(o[c], w[c] / len);
+    }
 }
 
 TYPED_TEST(Semantics, GeometricOps) {
