@@ -1,6 +1,7 @@
 // Expressions: precedence climbing (Pratt) over the binary operators, unary and postfix operators,
 // literals, names, calls and constructors.
 #include <cerrno>
+#include <cmath>
 #include <cstdlib>
 
 #include "lang/parser_impl.h"
@@ -150,6 +151,13 @@ ExprPtr Parser::primary() {
         std::string s(text(t));
         if (!s.empty() && (s.back() == 'f' || s.back() == 'F')) s.pop_back();
         e->fval = std::strtod(s.c_str(), nullptr);
+        // lobe floats are 32-bit: a literal beyond their range would silently be inf in the float
+        // policies (and finite in the double one)
+        if (!std::isfinite(static_cast<float>(e->fval))) {
+            diags_.error(t.span, "float literal '" + std::string(text(t)) +
+                                     "' does not fit in a 32-bit float (the largest is 3.40282347e38)");
+            e->fval = 0;
+        }
         return e;
     }
     case Tok::KwTrue:
