@@ -11,7 +11,7 @@
 //   pow(x, y)           y == 0 -> 1; x == 0 -> 0; x < 0 and y not an integer -> 0
 //   sqrt(x < 0)         0
 //   inversesqrt(x <= 0) 0
-//   log, log2 (x <= 0)  log of the smallest normal number
+//   log, log2 (x <= 0)  log of the smallest normal float (in every policy)
 //   asin, acos          argument clamped to [-1, 1]
 //   atan(0, 0)          0 (for either sign of zero)
 //   mod(x, 0)           0
@@ -126,8 +126,10 @@ template <class T> inline T inversesqrt(T x) {
 // ---- the elementary functions with lobe's hard cases: result = post(args, L(pre(args))) ----
 // The batched interpreter runs pre, L's batch call and post as three loops; everything else calls
 // the composed scalar functions. Both give the same value for every input.
-template <class T> inline T log_arg(T x) { // log, log2 of x <= 0: log of the smallest normal
-    return x > T(0) ? x : std::numeric_limits<T>::min();
+// log, log2 of x <= 0: log of the smallest normal float, in every policy (the double policy is the
+// float policies' reference, so it gives the same -87.3 / -126, not double's -708.4 / -1022)
+template <class T> inline T log_arg(T x) {
+    return x > T(0) ? x : T(std::numeric_limits<float>::min());
 }
 template <class T> inline T clamp_unit(T x) { // asin, acos
     return x < T(-1) ? T(-1) : x > T(1) ? T(1) : x;

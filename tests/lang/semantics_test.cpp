@@ -49,8 +49,10 @@ TYPED_TEST(Semantics, RootsAndLogs) {
     EXPECT_EQ(sem::inversesqrt<T>(0), 0);
     EXPECT_EQ(sem::inversesqrt<T>(-4), 0);
     EXPECT_EQ(sem::inversesqrt<T>(4), T(0.5));
-    EXPECT_EQ(sem::log<T>(0), std::log(std::numeric_limits<T>::min()));
-    EXPECT_EQ(sem::log<T>(-1), std::log(std::numeric_limits<T>::min()));
+    // the smallest normal float in every policy, so the double reference agrees with float
+    EXPECT_EQ(sem::log<T>(0), std::log(T(std::numeric_limits<float>::min())));
+    EXPECT_EQ(sem::log<T>(-1), std::log(T(std::numeric_limits<float>::min())));
+    EXPECT_EQ(sem::log2<T>(0), -126);
     EXPECT_TRUE(std::isfinite(sem::log2<T>(0)));
     EXPECT_EQ(sem::log2<T>(8), 3);
 }
