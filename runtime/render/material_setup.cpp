@@ -40,7 +40,10 @@ std::string bind_param(const IrParam& p, const nlohmann::json& value, Constant& 
         if (!std::isfinite(v)) return "value is not finite";
         if (p.type == Type::Int && (v != std::floor(v) || std::fabs(v) > 2147483647.0))
             return "expected " + want;
-        if ((p.lo && v < p.lo->v[0]) || (p.hi && v > p.hi->v[0]))
+        // the bounds are the declared ones rounded to float, as the value will be: a scene value
+        // written like the bound (0.001 against `in [0.001, 1]`) is the bound
+        const double bound_v = p.type == Type::Int ? v : static_cast<double>(static_cast<float>(v));
+        if ((p.lo && bound_v < p.lo->v[0]) || (p.hi && bound_v > p.hi->v[0]))
             return format_number(v, false) + " is outside the range [" + p.lo->to_string() + ", " +
                    p.hi->to_string() + "]";
         out.v[k] = p.type == Type::Int ? v : static_cast<float>(v);

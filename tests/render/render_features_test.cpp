@@ -122,6 +122,12 @@ TEST(Materials, SceneParametersAreCheckedAgainstTheMaterial) {
         error_of(R"({ "kd": 0.5 })"),
         "s.json: error: /materials/m/params/kd: expected an array of 3 numbers (write [x, x, x] for a grey) "
         "(parameter 'kd' of material 'blinn_phong' is vec3)");
+    // a bound that float cannot represent (0.001): the scene may give the bound itself, as written
+    const std::string ward = "examples/materials/ward_brushed.lobe";
+    EXPECT_EQ(error_of(R"({ "alpha_b": 0.001, "alpha_t": 1 })", ward), "no error");
+    EXPECT_EQ(error_of(R"({ "alpha_b": 0.000999 })", ward),
+              "s.json: error: /materials/m/params/alpha_b: 0.000999 is outside the range [0.001, 1.0] (parameter "
+              "'alpha_b' of material 'ward_brushed' is float)");
     EXPECT_EQ(error_of(R"({})", "blin_phong"), "s.json: error: /materials/m/shader: no stdlib material named "
                                                "'blin_phong'; did you mean 'blinn_phong'?");
 }
