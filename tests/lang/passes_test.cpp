@@ -142,7 +142,7 @@ TEST(Passes, FoldingAgreesWithRunTimeEvaluation) {
     const auto& values = test::hard_case_values();
     auto lit = [](double v) {
         std::string s = format_number(static_cast<float>(v), true);
-        if (s == "inf") s = "1e39"; // rounds to +inf as a float literal
+        if (s == "inf") s = "3e38 * 10.0"; // folds to +inf (a literal beyond the float range is an error)
         return "(" + s + ")";
     };
     auto subst = test::substitute;
