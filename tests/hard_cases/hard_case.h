@@ -57,10 +57,12 @@ struct Expectations {
 };
 
 // An expected failure on a back end: a lobe bug still open (`known_failure`) or a documented driver
-// limitation (`limitation`). The runner expects the failure and fails when the case starts passing.
+// limitation (`limitation`). The runner expects the failure and fails when the case starts passing, or
+// when `fails` is given and the properties that fail are no longer exactly those (the failure changed).
 struct ExpectedFailure {
     enum Kind { KnownFailure, Limitation } kind = KnownFailure;
     std::string why;
+    std::vector<std::string> fails; // property names, sorted; empty: any failure
 };
 
 struct HardCase {
@@ -100,7 +102,8 @@ struct Render {
 Render render_case(const HardCase& c, Backend b);
 
 enum class Status { Pass, Fail, KnownFailure, Limitation, UnexpectedPass };
-const char* status_word(Status s); // "pass", "FAIL", "known failure", "limitation", "UNEXPECTED PASS"
+// "pass", "FAIL", "known failure", "limitation", "UNEXPECTED PASS"
+const char* status_word(Status s);
 inline bool status_ok(Status s) {
     return s != Status::Fail && s != Status::UnexpectedPass;
 }

@@ -80,9 +80,13 @@ std::string write_doc(const std::vector<CaseResult>& results) {
         d << "### `" << c.name << "`\n\n"
           << c.hazard << ". " << c.doc << " (tests/hard_cases/cases/" << c.file.filename().string() << ")\n";
         if (c.expect.matches_double) d << "\n- tolerance: " << c.expect.matches_double->why << "\n";
-        for (const auto& [b, f] : c.expected_failures)
+        for (const auto& [b, f] : c.expected_failures) {
+            std::string fails;
+            for (const std::string& p : f.fails) fails += (fails.empty() ? "" : ", ") + p;
             d << "\n- " << (f.kind == ExpectedFailure::Limitation ? "limitation" : "known failure") << " on "
-              << backend_title(b) << ": " << f.why << "\n";
+              << backend_title(b) << (fails.empty() ? "" : " (fails: " + fails + ")") << ": " << f.why
+              << "\n";
+        }
         for (const BackendResult& b : r.backends)
             for (const std::string& f : b.failures)
                 d << "\n- " << backend_title(b.backend) << " (" << status_word(b.status)

@@ -165,13 +165,31 @@ void read_failures(const Reader& r, const json& j, const char* key, ExpectedFail
     if (!j.contains(key)) return;
     const json& f = j[key];
     const std::string where = std::string("/") + key;
-    auto add = [&](Backend b, const std::string& why) {
+    auto entry = [&](const json& v, const std::string& at) {
+        ExpectedFailure e;
+        e.kind = kind;
+        if (v.is_object()) {
+            r.only_keys(v, at, {"why", "fails"});
+            if (!v.contains("why")) r.fail(at, "needs 'why'");
+            e.why = r.string(v["why"], at + "/why");
+            if (v.contains("fails")) {
+                if (!v["fails"].is_array() || v["fails"].empty())
+                    r.fail(at + "/fails", "must be a non-empty array");
+                for (const json& p : v["fails"]) e.fails.push_back(r.string(p, at + "/fails"));
+                std::sort(e.fails.begin(), e.fails.end());
+            }
+        } else {
+            e.why = r.string(v, at);
+        }
+        return e;
+    };
+    auto add = [&](Backend b, ExpectedFailure e) {
         if (c.expected_failures.count(b))
             r.fail(where, std::string("back end ") + backend_name(b) + " listed twice");
-        c.expected_failures[b] = {kind, why};
+        c.expected_failures[b] = std::move(e);
     };
     if (f.is_string()) {
-        for (Backend b : kBackends) add(b, r.string(f, where));
+        for (Backend b : kBackends) add(b, entry(f, where));
         return;
     }
     if (!f.is_object() || f.empty()) r.fail(where, "must be a reason or an object: back end -> reason");
@@ -179,7 +197,7 @@ void read_failures(const Reader& r, const json& j, const char* key, ExpectedFail
         std::optional<Backend> b = backend_from_name(k);
         if (!b)
             r.fail(where + "/" + k, "unknown back end (cpu_exact, cpu_fast, cpu_double, gl_exact, gl_fast)");
-        add(*b, r.string(v, where + "/" + k));
+        add(*b, entry(v, where + "/" + k));
     }
 }
 
@@ -202,7 +220,7 @@ std::string HardCase::property_list() const {
         std::string t;
         if (e.matches_double->abs > 0) t = short_number(e.matches_double->abs);
         if (e.matches_double->rel > 0)
-            t += (t.empty() ? "" : " + ") + short_number(e.matches_double->rel) + "·|ref|";
+            t += (t.empty() ? "" : " + ") + short_number(e.matches_double->rel) + " rel";
         p.push_back("matches_double(" + (t.empty() ? "0" : t) + ")");
     }
     if (e.same_on_gl) p.push_back("same_on_gl");

@@ -1,5 +1,6 @@
 // Running a case: its scene on every back end, the pixels counted on the framebuffer floats, and each
 // property checked against the render (and the CPU double render, the reference).
+#include <algorithm>
 #include <cmath>
 #include <regex>
 #include <sstream>
@@ -147,7 +148,7 @@ std::vector<std::string> check(const HardCase& c, Backend b, const Render& r, co
             out.push_back("error: the message does not match /" + *e.error + "/: " + r.error);
         return out;
     }
-    if (!r.ok) return {"the render failed: " + r.error};
+    if (!r.ok) return {"render: failed: " + r.error};
     if (e.finite && (r.counts.nan || r.counts.inf))
         out.push_back("finite: " + std::to_string(r.counts.nan) + " NaN and " + std::to_string(r.counts.inf) +
                       " Inf pixels");
@@ -159,6 +160,21 @@ std::vector<std::string> check(const HardCase& c, Backend b, const Render& r, co
     if (e.min || e.max) check_bounded(e, r, out);
     if (e.reported) check_reported(e, r, out);
     return out;
+}
+
+// The property names of failure messages ("matches_double: ..." -> "matches_double"), sorted, unique.
+std::vector<std::string> failing_properties(const std::vector<std::string>& failures) {
+    std::vector<std::string> p;
+    for (const std::string& f : failures) p.push_back(f.substr(0, f.find(':')));
+    std::sort(p.begin(), p.end());
+    p.erase(std::unique(p.begin(), p.end()), p.end());
+    return p;
+}
+
+std::string join(const std::vector<std::string>& v) {
+    std::string s;
+    for (const std::string& x : v) s += (s.empty() ? "" : ", ") + x;
+    return s;
 }
 
 } // namespace
@@ -229,7 +245,12 @@ CaseResult run_case(const HardCase& c) {
             br.status = br.failures.empty() ? Status::Pass : Status::Fail;
         else if (br.failures.empty())
             br.status = Status::UnexpectedPass;
-        else
+        else if (!expected->second.fails.empty() &&
+                 failing_properties(br.failures) != expected->second.fails) {
+            br.status = Status::Fail;
+            br.failures.push_back("expected failure: it was " + join(expected->second.fails) + ", now " +
+                                  join(failing_properties(br.failures)));
+        } else
             br.status = expected->second.kind == ExpectedFailure::Limitation ? Status::Limitation
                                                                              : Status::KnownFailure;
         res.backends.push_back(std::move(br));
