@@ -13,7 +13,7 @@ LOBE       := $(BUILD)/lobe
 DEMO       ?= examples/materials/plastic.lobe
 DEMO_SCENE ?= examples/scenes/materials.json
 
-.PHONY: all deps configure build demo test bench accuracy format clean
+.PHONY: all deps configure build demo test bench accuracy hard-cases format clean
 
 all: build
 
@@ -56,6 +56,11 @@ bench: build
 # docs/accuracy.md from a real run of `lobe tradeoff` over the example scenes (a few minutes).
 accuracy: build
 	@bench/accuracy.sh $(BUILD)
+
+# docs/hard_cases.md from a run of every hard case (tests/hard_cases) on every back end (seconds).
+hard-cases: configure
+	@cmake --build $(BUILD) -j $(JOBS) --target hard_case_tests
+	@MESA_SHADER_CACHE_DISABLE=true $(BUILD)/tests/hard_cases/hard_case_tests --write-doc docs/hard_cases.md
 
 format:
 	@clang-format -i $$(git ls-files '*.cpp' '*.h')

@@ -100,8 +100,10 @@ std::map<std::string, std::vector<std::string>> doc_statuses(const std::string& 
     std::map<std::string, std::vector<std::string>> out;
     std::istringstream in(markdown);
     std::string line;
+    bool results = false; // the table under "## Results"
     while (std::getline(in, line)) {
-        if (line.rfind("| `", 0) != 0) continue;
+        if (line.rfind("## ", 0) == 0) results = line == "## Results";
+        if (!results || line.rfind("| `", 0) != 0) continue;
         std::vector<std::string> cols;
         std::string::size_type start = 1;
         while (true) {

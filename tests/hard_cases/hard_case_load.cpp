@@ -240,8 +240,17 @@ HardCase load_case(const std::filesystem::path& file) {
     std::stringstream text;
     text << in.rdbuf();
     json j;
+    // JSON keeps the last of two equal keys: a case that says a thing twice is an error
+    std::vector<std::set<std::string>> keys;
+    auto no_duplicates = [&](int, json::parse_event_t event, json& parsed) {
+        if (event == json::parse_event_t::object_start) keys.emplace_back();
+        if (event == json::parse_event_t::object_end) keys.pop_back();
+        if (event == json::parse_event_t::key && !keys.back().insert(parsed.get<std::string>()).second)
+            throw std::runtime_error(r.file + ": duplicate key '" + parsed.get<std::string>() + "'");
+        return true;
+    };
     try {
-        j = json::parse(text.str(), nullptr, true, /*ignore_comments=*/true);
+        j = json::parse(text.str(), no_duplicates, true, /*ignore_comments=*/true);
     } catch (const json::parse_error& e) {
         throw std::runtime_error(r.file + ": " + e.what());
     }

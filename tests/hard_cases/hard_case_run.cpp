@@ -1,6 +1,7 @@
 // Running a case: its scene on every back end, the pixels counted on the framebuffer floats, and each
 // property checked against the render (and the CPU double render, the reference).
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <regex>
 #include <sstream>
@@ -121,20 +122,36 @@ void check_bounded(const Expectations& e, const Render& r, std::vector<std::stri
     }
 }
 
-void check_reported(const Expectations& e, const Render& r, std::vector<std::string>& out) {
-    if (!r.reported_bad)
+// `reported`: lobe's per-material counts (RenderStats::numerics) are non-zero exactly when the image
+// has a NaN, Inf or negative pixel. The GL back end counts nothing per material (`lobe render --backend
+// gl` warns from the pixels it drew): there the CPU render of the same policy must report what the GL
+// image shows.
+void check_reported(const Expectations& e, const Render& r, const Render& reporter,
+                    std::vector<std::string>& out) {
+    if (!reporter.reported_bad)
         return out.push_back("reported: lobe does not count non-finite or negative radiance "
                              "(no RenderStats::numerics)");
     const bool bad_image = !r.counts.clean();
-    const bool said = *r.reported_bad > 0;
+    const bool said = *reporter.reported_bad > 0;
     if (bad_image && !said)
         out.push_back("reported: " + std::to_string(r.counts.nan) + " NaN, " + std::to_string(r.counts.inf) +
                       " Inf, " + std::to_string(r.counts.negative) +
                       " negative pixels, and lobe reported none" +
                       (e.reported_material.empty() ? "" : " for material '" + e.reported_material + "'"));
     if (!bad_image && said)
-        out.push_back("reported: lobe reported " + std::to_string(*r.reported_bad) +
+        out.push_back("reported: lobe reported " + std::to_string(*reporter.reported_bad) +
                       " bad samples but the image is finite and non-negative");
+}
+
+// A render that shows only the background proves nothing about the material.
+bool drew_something(const HardCase& c, const Render& r) {
+    std::array<float, 3> bg{0, 0, 0};
+    const auto image = c.scene.find("image");
+    if (image != c.scene.end() && image->contains("background"))
+        for (int k = 0; k < 3; ++k) bg[k] = (*image)["background"][k].get<float>();
+    for (size_t i = 0; i < r.rgb.size(); ++i)
+        if (!(r.rgb[i] == bg[i % 3])) return true;
+    return false;
 }
 
 std::vector<std::string> check(const HardCase& c, Backend b, const Render& r, const Render& ref,
@@ -149,16 +166,21 @@ std::vector<std::string> check(const HardCase& c, Backend b, const Render& r, co
         return out;
     }
     if (!r.ok) return {"render: failed: " + r.error};
+    if (!drew_something(c, r)) out.push_back("drawn: every pixel is the background (the case tests nothing)");
     if (e.finite && (r.counts.nan || r.counts.inf))
         out.push_back("finite: " + std::to_string(r.counts.nan) + " NaN and " + std::to_string(r.counts.inf) +
                       " Inf pixels");
     if (e.nonnegative && r.counts.negative)
         out.push_back("nonnegative: " + std::to_string(r.counts.negative) + " negative pixels");
+    // and lobe does not warn either (a bad sample the box filter hid, a bad vertex off screen)
+    if (e.finite && e.nonnegative && !is_gl(b) && r.counts.clean() && r.reported_bad && *r.reported_bad > 0)
+        out.push_back("finite: the image is clean but lobe reported " + std::to_string(*r.reported_bad) +
+                      " bad samples");
     if (e.matches_double) check_matches_double(*e.matches_double, r, ref, out);
     if (e.same_on_gl && is_gl(b)) check_same_on_gl(r, cpu_same_policy, out);
     check_values(e, r, out);
     if (e.min || e.max) check_bounded(e, r, out);
-    if (e.reported) check_reported(e, r, out);
+    if (e.reported) check_reported(e, r, is_gl(b) ? cpu_same_policy : r, out);
     return out;
 }
 

@@ -9,6 +9,7 @@
 #include <sstream>
 #include <unistd.h>
 
+#include "runtime/scene/scene.h"
 #include "tests/hard_cases/hard_case.h"
 
 namespace lobe::hard_cases {
@@ -111,6 +112,8 @@ TEST(HardCaseSuite, CaseFilesAreChecked) {
               "'nonnegative'");
     EXPECT_EQ(refused(R"({"hazard": "h", "doc": "d", "scene": {"math": "fast"}, "expect": {}})"),
               "bad.json: /scene/math: the runner sets the policy per back end");
+    EXPECT_EQ(refused("{" + head + R"("expect": {"matches_double": {"abs": 0, "abs": 1, "why": "w"}}})"),
+              "bad.json: duplicate key 'abs'");
     // no property named: finite and nonnegative hold implicitly
     EXPECT_EQ(refused("{" + head + R"("expect": {}})"), "");
     HardCase c = load_case(dir / "bad.json");
@@ -123,6 +126,14 @@ TEST(HardCaseSuite, CaseFilesAreChecked) {
 
 int main(int argc, char** argv) {
     using namespace lobe::hard_cases;
+    for (int i = 1; i + 1 < argc; ++i)
+        if (std::strcmp(argv[i], "--print-scene") == 0) { // the case's scene, paths absolute
+            HardCase c = load_case(cases_dir() / (std::string(argv[i + 1]) + ".json"));
+            std::cout << lobe::scene_to_json(lobe::parse_scene(c.scene.dump(), cases_dir(), c.name + ".json"))
+                             .dump(2)
+                      << "\n";
+            return 0;
+        }
     for (int i = 1; i + 1 < argc; ++i)
         if (std::strcmp(argv[i], "--write-doc") == 0) {
             std::vector<HardCase> cases = load_all_cases(cases_dir());
