@@ -94,9 +94,9 @@ struct Render {
     int width = 0, height = 0;
     std::vector<float> rgb;
     PixelCounts counts;
-    // From the CPU renderer's stats (numerics_adapter.h): nullopt when lobe does not count them.
-    std::optional<uint64_t>
-        reported_bad; // samples reported NaN/Inf/negative (all materials or the named one)
+    // CPU renderer: the samples RenderStats::numerics counts NaN, Inf or negative (every material's,
+    // or the one `reported` names); 0 on GL, which counts none
+    uint64_t reported_bad = 0;
     std::string diag; // what the renderer wrote to its diagnostics stream
 };
 Render render_case(const HardCase& c, Backend b);

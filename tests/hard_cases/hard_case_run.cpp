@@ -8,8 +8,8 @@
 
 #include "runtime/image/compare.h"
 #include "runtime/render/gl_render.h"
+#include "runtime/render/scene_renderer.h"
 #include "tests/hard_cases/hard_case.h"
-#include "tests/hard_cases/numerics_adapter.h"
 
 namespace lobe::hard_cases {
 
@@ -128,18 +128,15 @@ void check_bounded(const Expectations& e, const Render& r, std::vector<std::stri
 // image shows.
 void check_reported(const Expectations& e, const Render& r, const Render& reporter,
                     std::vector<std::string>& out) {
-    if (!reporter.reported_bad)
-        return out.push_back("reported: lobe does not count non-finite or negative radiance "
-                             "(no RenderStats::numerics)");
     const bool bad_image = !r.counts.clean();
-    const bool said = *reporter.reported_bad > 0;
+    const bool said = reporter.reported_bad > 0;
     if (bad_image && !said)
         out.push_back("reported: " + std::to_string(r.counts.nan) + " NaN, " + std::to_string(r.counts.inf) +
                       " Inf, " + std::to_string(r.counts.negative) +
                       " negative pixels, and lobe reported none" +
                       (e.reported_material.empty() ? "" : " for material '" + e.reported_material + "'"));
     if (!bad_image && said)
-        out.push_back("reported: lobe reported " + std::to_string(*reporter.reported_bad) +
+        out.push_back("reported: lobe reported " + std::to_string(reporter.reported_bad) +
                       " bad samples but the image is finite and non-negative");
 }
 
@@ -173,8 +170,8 @@ std::vector<std::string> check(const HardCase& c, Backend b, const Render& r, co
     if (e.nonnegative && r.counts.negative)
         out.push_back("nonnegative: " + std::to_string(r.counts.negative) + " negative pixels");
     // and lobe does not warn either (a bad sample the box filter hid, a bad vertex off screen)
-    if (e.finite && e.nonnegative && !is_gl(b) && r.counts.clean() && r.reported_bad && *r.reported_bad > 0)
-        out.push_back("finite: the image is clean but lobe reported " + std::to_string(*r.reported_bad) +
+    if (e.finite && e.nonnegative && !is_gl(b) && r.counts.clean() && r.reported_bad > 0)
+        out.push_back("finite: the image is clean but lobe reported " + std::to_string(r.reported_bad) +
                       " bad samples");
     if (e.matches_double) check_matches_double(*e.matches_double, r, ref, out);
     if (e.same_on_gl && is_gl(b)) check_same_on_gl(r, cpu_same_policy, out);
@@ -199,6 +196,14 @@ std::string join(const std::vector<std::string>& v) {
     return s;
 }
 
+// Samples lobe reported NaN, Inf or negative: over every material, or only `material`'s.
+uint64_t reported_bad_samples(const RenderStats& stats, const std::string& material) {
+    uint64_t n = 0;
+    for (const MaterialNumerics& m : stats.numerics)
+        if (material.empty() || m.material == material) n += m.nan + m.inf + m.negative;
+    return n;
+}
+
 } // namespace
 
 Render render_case(const HardCase& c, Backend b) {
@@ -213,8 +218,7 @@ Render render_case(const HardCase& c, Backend b) {
         raster::Framebuffer image;
         if (is_gl(b)) {
             GlRenderResult g = render_scene_gl(scene, c.name + ".json", o, diag);
-            image = std::move(g.image);
-            out.reported_bad = reported_bad_samples(g.stats, c.expect.reported_material);
+            image = std::move(g.image); // no per-material counts: check_reported uses the CPU's
         } else {
             RenderResult cpu = render_scene(scene, c.name + ".json", o, diag);
             image = std::move(cpu.image);
