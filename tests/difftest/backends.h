@@ -1,0 +1,73 @@
+// Runs one generated program on lobe's CPU back ends and compares them (docs/testing.md, "Differential
+// testing"): in each arithmetic policy the reference evaluator on the -O0 module and on the -O2 module,
+// and the batched interpreter on the inlined and on the -O2 module, all bit-identical (NaN = NaN) to
+// the evaluator on -O0. llvmpipe is gl_backend.h.
+#pragma once
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "lang/driver.h"
+#include "lang/ir/ir.h"
+#include "lang/light_model.h"
+
+namespace lobe::difftest {
+
+// A shading point: the globals a generated program reads (the others are 0).
+struct Point {
+    float P[3] = {}, N[3] = {}, V[3] = {}, uv[2] = {};
+};
+
+// `count` points from `seed`: half ordinary (unit N and V, P in [-2, 2]^3, uv in [0, 1]^2), half built
+// from hard-case values (0, -0, denormal, tiny, huge, inf, 1 ± ulp, negative) component by component.
+std::vector<Point> make_points(uint64_t seed, int count);
+// The lights of every run: directional, point (at P of no point), spot, and a point without 1/d².
+const std::vector<LightDesc>& test_lights();
+std::string describe(const Point& p); // "P=(..) N=(..) V=(..) uv=(..)", %.9g
+
+// A disagreement: which comparison, in which policy, at which point, with the values.
+struct Finding {
+    std::string check;  // "eval -O0 vs -O2", "interp inline vs eval", "interp -O2 vs eval", "gl vs eval", ...
+    std::string policy; // "exact", "fast", "double"
+    int point = -1;
+    std::string detail;
+};
+
+struct Outcome {
+    bool accepted = false;   // sema took the program
+    std::string diagnostics; // when it did not
+    long long points = 0, comparisons = 0, gl_points = 0, gl_exempt = 0, known = 0;
+    std::vector<Finding> findings;
+};
+
+// The program compiled once (the front end), for the back ends to lower per policy.
+struct Compiled {
+    std::unique_ptr<Compilation> comp;
+    const MaterialDecl* material = nullptr;
+};
+Compiled compile_source(const std::string& source, std::string* diagnostics);
+
+// Which comparisons to make (the reducer asks for one).
+struct Checks {
+    unsigned policies = 7; // bit k: MathPolicy(k) (exact, fast, double)
+    bool cpu = true;
+    bool gl = false;
+    bool mask_known = true; // count the known issues below as "known", not as disagreements
+};
+
+// Known lobe issues the run counts apart (docs/testing.md), until they are fixed:
+//  - fast policy, interpreter vs evaluator, a program running sin/cos/tan: SLEEF's u35 vector functions
+//    choose their argument reduction for the whole vector (one lane with |x| >= 125, inf or NaN moves
+//    every lane to the slower path, whose result differs in the last bit), so a lane's value depends on
+//    the other lanes of its batch, stale inactive lanes included; the evaluator pads with zeros.
+bool known_issue(const Finding& f, const Module& o2);
+
+Outcome run_program(const std::string& source, std::span<const Point> points, const Checks& checks);
+
+// Bit equality of a float result with the evaluator's value, NaN = NaN.
+bool same_value(double a, double b);
+bool same_float(float a, double b);
+
+} // namespace lobe::difftest

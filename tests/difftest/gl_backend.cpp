@@ -1,0 +1,268 @@
+#include "tests/difftest/gl_backend.h"
+
+#include "lang/glsl/emit.h"
+#include "lang/ir/eval.h"
+#include "lang/pipeline.h"
+#include "runtime/gl/context.h"
+#include "runtime/gl/draw.h"
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <sstream>
+
+namespace lobe::difftest {
+namespace {
+
+// docs/glsl.md, "Known differences from the CPU renderer", as rules. Everything not listed is bit-exact
+// on llvmpipe; a random program still compares within a tolerance because Mesa may refactor
+// a·b + a·c (6 ulps in the hard-case cross-check) and the errors below propagate through what follows.
+struct OpAllowance {
+    Op op;
+    int ulps; // the largest documented distance over the hard cases and the ordinary-range sweeps
+};
+constexpr OpAllowance kOpAllowances[] = {
+    {Op::Exp, 9}, {Op::Exp2, 9}, {Op::Log, 960},  {Op::Log2, 960}, {Op::Sin, 2},    {Op::Cos, 2},
+    {Op::Tan, 2}, {Op::Pow, 26}, {Op::Asin, 350}, {Op::Acos, 350}, {Op::Atan, 350}, {Op::Atan2, 400},
+};
+constexpr int kBaseUlps = 8;                // Mesa's refactoring of sums of products (docs/glsl.md: 6 ulps)
+constexpr double kPropagation = 4.0;        // slack for the errors carried through the ops that follow
+constexpr double kTranscendentalAbs = 1e-5; // atan-based ≈ 2e-6 and log ≈ 3e-8 absolute, summed
+constexpr float kTrigExemptArg = 65536.0f;  // sin/cos/tan of |x| >= 2^16: exempt (argument reduction)
+// Also by rule (docs/glsl.md): a point where any executed op saw a denormal operand or result is exempt
+// (llvmpipe flushes them); zeros of either sign are equal (x + 0.0 -> x, fmin); lobe's NaN may be a
+// number on llvmpipe (x * 0.0 -> 0, x - x -> 0); a NaN or inf from llvmpipe where lobe is finite is a
+// disagreement, unless the point is ill-conditioned: lobe's own float result is farther than the
+// tolerance from its double-policy result, so any other rounding (llvmpipe's) may legitimately differ.
+
+int allowance(Op op) {
+    for (const OpAllowance& a : kOpAllowances)
+        if (a.op == op) return a.ulps;
+    return 0;
+}
+
+bool denormal(double x) {
+    const float f = float(x);
+    return f != 0.0f && std::fabs(f) < std::numeric_limits<float>::min();
+}
+
+// What the executed ops of one point imply for the comparison.
+class Watch : public EvalObserver {
+  public:
+    int ulps = 0;
+    bool exempt = false;
+    std::string why;
+    void on_inst(const Function&, const Inst& inst, std::span<const Constant> args,
+                 const Constant* result) override {
+        ulps = std::max(ulps, allowance(inst.op));
+        auto check = [&](const Constant& c) {
+            if (!is_float_based(c.type)) return;
+            for (int k = 0; k < width(c.type); ++k)
+                if (denormal(c.v[size_t(k)]) && !exempt) exempt = true, why = "denormal";
+        };
+        for (const Constant& a : args) check(a);
+        if (result) check(*result);
+        if ((inst.op == Op::Sin || inst.op == Op::Cos || inst.op == Op::Tan) && !args.empty())
+            for (int k = 0; k < width(args[0].type); ++k)
+                if (std::fabs(args[0].v[size_t(k)]) >= kTrigExemptArg && !exempt)
+                    exempt = true, why = "trig of a huge argument";
+    }
+};
+
+struct Entry {
+    std::string name;
+    std::vector<std::string> globals; // the entry's parameters, in order
+};
+
+Entry parse_signature(const std::string& sig) {
+    Entry e;
+    const size_t open = sig.find('('), close = sig.rfind(')');
+    e.name = sig.substr(sig.rfind(' ', open) + 1, open - sig.rfind(' ', open) - 1);
+    std::stringstream args(sig.substr(open + 1, close - open - 1));
+    for (std::string a; std::getline(args, a, ',');) {
+        while (!a.empty() && a.back() == ' ') a.pop_back();
+        if (!a.empty()) e.globals.push_back(a.substr(a.rfind(' ') + 1));
+    }
+    return e;
+}
+
+std::vector<gl::Uniform> lighting_uniforms() {
+    std::vector<gl::Uniform> u = {gl::Uniform::of("u_ambient", glm::vec3(0.0f)),
+                                  gl::Uniform::of("u_environment", glm::vec3(0.0f)),
+                                  gl::Uniform::of("u_light_count", int(test_lights().size()))};
+    std::vector<int> kind, inv;
+    std::vector<float> co, ci, pos, dir, rad;
+    for (const LightDesc& l : test_lights()) {
+        kind.push_back(int(l.type));
+        inv.push_back(l.inverse_square ? 1 : 0);
+        co.push_back(l.cos_outer);
+        ci.push_back(l.cos_inner);
+        for (int c = 0; c < 3; ++c)
+            pos.push_back(l.position[c]), dir.push_back(l.direction[c]), rad.push_back(l.radiance[c]);
+    }
+    u.push_back(gl::Uniform::array("u_light_kind", gl::UniformType::Int, kind));
+    u.push_back(gl::Uniform::array("u_light_inverse_square", gl::UniformType::Int, inv));
+    u.push_back(gl::Uniform::array("u_light_cos_outer", gl::UniformType::Float, co));
+    u.push_back(gl::Uniform::array("u_light_cos_inner", gl::UniformType::Float, ci));
+    u.push_back(gl::Uniform::array("u_light_position", gl::UniformType::Vec3, pos));
+    u.push_back(gl::Uniform::array("u_light_direction", gl::UniformType::Vec3, dir));
+    u.push_back(gl::Uniform::array("u_light_radiance", gl::UniformType::Vec3, rad));
+    return u;
+}
+
+gl::Uniform param_uniform(const std::string& name, const Constant& d) {
+    switch (d.type) {
+    case Type::Bool: return gl::Uniform::of(name, d.v[0] != 0);
+    case Type::Int: return gl::Uniform::of(name, int32_t(d.v[0]));
+    case Type::Float: return gl::Uniform::of(name, float(d.v[0]));
+    case Type::Vec2: return gl::Uniform::of(name, glm::vec2(d.v[0], d.v[1]));
+    case Type::Vec3: return gl::Uniform::of(name, glm::vec3(d.v[0], d.v[1], d.v[2]));
+    default: return gl::Uniform::of(name, glm::vec4(d.v[0], d.v[1], d.v[2], d.v[3]));
+    }
+}
+
+const float* global_of(const Point& p, const std::string& g) {
+    if (g == "P") return p.P;
+    if (g == "N") return p.N;
+    if (g == "V") return p.V;
+    if (g == "uv") return p.uv;
+    return nullptr;
+}
+
+std::string show(double x) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.9g", x);
+    return buf;
+}
+
+} // namespace
+
+bool gl_available() {
+    return gl::Context::get() != nullptr;
+}
+
+void run_gl(const Compiled& c, std::span<const Point> pts, Outcome& o) {
+    auto fail = [&](const std::string& check, int point, const std::string& detail) {
+        o.findings.push_back({check, "exact", point, detail});
+    };
+    std::string err;
+    const Module lowered = c.comp->lower(*c.material);
+    const Module m = library_module(lowered, &err);
+    if (!err.empty()) return fail("gl verifier", -1, err);
+    Module dbl = c.comp->lower(*c.material, MathPolicy::Double);
+    dbl.math = MathPolicy::Double;
+    glsl::LibraryShader lib;
+    try {
+        lib = glsl::emit_library(m, {glsl::Target::Glsl450, {}});
+    } catch (const std::exception& e) {
+        return fail("gl emit", -1, e.what());
+    }
+    const Entry entry = parse_signature(lib.signature);
+    constexpr size_t kBatch = 64;
+    std::string fs = lib.text;
+    std::string call = entry.name + "(";
+    for (size_t k = 0; k < entry.globals.size(); ++k) {
+        const std::string& g = entry.globals[k];
+        const char* type = g == "uv" ? "vec2" : "vec3";
+        if (!global_of(Point{}, g)) return fail("gl entry", -1, "unexpected global in " + lib.signature);
+        fs += "\nuniform " + std::string(type) + " lobe_dt_" + g + "[" + std::to_string(kBatch) + "];";
+        call += std::string(k ? ", " : "") + "lobe_dt_" + g + "[int(gl_FragCoord.x)]";
+    }
+    fs += "\nlayout(location = 0) out vec4 lobe_dt_out;\nvoid main() { lobe_dt_out = vec4(" + call +
+          "), 1.0); }\n";
+    const std::string vs = "#version 450 core\nlayout(location = 0) in vec3 position;\n"
+                           "void main() { gl_Position = vec4(position, 1.0); }\n";
+    gl::ShaderProgram program = gl::ShaderProgram::from_source(vs, fs);
+    if (!program.ok()) return fail("gl compile", -1, program.log());
+    gl::Mesh mesh;
+    mesh.attributes = {-1, -1, 0, 3, -1, 0, -1, 3, 0};
+    mesh.layout = {{0, 3, 0}};
+    std::vector<gl::Uniform> base = lighting_uniforms();
+    for (size_t k = 0; k < m.params.size(); ++k)
+        base.push_back(param_uniform(lib.param_uniforms[k], m.params[k].def));
+    for (size_t first = 0; first < pts.size(); first += kBatch) {
+        const size_t n = std::min(kBatch, pts.size() - first);
+        std::vector<gl::Uniform> u = base;
+        for (const std::string& g : entry.globals) {
+            const int w = g == "uv" ? 2 : 3;
+            std::vector<float> values;
+            for (size_t k = 0; k < n; ++k)
+                values.insert(values.end(), global_of(pts[first + k], g), global_of(pts[first + k], g) + w);
+            u.push_back(gl::Uniform::array("lobe_dt_" + g,
+                                           w == 2 ? gl::UniformType::Vec2 : gl::UniformType::Vec3, values));
+        }
+        gl::DrawOptions opt;
+        opt.width = int(n);
+        opt.height = 1;
+        const gl::DrawResult r = gl::draw(program, {&mesh, 1}, u, opt);
+        if (!r.ok) return fail("gl draw", -1, r.error);
+        for (size_t k = 0; k < n; ++k) {
+            const Point& p = pts[first + k];
+            EvalInputs in, ind;
+            in.globals[static_cast<int>(GlobalId::P)] = {Type::Vec3, {p.P[0], p.P[1], p.P[2], 0}};
+            in.globals[static_cast<int>(GlobalId::N)] = {Type::Vec3, {p.N[0], p.N[1], p.N[2], 0}};
+            in.globals[static_cast<int>(GlobalId::V)] = {Type::Vec3, {p.V[0], p.V[1], p.V[2], 0}};
+            in.globals[static_cast<int>(GlobalId::UV)] = {Type::Vec2, {p.uv[0], p.uv[1], 0, 0}};
+            ind = in;
+            for (const LightDesc& l : test_lights()) {
+                float L[3], col[3], dist;
+                double Ld[3], cold[3], distd, P[3] = {p.P[0], p.P[1], p.P[2]};
+                float* Lp[3] = {&L[0], &L[1], &L[2]};
+                float* cp[3] = {&col[0], &col[1], &col[2]};
+                double* Ldp[3] = {&Ld[0], &Ld[1], &Ld[2]};
+                double* cdp[3] = {&cold[0], &cold[1], &cold[2]};
+                sample_light_batch<float>(l, 1, &p.P[0], &p.P[1], &p.P[2], Lp, cp, &dist);
+                sample_light_batch<double>(l, 1, &P[0], &P[1], &P[2], Ldp, cdp, &distd);
+                in.lights.push_back({{Type::Vec3, {L[0], L[1], L[2], 0}},
+                                     {Type::Vec3, {col[0], col[1], col[2], 0}},
+                                     Constant::f(dist)});
+                ind.lights.push_back({{Type::Vec3, {Ld[0], Ld[1], Ld[2], 0}},
+                                      {Type::Vec3, {cold[0], cold[1], cold[2], 0}},
+                                      Constant::f(distd)});
+            }
+            Watch watch;
+            const EvalResult want = evaluate(m, in, MathPolicy::Exact, &watch);
+            const EvalResult ref = evaluate(dbl, ind, MathPolicy::Double);
+            ++o.gl_points;
+            ++o.comparisons;
+            if (!want.ok || !ref.ok) continue;
+            const bool denormal_input = [&] {
+                for (float x : {p.P[0], p.P[1], p.P[2], p.N[0], p.N[1], p.N[2], p.V[0], p.V[1], p.V[2],
+                                p.uv[0], p.uv[1]})
+                    if (denormal(x)) return true;
+                return false;
+            }();
+            if (watch.exempt || denormal_input) {
+                ++o.gl_exempt;
+                continue;
+            }
+            const double rel = std::max(kBaseUlps, watch.ulps) * kPropagation * 0x1p-23;
+            const double abs_tol = watch.ulps > 0 ? kTranscendentalAbs : 0.0;
+            auto within = [&](double a, double b) {
+                if (a == b) return true; // zeros of either sign, equal infinities
+                return std::fabs(a - b) <= abs_tol + rel * std::max(std::fabs(a), std::fabs(b));
+            };
+            bool ill = false, bad = false;
+            std::string detail;
+            for (int ch = 0; ch < 3; ++ch) {
+                const double lobe_v = want.value.v[size_t(ch)], dref = double(float(ref.value.v[size_t(ch)]));
+                const double have = r.rgb[3 * k + size_t(ch)];
+                if (std::isnan(lobe_v)) continue; // lobe's NaN may be a number on llvmpipe
+                if (!(std::isnan(dref) || within(lobe_v, dref))) ill = true;
+                if (std::isfinite(lobe_v) ? !std::isfinite(have) || !within(lobe_v, have)
+                                          : !within(lobe_v, have)) {
+                    bad = true;
+                    detail += " [" + std::to_string(ch) + "] lobe " + show(lobe_v) + " llvmpipe " +
+                              show(have) + " double " + show(ref.value.v[size_t(ch)]);
+                }
+            }
+            if (ill) {
+                ++o.gl_exempt;
+                continue;
+            }
+            if (bad) fail("gl vs eval", int(first + k), detail.substr(1));
+        }
+    }
+}
+
+} // namespace lobe::difftest

@@ -1,0 +1,18 @@
+// The llvmpipe leg of the differential test: the program's library form (glsl450, exact policy) run on
+// llvmpipe at every point (the globals reach the shader as uniform arrays, so no compiler folds them),
+// compared with the reference evaluator on the same -O2 module within the documented tolerances of
+// docs/glsl.md ("Known differences from the CPU renderer"), which gl_backend.cpp keeps in one table.
+#pragma once
+#include <span>
+
+#include "tests/difftest/backends.h"
+
+namespace lobe::difftest {
+
+// Appends "gl ..." findings to `o` and counts o.gl_points / o.gl_exempt.
+void run_gl(const Compiled& c, std::span<const Point> pts, Outcome& o);
+
+// False when no llvmpipe context can be made (the caller reports it and skips the GL share).
+bool gl_available();
+
+} // namespace lobe::difftest
