@@ -4,6 +4,7 @@
 // the evaluator on -O0. llvmpipe is gl_backend.h.
 #pragma once
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <span>
 #include <string>
@@ -39,6 +40,7 @@ struct Outcome {
     bool accepted = false;   // sema took the program
     std::string diagnostics; // when it did not
     long long points = 0, comparisons = 0, gl_points = 0, gl_exempt = 0, known = 0;
+    std::map<std::string, long long> gl_exempt_why; // reason -> points
     std::vector<Finding> findings;
 };
 

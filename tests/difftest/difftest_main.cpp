@@ -17,6 +17,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <map>
 #include <set>
 #include <string>
 
@@ -141,6 +142,7 @@ int main(int argc, char** argv) {
     long long known = 0, accepted = 0, points = 0, comparisons = 0, gl_programs = 0, gl_points = 0,
               gl_exempt = 0, bad = 0;
     std::set<std::string> covered;
+    std::map<std::string, long long> exempt_why;
     for (long long n = 0; n < a.count; ++n) {
         const uint64_t seed = a.seed + uint64_t(n);
         const Node tree = generate(seed);
@@ -163,6 +165,7 @@ int main(int argc, char** argv) {
         gl_points += o.gl_points;
         gl_exempt += o.gl_exempt;
         known += o.known;
+        for (const auto& [why, n] : o.gl_exempt_why) exempt_why[why] += n;
         if (o.findings.empty()) continue;
         ++bad;
         const Finding f = o.findings.front();
@@ -208,5 +211,10 @@ int main(int argc, char** argv) {
                 (unsigned long long)a.seed, (unsigned long long)(a.seed + uint64_t(a.count) - 1), a.count,
                 accepted, 100.0 * rate, points, comparisons, gl_programs, gl_points, gl_exempt, bad, known,
                 covered.size(), builtin_names().size(), secs, secs > 0 ? double(a.count) / secs : 0.0);
+    if (!exempt_why.empty()) {
+        std::printf("difftest: GL points exempt by rule:");
+        for (const auto& [why, n] : exempt_why) std::printf(" %s %lld;", why.c_str(), n);
+        std::printf("\n");
+    }
     return bad || rate < a.min_acceptance ? 1 : 0;
 }

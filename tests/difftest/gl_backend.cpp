@@ -29,11 +29,18 @@ constexpr int kBaseUlps = 8;                // Mesa's refactoring of sums of pro
 constexpr double kPropagation = 4.0;        // slack for the errors carried through the ops that follow
 constexpr double kTranscendentalAbs = 1e-5; // atan-based ≈ 2e-6 and log ≈ 3e-8 absolute, summed
 constexpr float kTrigExemptArg = 65536.0f;  // sin/cos/tan of |x| >= 2^16: exempt (argument reduction)
+constexpr double kIllConditioned = 1e-3;    // relative: see below
 // Also by rule (docs/glsl.md): a point where any executed op saw a denormal operand or result is exempt
-// (llvmpipe flushes them); zeros of either sign are equal (x + 0.0 -> x, fmin); lobe's NaN may be a
-// number on llvmpipe (x * 0.0 -> 0, x - x -> 0); a NaN or inf from llvmpipe where lobe is finite is a
-// disagreement, unless the point is ill-conditioned: lobe's own float result is farther than the
-// tolerance from its double-policy result, so any other rounding (llvmpipe's) may legitimately differ.
+// (llvmpipe flushes them); so is one where an op made a NaN on the way (x * 0.0 -> 0 and x - x -> 0 may
+// give llvmpipe a number there, which later ops such as inversesqrt, min or a comparison turn into any
+// finite value); zeros of either sign are equal (x + 0.0 -> x, fmin); lobe's NaN result may be a number
+// on llvmpipe; a NaN or inf from llvmpipe where lobe is finite is a disagreement. The tolerance grows with
+// the program's amplification of rounding errors, measured at the point as the distance between lobe's
+// float result and its double-policy result (llvmpipe's errors are amplified alike); a point is exempt
+// as ill-conditioned where that distance exceeds kIllConditioned relative (the float result is mostly
+// rounding) or one of the two is not finite.
+// Denormal intermediates inside a composite op (mod's x/y, dot's products, normalize's squares...) are
+// flushed too: a point where a product or quotient of an op's operand components is denormal is exempt.
 
 int allowance(Op op) {
     for (const OpAllowance& a : kOpAllowances)
@@ -44,6 +51,26 @@ int allowance(Op op) {
 bool denormal(double x) {
     const float f = float(x);
     return f != 0.0f && std::fabs(f) < std::numeric_limits<float>::min();
+}
+
+// Ops whose GLSL helper computes products or quotients of its operands before the result.
+bool is_composite(Op op) {
+    switch (op) {
+    case Op::Mod:
+    case Op::Smoothstep:
+    case Op::Normalize:
+    case Op::Length:
+    case Op::Distance:
+    case Op::Dot:
+    case Op::Reflect:
+    case Op::Refract:
+    case Op::Mix:
+    case Op::Cross:
+    case Op::Faceforward:
+    case Op::Atan2:
+    case Op::Pow: return true;
+    default: return false;
+    }
 }
 
 // What the executed ops of one point imply for the comparison.
@@ -62,6 +89,19 @@ class Watch : public EvalObserver {
         };
         for (const Constant& a : args) check(a);
         if (result) check(*result);
+        if (result && is_float_based(result->type))
+            for (int k = 0; k < width(result->type); ++k)
+                if (std::isnan(result->v[size_t(k)]) && !exempt) exempt = true, why = "NaN on the way";
+        if (!exempt && args.size() >= 1 && is_composite(inst.op)) {
+            std::vector<double> xs;
+            for (const Constant& a : args)
+                if (is_float_based(a.type))
+                    for (int k = 0; k < width(a.type); ++k) xs.push_back(a.v[size_t(k)]);
+            for (double x : xs)
+                for (double y : xs)
+                    if (denormal(x * y) || (y != 0 && denormal(x / y)))
+                        exempt = true, why = "denormal inside an op";
+        }
         if ((inst.op == Op::Sin || inst.op == Op::Cos || inst.op == Op::Tan) && !args.empty())
             for (int k = 0; k < width(args[0].type); ++k)
                 if (std::fabs(args[0].v[size_t(k)]) >= kTrigExemptArg && !exempt)
@@ -226,38 +266,39 @@ void run_gl(const Compiled& c, std::span<const Point> pts, Outcome& o) {
             ++o.gl_points;
             ++o.comparisons;
             if (!want.ok || !ref.ok) continue;
-            const bool denormal_input = [&] {
-                for (float x : {p.P[0], p.P[1], p.P[2], p.N[0], p.N[1], p.N[2], p.V[0], p.V[1], p.V[2],
-                                p.uv[0], p.uv[1]})
-                    if (denormal(x)) return true;
-                return false;
-            }();
-            if (watch.exempt || denormal_input) {
+            if (watch.exempt) { // a denormal input counts where an op reads it (a global's value)
                 ++o.gl_exempt;
+                ++o.gl_exempt_why[watch.why];
                 continue;
             }
-            const double rel = std::max(kBaseUlps, watch.ulps) * kPropagation * 0x1p-23;
+            const double ulps = std::max(kBaseUlps, watch.ulps);
+            const double rel = ulps * kPropagation * 0x1p-23;
             const double abs_tol = watch.ulps > 0 ? kTranscendentalAbs : 0.0;
-            auto within = [&](double a, double b) {
-                if (a == b) return true; // zeros of either sign, equal infinities
-                return std::fabs(a - b) <= abs_tol + rel * std::max(std::fabs(a), std::fabs(b));
-            };
             bool ill = false, bad = false;
             std::string detail;
             for (int ch = 0; ch < 3; ++ch) {
                 const double lobe_v = want.value.v[size_t(ch)], dref = double(float(ref.value.v[size_t(ch)]));
                 const double have = r.rgb[3 * k + size_t(ch)];
                 if (std::isnan(lobe_v)) continue; // lobe's NaN may be a number on llvmpipe
-                if (!(std::isnan(dref) || within(lobe_v, dref))) ill = true;
-                if (std::isfinite(lobe_v) ? !std::isfinite(have) || !within(lobe_v, have)
-                                          : !within(lobe_v, have)) {
+                // The program's amplification of rounding errors, as lobe's float result shows it
+                // against the double policy's: llvmpipe's errors (ulps each) are amplified alike.
+                const double amp = std::isnan(dref) ? 0.0 : std::fabs(lobe_v - dref);
+                if (std::isnan(dref) || std::isinf(dref) != std::isinf(lobe_v) ||
+                    amp > kIllConditioned * std::fabs(lobe_v) + abs_tol)
+                    ill = true;
+                const double tol =
+                    abs_tol + rel * std::max(std::fabs(lobe_v), std::fabs(have)) + amp * ulps * kPropagation;
+                const bool ok = lobe_v == have || (std::isfinite(lobe_v) && std::isfinite(have) &&
+                                                   std::fabs(lobe_v - have) <= tol);
+                if (!ok) {
                     bad = true;
                     detail += " [" + std::to_string(ch) + "] lobe " + show(lobe_v) + " llvmpipe " +
                               show(have) + " double " + show(ref.value.v[size_t(ch)]);
                 }
             }
-            if (ill) {
+            if (ill && bad) {
                 ++o.gl_exempt;
+                ++o.gl_exempt_why["ill-conditioned"];
                 continue;
             }
             if (bad) fail("gl vs eval", int(first + k), detail.substr(1));
