@@ -13,7 +13,7 @@ LOBE       := $(BUILD)/lobe
 DEMO       ?= examples/materials/plastic.lobe
 DEMO_SCENE ?= examples/scenes/materials.json
 
-.PHONY: all deps configure build demo test bench accuracy format clean
+.PHONY: all deps configure build demo test bench accuracy difftest format clean
 
 all: build
 
@@ -56,6 +56,17 @@ bench: build
 # docs/accuracy.md from a real run of `lobe tradeoff` over the example scenes (a few minutes).
 accuracy: build
 	@bench/accuracy.sh $(BUILD)
+
+# Differential testing of the back ends (docs/testing.md): DIFFTEST_N random materials on the evaluator,
+# the interpreter and llvmpipe (every DIFFTEST_GL_EVERY-th program), from seed DIFFTEST_SEED.
+DIFFTEST_N        ?= 2000
+DIFFTEST_SEED     ?= 1
+DIFFTEST_GL_EVERY ?= 4
+difftest: configure
+	@cmake --build $(BUILD) -j $(JOBS) --target difftest
+	@MESA_SHADER_CACHE_DISABLE=true $(BUILD)/tests/difftest/difftest --seed $(DIFFTEST_SEED) --count $(DIFFTEST_N) \
+	  --gl-every $(DIFFTEST_GL_EVERY) --keep out/difftest
+	@MESA_SHADER_CACHE_DISABLE=true $(BUILD)/tests/difftest/difftest --gl --replay tests/difftest/regressions
 
 format:
 	@clang-format -i $$(git ls-files '*.cpp' '*.h')

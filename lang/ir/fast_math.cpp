@@ -38,18 +38,33 @@ const Entry kSse2[] = {
 };
 static_assert(sizeof(kSse2) / sizeof(kSse2[0]) == static_cast<int>(LibFn::Pow) + 1);
 
+// SLEEF's u35 sin, cos and tan choose their argument reduction for the whole vector (the fast one only
+// when every lane has |x| < 125, tan < 62.5; else a slower one whose results differ in the last bit), so
+// a lane's value would depend on the other lanes of its batch. A block with a lane outside the fast range
+// is computed lane by lane (each lane broadcast): what the scalar call (lane 0, zero padding) computes.
+// fast_math_avx2.cpp does the same 8 wide.
+V call1(const Entry& e, LibFn f, V x) {
+    if (f != LibFn::Sin && f != LibFn::Cos && f != LibFn::Tan) return e.f1(x);
+    const V mag = _mm_andnot_ps(_mm_set1_ps(-0.0f), x);
+    if (_mm_movemask_ps(_mm_cmplt_ps(mag, _mm_set1_ps(62.5f))) == 0xF) return e.f1(x);
+    alignas(16) float in[4], out[4];
+    _mm_store_ps(in, x);
+    for (int k = 0; k < 4; ++k) out[k] = _mm_cvtss_f32(e.f1(_mm_set1_ps(in[k])));
+    return _mm_load_ps(out);
+}
+
 void call_n_sse2(LibFn f, const float* a, const float* b, float* o, int n) {
     const Entry& e = kSse2[static_cast<int>(f)];
     int i = 0;
     if (e.f1) {
-        for (; i + 4 <= n; i += 4) _mm_storeu_ps(o + i, e.f1(_mm_loadu_ps(a + i)));
+        for (; i + 4 <= n; i += 4) _mm_storeu_ps(o + i, call1(e, f, _mm_loadu_ps(a + i)));
     } else {
         for (; i + 4 <= n; i += 4) _mm_storeu_ps(o + i, e.f2(_mm_loadu_ps(a + i), _mm_loadu_ps(b + i)));
     }
     if (i < n) { // the tail through a padded block: lanes are independent, so the values are the same
         alignas(16) float x[4] = {}, y[4] = {}, r[4];
         for (int k = 0; i + k < n; ++k) x[k] = a[i + k], y[k] = b ? b[i + k] : 0.0f;
-        V v = e.f1 ? e.f1(_mm_load_ps(x)) : e.f2(_mm_load_ps(x), _mm_load_ps(y));
+        V v = e.f1 ? call1(e, f, _mm_load_ps(x)) : e.f2(_mm_load_ps(x), _mm_load_ps(y));
         _mm_store_ps(r, v);
         for (int k = 0; i + k < n; ++k) o[i + k] = r[k];
     }

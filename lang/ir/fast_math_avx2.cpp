@@ -35,13 +35,28 @@ const Entry kTable[] = {
 };
 static_assert(sizeof(kTable) / sizeof(kTable[0]) == 12);
 
+// SLEEF's u35 sin, cos and tan choose their argument reduction for the whole vector (the fast one only
+// when every lane has |x| < 125, tan < 62.5; else a slower one whose results differ in the last bit), so
+// a lane's value would depend on the other lanes of its batch. A block with a lane outside the fast range
+// is computed lane by lane (each lane broadcast): what the scalar call (lane 0, zero padding) computes.
+V call1(const Entry& e, int f, V x) {
+    constexpr int kSin = 4, kTan = 6; // LibFn::Sin, Cos, Tan
+    if (f < kSin || f > kTan) return e.f1(x);
+    const V mag = _mm256_andnot_ps(_mm256_set1_ps(-0.0f), x);
+    if (_mm256_movemask_ps(_mm256_cmp_ps(mag, _mm256_set1_ps(62.5f), _CMP_LT_OQ)) == 0xFF) return e.f1(x);
+    alignas(32) float in[8], out[8];
+    _mm256_store_ps(in, x);
+    for (int k = 0; k < 8; ++k) out[k] = _mm256_cvtss_f32(e.f1(_mm256_set1_ps(in[k])));
+    return _mm256_load_ps(out);
+}
+
 } // namespace
 
 void fast_call_n_avx2(int f, const float* a, const float* b, float* o, int n) {
     const Entry& e = kTable[f];
     int i = 0;
     if (e.f1) {
-        for (; i + 8 <= n; i += 8) _mm256_storeu_ps(o + i, e.f1(_mm256_loadu_ps(a + i)));
+        for (; i + 8 <= n; i += 8) _mm256_storeu_ps(o + i, call1(e, f, _mm256_loadu_ps(a + i)));
     } else {
         for (; i + 8 <= n; i += 8)
             _mm256_storeu_ps(o + i, e.f2(_mm256_loadu_ps(a + i), _mm256_loadu_ps(b + i)));
@@ -49,7 +64,7 @@ void fast_call_n_avx2(int f, const float* a, const float* b, float* o, int n) {
     if (i < n) { // the tail through a padded block: lanes are independent, so the values are the same
         alignas(32) float x[8] = {}, y[8] = {}, r[8];
         for (int k = 0; i + k < n; ++k) x[k] = a[i + k], y[k] = b ? b[i + k] : 0.0f;
-        V v = e.f1 ? e.f1(_mm256_load_ps(x)) : e.f2(_mm256_load_ps(x), _mm256_load_ps(y));
+        V v = e.f1 ? call1(e, f, _mm256_load_ps(x)) : e.f2(_mm256_load_ps(x), _mm256_load_ps(y));
         _mm256_store_ps(r, v);
         for (int k = 0; i + k < n; ++k) o[i + k] = r[k];
     }

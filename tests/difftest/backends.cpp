@@ -165,22 +165,7 @@ std::vector<float> run_interp(const Module& m, MathPolicy policy, std::span<cons
     return out;
 }
 
-bool runs_op(const Region& r, std::initializer_list<Op> ops) {
-    for (const Inst& in : r.insts) {
-        for (Op op : ops)
-            if (in.op == op) return true;
-        for (const Region& sub : in.regions)
-            if (runs_op(sub, ops)) return true;
-    }
-    return false;
-}
-
 } // namespace
-
-bool known_issue(const Finding& f, const Module& o2) {
-    return f.policy == "fast" && f.check.starts_with("interp") &&
-           runs_op(o2.functions[size_t(o2.entry)].body, {Op::Sin, Op::Cos, Op::Tan});
-}
 
 Outcome run_program(const std::string& source, std::span<const Point> pts, const Checks& checks) {
     Outcome o;
@@ -192,14 +177,8 @@ Outcome run_program(const std::string& source, std::span<const Point> pts, const
         for (MathPolicy policy : {MathPolicy::Exact, MathPolicy::Fast, MathPolicy::Double}) {
             if (!(checks.policies & (1u << unsigned(policy)))) continue;
             const std::string pname(policy_name(policy));
-            const Module* o2p = nullptr;
             auto fail = [&](const std::string& check, int point, const std::string& detail) {
-                Finding f{check, pname, point, detail};
-                if (checks.mask_known && o2p && known_issue(f, *o2p)) {
-                    ++o.known;
-                    return;
-                }
-                o.findings.push_back(f);
+                o.findings.push_back({check, pname, point, detail});
             };
             Module o0 = c.comp->lower(*c.material, policy);
             o0.math = policy;
@@ -210,7 +189,6 @@ Outcome run_program(const std::string& source, std::span<const Point> pts, const
                 fail("verifier", -1, err);
                 continue;
             }
-            o2p = &o2;
             std::vector<EvalResult> want;
             for (size_t k = 0; k < pts.size(); ++k) {
                 const EvalInputs in = inputs_at(pts[k], policy);

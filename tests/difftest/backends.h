@@ -39,7 +39,7 @@ struct Finding {
 struct Outcome {
     bool accepted = false;   // sema took the program
     std::string diagnostics; // when it did not
-    long long points = 0, comparisons = 0, gl_points = 0, gl_exempt = 0, known = 0;
+    long long points = 0, comparisons = 0, gl_points = 0, gl_exempt = 0;
     std::map<std::string, long long> gl_exempt_why; // reason -> points
     std::vector<Finding> findings;
 };
@@ -56,15 +56,7 @@ struct Checks {
     unsigned policies = 7; // bit k: MathPolicy(k) (exact, fast, double)
     bool cpu = true;
     bool gl = false;
-    bool mask_known = true; // count the known issues below as "known", not as disagreements
 };
-
-// Known lobe issues the run counts apart (docs/testing.md), until they are fixed:
-//  - fast policy, interpreter vs evaluator, a program running sin/cos/tan: SLEEF's u35 vector functions
-//    choose their argument reduction for the whole vector (one lane with |x| >= 125, inf or NaN moves
-//    every lane to the slower path, whose result differs in the last bit), so a lane's value depends on
-//    the other lanes of its batch, stale inactive lanes included; the evaluator pads with zeros.
-bool known_issue(const Finding& f, const Module& o2);
 
 Outcome run_program(const std::string& source, std::span<const Point> points, const Checks& checks);
 

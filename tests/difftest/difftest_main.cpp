@@ -2,8 +2,7 @@
 // -O2), the batched interpreter and, with --gl, llvmpipe, in every arithmetic policy, and reports every
 // disagreement beyond docs/glsl.md's tolerances; a disagreement is reduced (reducer.h) and, with --keep
 // DIR, written as a regression case. --replay DIR re-checks the cases of a folder. docs/testing.md.
-//   difftest --seed S --count N [--points K] [--gl | --gl-every M] [--keep DIR] [--no-reduce] [--strict]
-//            (--strict: the known issues of backends.h count as disagreements)
+//   difftest --seed S --count N [--points K] [--gl | --gl-every M] [--keep DIR] [--no-reduce]
 //   difftest --print S          the program of seed S
 //   difftest --replay DIR
 #include "tests/difftest/backends.h"
@@ -32,14 +31,14 @@ struct Args {
     int points = 16;
     int gl_every = 0; // 0: no GL; 1: every program; M: every M-th
     std::string keep, replay;
-    bool reduce = true, verbose = false, print = false, strict = false;
+    bool reduce = true, verbose = false, print = false;
     double min_acceptance = 1.0;
 };
 
 void usage() {
     std::fprintf(stderr,
                  "usage: difftest [--seed S] [--count N] [--points K] [--gl | --gl-every M] [--keep DIR]\n"
-                 "                [--no-reduce] [--strict] [--min-acceptance F] [--verbose] | --print S | "
+                 "                [--no-reduce] [--min-acceptance F] [--verbose] | --print S | "
                  "--replay DIR\n");
     std::exit(2);
 }
@@ -72,8 +71,6 @@ Args parse(int argc, char** argv) {
             a.min_acceptance = std::atof(next());
         else if (k == "--verbose")
             a.verbose = true;
-        else if (k == "--strict")
-            a.strict = true;
         else if (k == "--print")
             a.print = true, a.seed = std::strtoull(next(), nullptr, 10);
         else
@@ -100,7 +97,6 @@ int replay(const std::string& dir, bool gl) {
         }
         Checks checks;
         checks.gl = gl && r.header.find("gl ") != std::string::npos;
-        checks.mask_known = false; // a case is exact about what it expects
         const Outcome o = run_program(r.source, r.points, checks);
         const bool disagrees = !o.findings.empty();
         if (!o.accepted) {
@@ -139,8 +135,8 @@ int main(int argc, char** argv) {
     }
     if (!a.replay.empty()) return replay(a.replay, gl);
     const auto t0 = std::chrono::steady_clock::now();
-    long long known = 0, accepted = 0, points = 0, comparisons = 0, gl_programs = 0, gl_points = 0,
-              gl_exempt = 0, bad = 0;
+    long long accepted = 0, points = 0, comparisons = 0, gl_programs = 0, gl_points = 0, gl_exempt = 0,
+              bad = 0;
     std::set<std::string> covered;
     std::map<std::string, long long> exempt_why;
     for (long long n = 0; n < a.count; ++n) {
@@ -149,7 +145,6 @@ int main(int argc, char** argv) {
         const std::string source = render(tree);
         Checks checks;
         checks.gl = gl && n % a.gl_every == 0;
-        checks.mask_known = !a.strict;
         const std::vector<Point> pts = make_points(seed, a.points);
         const Outcome o = run_program(source, pts, checks);
         if (!o.accepted) {
@@ -164,7 +159,6 @@ int main(int argc, char** argv) {
         gl_programs += checks.gl;
         gl_points += o.gl_points;
         gl_exempt += o.gl_exempt;
-        known += o.known;
         for (const auto& [why, n] : o.gl_exempt_why) exempt_why[why] += n;
         if (o.findings.empty()) continue;
         ++bad;
@@ -179,7 +173,6 @@ int main(int argc, char** argv) {
         }
         const std::vector<Point>& one = pts; // all of them: a lane's value may depend on its batch
         Checks focus;
-        focus.mask_known = false;
         focus.cpu = !f.check.starts_with("gl");
         focus.gl = !focus.cpu;
         for (MathPolicy p : {MathPolicy::Exact, MathPolicy::Fast, MathPolicy::Double})
@@ -205,11 +198,10 @@ int main(int argc, char** argv) {
     const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const double rate = a.count ? double(accepted) / double(a.count) : 1.0;
     std::printf("difftest: seeds %llu..%llu: %lld programs, %lld accepted by sema (%.1f%%), %lld points, "
-                "%lld comparisons, GL: %lld programs, %lld points (%lld exempt), %lld programs disagree, "
-                "%lld known-issue findings; "
+                "%lld comparisons, GL: %lld programs, %lld points (%lld exempt), %lld programs disagree; "
                 "builtins covered %zu/%zu; %.1f s (%.1f programs/s)\n",
                 (unsigned long long)a.seed, (unsigned long long)(a.seed + uint64_t(a.count) - 1), a.count,
-                accepted, 100.0 * rate, points, comparisons, gl_programs, gl_points, gl_exempt, bad, known,
+                accepted, 100.0 * rate, points, comparisons, gl_programs, gl_points, gl_exempt, bad,
                 covered.size(), builtin_names().size(), secs, secs > 0 ? double(a.count) / secs : 0.0);
     if (!exempt_why.empty()) {
         std::printf("difftest: GL points exempt by rule:");

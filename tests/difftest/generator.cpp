@@ -118,7 +118,7 @@ class Gen {
     GenOptions o_;
     std::vector<std::vector<Var>> scopes_;
     std::vector<Helper> helpers_;
-    int next_ = 0, loop_depth_ = 0, nesting_ = 0;
+    int next_ = 0, loop_depth_ = 0, nesting_ = 0, max_loop_depth_ = 2;
     bool in_light_ = false, in_entry_ = false, had_light_loop_ = false;
     Ty ret_ = Ty::Vec3;
 
@@ -138,7 +138,9 @@ class Gen {
             scopes_.back().push_back({name, t, false});
         }
         ret_ = h.ret;
+        max_loop_depth_ = 1; // one loop level: a call inside nested and light loops multiplies its trips
         Node body = function_body();
+        max_loop_depth_ = 2;
         scopes_.pop_back();
         helpers_.push_back(h);
         return stmt(sig + ") $0", {body}, true);
@@ -200,7 +202,7 @@ class Gen {
                 if (deep) continue;
                 return if_statement();
             case 7:
-                if (deep || loop_depth_ >= 2) continue;
+                if (deep || loop_depth_ >= max_loop_depth_) continue;
                 return for_loop();
             case 8:
                 if (!in_entry_ || in_light_ || loop_depth_ > 0 || had_light_loop_ || deep) continue;

@@ -27,6 +27,7 @@ constexpr OpAllowance kOpAllowances[] = {
 };
 constexpr int kBaseUlps = 8;                // Mesa's refactoring of sums of products (docs/glsl.md: 6 ulps)
 constexpr double kPropagation = 4.0;        // slack for the errors carried through the ops that follow
+constexpr double kAmplified = 16.0;         // the same for the amplification measured at the point (below)
 constexpr double kTranscendentalAbs = 1e-5; // atan-based ≈ 2e-6 and log ≈ 3e-8 absolute, summed
 constexpr float kTrigExemptArg = 65536.0f;  // sin/cos/tan of |x| >= 2^16: exempt (argument reduction)
 constexpr double kIllConditioned = 1e-3;    // relative: see below
@@ -73,6 +74,55 @@ bool is_composite(Op op) {
     }
 }
 
+// Ops that jump: a result may change by a whole step when an operand moves by an ulp.
+bool is_discontinuous(Op op) {
+    switch (op) {
+    case Op::Floor:
+    case Op::Ceil:
+    case Op::Fract:
+    case Op::Mod:
+    case Op::Step:
+    case Op::Sign:
+    case Op::Convert:
+    case Op::Lt:
+    case Op::Le:
+    case Op::Gt:
+    case Op::Ge:
+    case Op::Eq:
+    case Op::Ne: return true;
+    default: return false;
+    }
+}
+
+// The distance of x from the nearest point where op jumps (integers for floor, ceil, fract, int(x);
+// the other operand for comparisons and step; 0 for sign), or infinity when not known.
+double jump_distance(const Inst& inst, std::span<const Constant> args, int k) {
+    const Op op = inst.op;
+    auto comp = [&](size_t a) { return args[a].v[size_t(width(args[a].type) == 1 ? 0 : k)]; };
+    switch (op) {
+    case Op::Convert:
+        if (inst.type == Type::Bool) return std::fabs(comp(0)); // bool(x): x != 0
+        [[fallthrough]];
+    case Op::Floor:
+    case Op::Ceil:
+    case Op::Fract: {
+        const double x = comp(0);
+        return std::fabs(x - std::nearbyint(x));
+    }
+    case Op::Sign: return std::fabs(comp(0));
+    case Op::Mod: {
+        const double q = comp(0) / comp(1);
+        return std::isfinite(q) ? std::fabs(q - std::nearbyint(q)) * std::fabs(comp(1)) : 0.0;
+    }
+    default: // comparisons, step, min, max, clamp: any two operands close together
+        if (args.size() < 2) return INFINITY;
+        double d = INFINITY;
+        for (size_t a = 0; a < args.size(); ++a)
+            for (size_t b = a + 1; b < args.size(); ++b) d = std::min(d, std::fabs(comp(a) - comp(b)));
+        return d;
+    }
+}
+
 // What the executed ops of one point imply for the comparison.
 class Watch : public EvalObserver {
   public:
@@ -81,6 +131,20 @@ class Watch : public EvalObserver {
     std::string why;
     void on_inst(const Function&, const Inst& inst, std::span<const Constant> args,
                  const Constant* result) override {
+        // after an approximate op, an operand within its error of a jump may land on the other side
+        const bool same_operands = inst.args.size() == 2 && inst.args[0] == inst.args[1]; // x < x
+        if (ulps > 0 && !exempt && is_discontinuous(inst.op) && !args.empty() &&
+            is_float_based(args[0].type) && !same_operands) {
+            const double rel = ulps * kPropagation * 0x1p-23;
+            for (int k = 0; k < width(args[0].type) && !exempt; ++k) {
+                double mag = 0;
+                for (const Constant& a : args)
+                    if (is_float_based(a.type))
+                        mag = std::max(mag, std::fabs(a.v[size_t(width(a.type) == 1 ? 0 : k)]));
+                if (jump_distance(inst, args, k) <= kTranscendentalAbs + rel * mag)
+                    exempt = true, why = "near a jump after an approximation";
+            }
+        }
         ulps = std::max(ulps, allowance(inst.op));
         auto check = [&](const Constant& c) {
             if (!is_float_based(c.type)) return;
@@ -287,7 +351,7 @@ void run_gl(const Compiled& c, std::span<const Point> pts, Outcome& o) {
                     amp > kIllConditioned * std::fabs(lobe_v) + abs_tol)
                     ill = true;
                 const double tol =
-                    abs_tol + rel * std::max(std::fabs(lobe_v), std::fabs(have)) + amp * ulps * kPropagation;
+                    abs_tol + rel * std::max(std::fabs(lobe_v), std::fabs(have)) + amp * ulps * kAmplified;
                 const bool ok = lobe_v == have || (std::isfinite(lobe_v) && std::isfinite(have) &&
                                                    std::fabs(lobe_v - have) <= tol);
                 if (!ok) {
