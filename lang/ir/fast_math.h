@@ -5,7 +5,10 @@
 // tests/lang/fast_math_test.cpp over 10^7 inputs per function): the _u35 functions 3.5 ulp (exp2 log log2 sin
 // cos tan asin acos atan atan2), the _u10 ones 1.0 ulp (exp pow, for which SLEEF has no faster variant). A
 // scalar call runs the same vector code on lane 0, so the constant folder and the batched interpreter compute
-// the same value for every input (folding = execution holds under `fast`).
+// the same value for every input (folding = execution holds under `fast`). SLEEF's sin, cos and tan pick
+// their argument reduction per vector, so a block with a lane outside the fast range (|x| >= 62.5, inf,
+// NaN) is computed lane by lane: a lane's value never depends on the other lanes of its batch
+// (tests/difftest/regressions/fast_*_depends_on_other_lanes.lobe).
 #pragma once
 #include "lang/ir/semantics.h"
 

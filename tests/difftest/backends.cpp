@@ -225,7 +225,7 @@ Outcome run_program(const std::string& source, std::span<const Point> pts, const
                 }
             }
         }
-    if (checks.gl) run_gl(c, pts, o);
+    if (checks.gl) run_gl(c, pts, o, checks.mask_llvmpipe_bugs);
     return o;
 }
 

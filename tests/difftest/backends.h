@@ -56,6 +56,7 @@ struct Checks {
     unsigned policies = 7; // bit k: MathPolicy(k) (exact, fast, double)
     bool cpu = true;
     bool gl = false;
+    bool mask_llvmpipe_bugs = true; // gl_backend.cpp's known llvmpipe bugs: exempt, counted apart
 };
 
 Outcome run_program(const std::string& source, std::span<const Point> points, const Checks& checks);

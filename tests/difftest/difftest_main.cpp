@@ -97,6 +97,7 @@ int replay(const std::string& dir, bool gl) {
         }
         Checks checks;
         checks.gl = gl && r.header.find("gl ") != std::string::npos;
+        checks.mask_llvmpipe_bugs = false; // a case is exact about what it expects
         const Outcome o = run_program(r.source, r.points, checks);
         const bool disagrees = !o.findings.empty();
         if (!o.accepted) {
@@ -173,6 +174,7 @@ int main(int argc, char** argv) {
         }
         const std::vector<Point>& one = pts; // all of them: a lane's value may depend on its batch
         Checks focus;
+        focus.mask_llvmpipe_bugs = false;
         focus.cpu = !f.check.starts_with("gl");
         focus.gl = !focus.cpu;
         for (MathPolicy p : {MathPolicy::Exact, MathPolicy::Fast, MathPolicy::Double})

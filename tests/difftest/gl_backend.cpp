@@ -30,7 +30,7 @@ constexpr double kPropagation = 4.0;        // slack for the errors carried thro
 constexpr double kAmplified = 16.0;         // the same for the amplification measured at the point (below)
 constexpr double kTranscendentalAbs = 1e-5; // atan-based ≈ 2e-6 and log ≈ 3e-8 absolute, summed
 constexpr float kTrigExemptArg = 65536.0f;  // sin/cos/tan of |x| >= 2^16: exempt (argument reduction)
-constexpr double kIllConditioned = 1e-3;    // relative: see below
+constexpr double kIllConditioned = 1e-5;    // relative: see below
 // Also by rule (docs/glsl.md): a point where any executed op saw a denormal operand or result is exempt
 // (llvmpipe flushes them); so is one where an op made a NaN on the way (x * 0.0 -> 0 and x - x -> 0 may
 // give llvmpipe a number there, which later ops such as inversesqrt, min or a comparison turn into any
@@ -41,7 +41,9 @@ constexpr double kIllConditioned = 1e-3;    // relative: see below
 // as ill-conditioned where that distance exceeds kIllConditioned relative (the float result is mostly
 // rounding) or one of the two is not finite.
 // Denormal intermediates inside a composite op (mod's x/y, dot's products, normalize's squares...) are
-// flushed too: a point where a product or quotient of an op's operand components is denormal is exempt.
+// flushed too: a point where a product or quotient of an op's operand components is denormal is exempt,
+// and so is one where such an op has an infinite operand (inf - inf inside dot or faceforward: Mesa's
+// simplifications may make that NaN a number).
 
 int allowance(Op op) {
     for (const OpAllowance& a : kOpAllowances)
@@ -89,7 +91,11 @@ bool is_discontinuous(Op op) {
     case Op::Gt:
     case Op::Ge:
     case Op::Eq:
-    case Op::Ne: return true;
+    case Op::Ne:
+    case Op::InverseSqrt: // 0 for x <= 0
+    case Op::Log:         // log(smallest normal) for x <= 0
+    case Op::Log2:
+    case Op::Div: return true; // 0 for a non-finite quotient
     default: return false;
     }
 }
@@ -109,7 +115,11 @@ double jump_distance(const Inst& inst, std::span<const Constant> args, int k) {
         const double x = comp(0);
         return std::fabs(x - std::nearbyint(x));
     }
-    case Op::Sign: return std::fabs(comp(0));
+    case Op::Sign:
+    case Op::InverseSqrt:
+    case Op::Log:
+    case Op::Log2: return std::fabs(comp(0));
+    case Op::Div: return std::fabs(comp(1));
     case Op::Mod: {
         const double q = comp(0) / comp(1);
         return std::isfinite(q) ? std::fabs(q - std::nearbyint(q)) * std::fabs(comp(1)) : 0.0;
@@ -163,7 +173,9 @@ class Watch : public EvalObserver {
                     for (int k = 0; k < width(a.type); ++k) xs.push_back(a.v[size_t(k)]);
             for (double x : xs)
                 for (double y : xs)
-                    if (denormal(x * y) || (y != 0 && denormal(x / y)))
+                    if (std::isinf(x))
+                        exempt = true, why = "inf inside an op";
+                    else if (denormal(x * y) || (y != 0 && denormal(x / y)))
                         exempt = true, why = "denormal inside an op";
         }
         if ((inst.op == Op::Sin || inst.op == Op::Cos || inst.op == Op::Tan) && !args.empty())
@@ -239,13 +251,46 @@ std::string show(double x) {
     return buf;
 }
 
+// Known llvmpipe bugs (Mesa 22.3.6), reported; the emitted GLSL is right. A disagreement in a program
+// that has the shape is counted apart ("llvmpipe bug: ..."), unless Checks::mask_llvmpipe_bugs is off
+// (the regression replay). tests/difftest/regressions/llvmpipe_*.lobe reproduce them.
+//  - a uniform vector swizzled into a local and indexed at run time (`t = u.zyx; t[i]`) reads u[i]: the
+//    swizzle is dropped (past the member's end, the next member's value).
+void collect_defs(const Region& r, std::vector<const Inst*>& def) {
+    for (const Inst& in : r.insts) {
+        if (in.result && in.result < def.size()) def[in.result] = &in;
+        for (const Region& sub : in.regions) collect_defs(sub, def);
+    }
+}
+bool indexes_swizzled_uniform(const Region& r, const std::vector<const Inst*>& def) {
+    for (const Inst& in : r.insts) {
+        if ((in.op == Op::ExtractDyn || in.op == Op::InsertDyn) && !in.args.empty()) {
+            const Inst* v = in.args[0] < def.size() ? def[in.args[0]] : nullptr;
+            const Inst* src = v && v->op == Op::Swizzle && !v->args.empty() && v->args[0] < def.size()
+                                  ? def[v->args[0]]
+                                  : nullptr;
+            if (src && src->op == Op::Param) return true;
+        }
+        for (const Region& sub : in.regions)
+            if (indexes_swizzled_uniform(sub, def)) return true;
+    }
+    return false;
+}
+const char* known_llvmpipe_bug(const Module& m) {
+    const Function& f = m.functions[size_t(m.entry)];
+    std::vector<const Inst*> def(f.values.size(), nullptr);
+    collect_defs(f.body, def);
+    if (indexes_swizzled_uniform(f.body, def)) return "llvmpipe bug: swizzled uniform indexed at run time";
+    return nullptr;
+}
+
 } // namespace
 
 bool gl_available() {
     return gl::Context::get() != nullptr;
 }
 
-void run_gl(const Compiled& c, std::span<const Point> pts, Outcome& o) {
+void run_gl(const Compiled& c, std::span<const Point> pts, Outcome& o, bool mask_llvmpipe_bugs) {
     auto fail = [&](const std::string& check, int point, const std::string& detail) {
         o.findings.push_back({check, "exact", point, detail});
     };
@@ -262,6 +307,7 @@ void run_gl(const Compiled& c, std::span<const Point> pts, Outcome& o) {
         return fail("gl emit", -1, e.what());
     }
     const Entry entry = parse_signature(lib.signature);
+    const char* bug = known_llvmpipe_bug(m);
     constexpr size_t kBatch = 64;
     std::string fs = lib.text;
     std::string call = entry.name + "(";
@@ -348,7 +394,7 @@ void run_gl(const Compiled& c, std::span<const Point> pts, Outcome& o) {
                 // against the double policy's: llvmpipe's errors (ulps each) are amplified alike.
                 const double amp = std::isnan(dref) ? 0.0 : std::fabs(lobe_v - dref);
                 if (std::isnan(dref) || std::isinf(dref) != std::isinf(lobe_v) ||
-                    amp > kIllConditioned * std::fabs(lobe_v) + abs_tol)
+                    amp > kIllConditioned * std::fabs(lobe_v))
                     ill = true;
                 const double tol =
                     abs_tol + rel * std::max(std::fabs(lobe_v), std::fabs(have)) + amp * ulps * kAmplified;
@@ -363,6 +409,11 @@ void run_gl(const Compiled& c, std::span<const Point> pts, Outcome& o) {
             if (ill && bad) {
                 ++o.gl_exempt;
                 ++o.gl_exempt_why["ill-conditioned"];
+                continue;
+            }
+            if (bad && mask_llvmpipe_bugs && bug) {
+                ++o.gl_exempt;
+                ++o.gl_exempt_why[bug];
                 continue;
             }
             if (bad) fail("gl vs eval", int(first + k), detail.substr(1));

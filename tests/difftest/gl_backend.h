@@ -10,7 +10,7 @@
 namespace lobe::difftest {
 
 // Appends "gl ..." findings to `o` and counts o.gl_points / o.gl_exempt.
-void run_gl(const Compiled& c, std::span<const Point> pts, Outcome& o);
+void run_gl(const Compiled& c, std::span<const Point> pts, Outcome& o, bool mask_llvmpipe_bugs = true);
 
 // False when no llvmpipe context can be made (the caller reports it and skips the GL share).
 bool gl_available();
