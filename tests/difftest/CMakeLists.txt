@@ -1,6 +1,6 @@
 # Differential testing of the back ends (docs/testing.md): random materials on the evaluator (-O0, -O2),
 # the batched interpreter and llvmpipe; reduced disagreements are kept under regressions/.
-add_executable(difftest difftest_main.cpp generator.cpp program.cpp backends.cpp gl_backend.cpp reducer.cpp
+add_executable(difftest difftest_main.cpp generator.cpp builtin_table.cpp program.cpp backends.cpp gl_backend.cpp reducer.cpp
                regression.cpp)
 target_link_libraries(difftest PRIVATE lobe_interp lobe_glsl lobe_gl lobe_stdlib)
 target_include_directories(difftest PRIVATE ${PROJECT_SOURCE_DIR})

@@ -1,77 +1,13 @@
 #include "tests/difftest/generator.h"
 
+#include "tests/difftest/builtin_table.h"
+
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <cstdio>
-#include <set>
 
 namespace lobe::difftest {
 namespace {
-
-// One instantiation of a builtin signature: G replaced by float, vec2, vec3 or vec4.
-struct Callable {
-    std::string name;
-    Ty ret;
-    std::vector<Ty> args;
-};
-
-Ty code_type(const std::string& c, Ty g) {
-    if (c == "G") return g;
-    if (c == "f") return Ty::Float;
-    if (c == "v3") return Ty::Vec3;
-    return Ty::Void;
-}
-
-// Every signature of lang/builtins.def, for each G.
-const std::vector<Callable>& builtin_table() {
-    static const std::vector<Callable> table = [] {
-        struct Row {
-            const char* name;
-            const char* sigs;
-        };
-        static const Row rows[] = {
-#define BUILTIN(name, op, sigs, doc) {name, sigs},
-#include "lang/builtins.def"
-        };
-        std::vector<Callable> out;
-        std::set<std::string> seen; // G(G,G) and G(G,f) coincide for G = float
-        for (const Row& r : rows) {
-            std::string all = r.sigs;
-            for (size_t at = 0; at <= all.size();) {
-                size_t bar = all.find('|', at);
-                if (bar == std::string::npos) bar = all.size();
-                const std::string sig = all.substr(at, bar - at);
-                at = bar + 1;
-                const size_t open = sig.find('(');
-                const std::string ret = sig.substr(0, open);
-                std::vector<std::string> args;
-                std::string cur;
-                for (size_t i = open + 1; i < sig.size(); ++i) {
-                    if (sig[i] == ',' || sig[i] == ')') {
-                        if (!cur.empty()) args.push_back(cur);
-                        cur.clear();
-                    } else {
-                        cur += sig[i];
-                    }
-                }
-                const bool generic = sig.find('G') != std::string::npos;
-                for (Ty g : {Ty::Float, Ty::Vec2, Ty::Vec3, Ty::Vec4}) {
-                    Callable c{r.name, code_type(ret, g), {}};
-                    std::string key = std::string(r.name) + ty_name(c.ret);
-                    for (const std::string& a : args) {
-                        c.args.push_back(code_type(a, g));
-                        key += std::string(",") + ty_name(c.args.back());
-                    }
-                    if (seen.insert(key).second) out.push_back(c);
-                    if (!generic) break;
-                }
-            }
-        }
-        return out;
-    }();
-    return table;
-}
 
 struct Var {
     std::string name;
@@ -516,32 +452,6 @@ Node generate(uint64_t seed, const GenOptions& options) {
     o.max_stmts = std::max(2, options.max_stmts - 3 + int((seed / 3) % 7));
     Gen g(seed, o);
     return g.material();
-}
-
-const std::vector<std::string>& builtin_names() {
-    static const std::vector<std::string> names = [] {
-        std::vector<std::string> out;
-        std::set<std::string> seen;
-        for (const Callable& c : builtin_table())
-            if (seen.insert(c.name).second) out.push_back(c.name);
-        return out;
-    }();
-    return names;
-}
-
-std::vector<std::string> builtins_used(const std::string& source) {
-    std::vector<std::string> out;
-    for (const std::string& n : builtin_names()) {
-        const std::string call = n + "(";
-        for (size_t at = source.find(call); at != std::string::npos; at = source.find(call, at + 1)) {
-            const char before = at ? source[at - 1] : ' ';
-            if (!std::isalnum(static_cast<unsigned char>(before)) && before != '_') {
-                out.push_back(n);
-                break;
-            }
-        }
-    }
-    return out;
 }
 
 } // namespace lobe::difftest

@@ -41,9 +41,4 @@ class Rng {
 // The material `g`'s tree (render() gives the source); the material is always named "g".
 Node generate(uint64_t seed, const GenOptions& options = {});
 
-// The builtin names lang/builtins.def lists (for the coverage figure).
-const std::vector<std::string>& builtin_names();
-// Builtins called in a rendered program (by name, "atan" counted once).
-std::vector<std::string> builtins_used(const std::string& source);
-
 } // namespace lobe::difftest

@@ -129,5 +129,29 @@ TEST(FastMath, ScalarCallEqualsBatchCall) {
     }
 }
 
+// SLEEF's sin, cos and tan choose their argument reduction per vector: one lane beyond the fast range
+// (or inf, NaN) used to move its neighbours to the other path, a last-bit difference (found by difftest,
+// tests/difftest/regressions/fast_*_depends_on_other_lanes.lobe). A lane's value is its own, in both widths.
+TEST(FastMath, ALaneDoesNotDependOnItsNeighbours) {
+    const float far[] = {1e5f,
+                         1e30f,
+                         125.0f,
+                         62.5f,
+                         std::numeric_limits<float>::infinity(),
+                         std::numeric_limits<float>::quiet_NaN()};
+    for (sem::FastIsa isa : {sem::FastIsa::Sse2, sem::FastIsa::Avx2}) {
+        if (!sem::fast_isa_available(isa)) continue;
+        for (LibFn f : {LibFn::Sin, LibFn::Cos, LibFn::Tan})
+            for (float other : far)
+                for (float x = -3.0f; x < 3.0f; x += 0.0173f) {
+                    float a[8] = {x, other, x, other, x, x, x, other}, alone[8] = {x}, o[8], p[8];
+                    sem::fast_call_n_on(isa, f, a, nullptr, o, 8);
+                    sem::fast_call_n_on(isa, f, alone, nullptr, p, 8);
+                    ASSERT_EQ(std::memcmp(&o[0], &p[0], sizeof(float)), 0)
+                        << "fn " << int(f) << "(" << x << ") beside " << other;
+                }
+    }
+}
+
 } // namespace
 } // namespace lobe
