@@ -269,22 +269,20 @@ template <class T> inline T pow2_inverse_scale(T m) {
     }
 }
 template <class T> inline void normalize(const T* a, T* out, int n) {
-    T l2 = dot(a, a, n);
-    // dot(a, a) in [2^-100, max]: every square that underflowed is below rounding, as is
+    // Branch-free (selects only), so that loops over lanes vectorize. `direct`: dot(a, a) in
+    // [2^-100, max], where every square that underflowed is below rounding; otherwise a is first
+    // scaled by a power of two (exact: for an ordinary vector it would give the same bits).
     constexpr T kLow = T(7.888609052210118e-31); // 2^-100
-    if (l2 >= kLow && l2 <= std::numeric_limits<T>::max()) {
-        T len = std::sqrt(l2);
-        for (int k = 0; k < n; ++k) out[k] = a[k] / len;
-        return;
-    }
-    // else scaled by a power of two (exact; for ordinary vectors it would give the same bits)
+    constexpr T kMax = std::numeric_limits<T>::max();
+    const T l2 = dot(a, a, n);
     T m = T(0);
     for (int k = 0; k < n; ++k) m = std::fabs(a[k]) > m ? std::fabs(a[k]) : m;
-    const bool ok = l2 == l2 && m > T(0) && m <= std::numeric_limits<T>::max(); // no NaN, no inf, not 0
-    const T s = ok ? pow2_inverse_scale(m) : T(0);
+    const bool direct = l2 >= kLow && l2 <= kMax;
+    const bool ok = direct || (l2 == l2 && m > T(0) && m <= kMax); // not 0, no NaN, no inf
+    const T s = direct ? T(1) : ok ? pow2_inverse_scale(m) : T(0);
     T c[4] = {};
     for (int k = 0; k < n; ++k) c[k] = a[k] * s;
-    const T len = ok ? std::sqrt(dot(c, c, n)) : T(1);
+    const T len = ok ? std::sqrt(direct ? l2 : dot(c, c, n)) : T(1);
     for (int k = 0; k < n; ++k) out[k] = ok ? c[k] / len : T(0);
 }
 template <class T> inline void cross(const T* a, const T* b, T* out) {
