@@ -46,6 +46,8 @@ std::string bind_param(const IrParam& p, const nlohmann::json& value, Constant& 
         if ((p.lo && bound_v < p.lo->v[0]) || (p.hi && bound_v > p.hi->v[0]))
             return format_number(v, false) + " is outside the range [" + p.lo->to_string() + ", " +
                    p.hi->to_string() + "]";
+        if (p.type != Type::Int && !std::isfinite(static_cast<float>(v)))
+            return format_number(v, false) + " does not fit in a 32-bit float (the largest is 3.40282347e38)";
         out.v[k] = p.type == Type::Int ? v : static_cast<float>(v);
     }
     return {};

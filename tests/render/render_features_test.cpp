@@ -125,9 +125,15 @@ TEST(Materials, SceneParametersAreCheckedAgainstTheMaterial) {
     // a bound that float cannot represent (0.001): the scene may give the bound itself, as written
     const std::string ward = "examples/materials/ward_brushed.lobe";
     EXPECT_EQ(error_of(R"({ "alpha_b": 0.001, "alpha_t": 1 })", ward), "no error");
-    EXPECT_EQ(error_of(R"({ "alpha_b": 0.000999 })", ward),
-              "s.json: error: /materials/m/params/alpha_b: 0.000999 is outside the range [0.001, 1.0] (parameter "
-              "'alpha_b' of material 'ward_brushed' is float)");
+    EXPECT_EQ(
+        error_of(R"({ "alpha_b": 0.000999 })", ward),
+        "s.json: error: /materials/m/params/alpha_b: 0.000999 is outside the range [0.001, 1.0] (parameter "
+        "'alpha_b' of material 'ward_brushed' is float)");
+    // a parameter without a range: a value beyond float's range is refused, not bound as inf
+    EXPECT_EQ(error_of(R"({ "k": 1e39 })", "tests/render_gl/reassociation.lobe"),
+              "s.json: error: /materials/m/params/k: 1e+39 does not fit in a 32-bit float (the largest is "
+              "3.40282347e38) (parameter 'k' of material 'reassociation' is float)");
+    EXPECT_EQ(error_of(R"({ "k": 3e38 })", "tests/render_gl/reassociation.lobe"), "no error");
     EXPECT_EQ(error_of(R"({})", "blin_phong"), "s.json: error: /materials/m/shader: no stdlib material named "
                                                "'blin_phong'; did you mean 'blinn_phong'?");
 }
