@@ -19,8 +19,9 @@ double ms_since(Clock::time_point t) {
     return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
 }
 
-// Samples of one (draw, thread) whose colour was bad, for RenderStats::numerics.
-struct SampleCounts {
+// Samples of one (draw, thread) whose colour was bad, for RenderStats::numerics. A cache line each:
+// every batch updates its thread's counts, and neighbours in the vector belong to other threads.
+struct alignas(64) SampleCounts {
     uint64_t shaded = 0, nan = 0, inf = 0, negative = 0;
 };
 
