@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "lang/analysis/value_origin.h"
+#include "lang/eval_light.h"
 #include "lang/diagnostics.h"
 
 namespace lobe {
@@ -63,11 +64,8 @@ std::string debug_nan_report(const CompiledMaterial& mat, const BadSample& s, co
     const Constant& P = s.globals[static_cast<int>(GlobalId::P)];
     std::string lights;
     for (const LightDesc& l : fc.lights) {
-        LightSample ls = sample_light(l, float(P.v[0]), float(P.v[1]), float(P.v[2]));
-        EvalLight e;
-        e.L = Constant{Type::Vec3, {ls.L.x, ls.L.y, ls.L.z, 0}};
-        e.color = Constant{Type::Vec3, {ls.color.x, ls.color.y, ls.color.z, 0}};
-        e.distance = Constant::f(ls.distance);
+        const float at[3] = {float(P.v[0]), float(P.v[1]), float(P.v[2])};
+        const EvalLight e = eval_light_at(l, at, mat.math); // as the interpreter's light loop computes it
         in.lights.push_back(e);
         lights += "  light " + std::to_string(in.lights.size() - 1) +
                   " at the point: L = " + e.L.to_string() + ", colour = " + e.color.to_string() + "\n";

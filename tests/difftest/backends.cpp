@@ -1,5 +1,6 @@
 #include "tests/difftest/backends.h"
 
+#include "lang/eval_light.h"
 #include "lang/ir/eval.h"
 #include "lang/passes/passes.h"
 #include "runtime/interp/interpreter.h"
@@ -103,26 +104,13 @@ Compiled compile_source(const std::string& source, std::string* diagnostics) {
 
 namespace {
 
-// The light as the policy's arithmetic computes it (sample_light_batch in T), for the evaluator.
-template <class T> EvalLight light_at(const LightDesc& l, const float* p) {
-    T P[3] = {T(p[0]), T(p[1]), T(p[2])}, L[3], col[3], dist;
-    T* Lp[3] = {&L[0], &L[1], &L[2]};
-    T* cp[3] = {&col[0], &col[1], &col[2]};
-    sample_light_batch<T>(l, 1, &P[0], &P[1], &P[2], Lp, cp, &dist);
-    return {{Type::Vec3, {double(L[0]), double(L[1]), double(L[2]), 0}},
-            {Type::Vec3, {double(col[0]), double(col[1]), double(col[2]), 0}},
-            Constant::f(double(dist))};
-}
-
 EvalInputs inputs_at(const Point& p, MathPolicy policy) {
     EvalInputs in;
     in.globals[static_cast<int>(GlobalId::P)] = {Type::Vec3, {p.P[0], p.P[1], p.P[2], 0}};
     in.globals[static_cast<int>(GlobalId::N)] = {Type::Vec3, {p.N[0], p.N[1], p.N[2], 0}};
     in.globals[static_cast<int>(GlobalId::V)] = {Type::Vec3, {p.V[0], p.V[1], p.V[2], 0}};
     in.globals[static_cast<int>(GlobalId::UV)] = {Type::Vec2, {p.uv[0], p.uv[1], 0, 0}};
-    for (const LightDesc& l : test_lights())
-        in.lights.push_back(policy == MathPolicy::Double ? light_at<double>(l, p.P)
-                                                         : light_at<float>(l, p.P));
+    for (const LightDesc& l : test_lights()) in.lights.push_back(eval_light_at(l, p.P, policy));
     return in;
 }
 

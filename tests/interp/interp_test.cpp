@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <random>
 
+#include "lang/eval_light.h"
 #include "lang/ir/eval.h"
 #include "lang/ir/print.h"
 #include "lang/passes/reflection.h"
@@ -84,17 +85,6 @@ bool same(float a, double b) {
     return std::memcmp(&a, &fb, sizeof a) == 0;
 }
 
-// The light as the policy's arithmetic computes it (sample_light_batch in T), for the evaluator.
-template <class T> EvalLight light_at(const LightDesc& l, const float* p) {
-    T P[3] = {T(p[0]), T(p[1]), T(p[2])}, L[3], col[3], dist;
-    T* Lp[3] = {&L[0], &L[1], &L[2]};
-    T* cp[3] = {&col[0], &col[1], &col[2]};
-    sample_light_batch<T>(l, 1, &P[0], &P[1], &P[2], Lp, cp, &dist);
-    return {{Type::Vec3, {double(L[0]), double(L[1]), double(L[2]), 0}},
-            {Type::Vec3, {double(col[0]), double(col[1]), double(col[2]), 0}},
-            Constant::f(double(dist))};
-}
-
 // Returns every result component, in order (the points are the same on every call).
 std::vector<float> check_module(const Module& m, const std::string& what,
                                 MathPolicy policy = MathPolicy::Exact) {
@@ -116,9 +106,7 @@ std::vector<float> check_module(const Module& m, const std::string& what,
             for (int g = 0; g < kGlobalCount; ++g)
                 in.globals[g] = {g == static_cast<int>(GlobalId::UV) ? Type::Vec2 : Type::Vec3,
                                  {pts[i].g[g][0], pts[i].g[g][1], pts[i].g[g][2], 0}};
-            for (const auto& l : lights)
-                in.lights.push_back(policy == MathPolicy::Double ? light_at<double>(l, pts[i].g[0])
-                                                                 : light_at<float>(l, pts[i].g[0]));
+            for (const auto& l : lights) in.lights.push_back(eval_light_at(l, pts[i].g[0], policy));
             EvalResult want = evaluate(m, in, policy);
             if (!want.ok) {
                 ADD_FAILURE() << want.error;
