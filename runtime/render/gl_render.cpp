@@ -1,5 +1,7 @@
 #include "runtime/render/gl_render.h"
 
+#include "runtime/gl/light_uniforms.h"
+
 #include <chrono>
 #include <algorithm>
 #include <cmath>
@@ -42,8 +44,7 @@ std::vector<gl::Uniform> scene_uniforms(const Scene& scene, const glm::mat4& vp)
         gl::Uniform::of("u_ortho", static_cast<int32_t>(scene.camera.type == Projection::Orthographic)));
     u.push_back(gl::Uniform::of("u_view_dir", -scene.camera.forward()));
     glm::vec3 ambient(0.0f), env(0.0f);
-    std::vector<int32_t> kind, inv_sq;
-    std::vector<float> cos_outer, cos_inner, pos, dir, rad;
+    std::vector<LightDesc> lights;
     for (const Light& l : scene.lights) {
         if (l.type == LightType::Ambient) {
             ambient += l.radiance();
@@ -53,31 +54,13 @@ std::vector<gl::Uniform> scene_uniforms(const Scene& scene, const glm::mat4& vp)
             env += l.radiance();
             continue;
         }
-        if (kind.size() == static_cast<size_t>(glsl::kMaxLights))
+        if (lights.size() == static_cast<size_t>(glsl::kMaxLights))
             throw std::runtime_error("--backend gl draws at most " + std::to_string(glsl::kMaxLights) +
                                      " direct lights");
-        LightDesc d = l.desc();
-        kind.push_back(d.type == LightType::Directional ? glsl::kLightDirectional
-                       : d.type == LightType::Point     ? glsl::kLightPoint
-                                                        : glsl::kLightSpot);
-        inv_sq.push_back(d.inverse_square ? 1 : 0);
-        cos_outer.push_back(d.cos_outer);
-        cos_inner.push_back(d.cos_inner);
-        for (int c = 0; c < 3; ++c)
-            pos.push_back(d.position[c]), dir.push_back(d.direction[c]), rad.push_back(d.radiance[c]);
+        lights.push_back(l.desc());
     }
-    u.push_back(gl::Uniform::of("u_ambient", ambient));
-    u.push_back(gl::Uniform::of("u_environment", env));
-    u.push_back(gl::Uniform::of("u_light_count", static_cast<int32_t>(kind.size())));
-    if (!kind.empty()) {
-        u.push_back(gl::Uniform::array("u_light_kind", gl::UniformType::Int, kind));
-        u.push_back(gl::Uniform::array("u_light_inverse_square", gl::UniformType::Int, inv_sq));
-        u.push_back(gl::Uniform::array("u_light_cos_outer", gl::UniformType::Float, cos_outer));
-        u.push_back(gl::Uniform::array("u_light_cos_inner", gl::UniformType::Float, cos_inner));
-        u.push_back(gl::Uniform::array("u_light_position", gl::UniformType::Vec3, pos));
-        u.push_back(gl::Uniform::array("u_light_direction", gl::UniformType::Vec3, dir));
-        u.push_back(gl::Uniform::array("u_light_radiance", gl::UniformType::Vec3, rad));
-    }
+    const std::vector<gl::Uniform> lu = gl::light_uniforms(lights, ambient, env);
+    u.insert(u.end(), lu.begin(), lu.end());
     return u;
 }
 

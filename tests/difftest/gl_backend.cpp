@@ -1,5 +1,7 @@
 #include "tests/difftest/gl_backend.h"
 
+#include "runtime/gl/light_uniforms.h"
+
 #include "lang/glsl/emit.h"
 #include "lang/ir/eval.h"
 #include "lang/pipeline.h"
@@ -203,27 +205,7 @@ Entry parse_signature(const std::string& sig) {
 }
 
 std::vector<gl::Uniform> lighting_uniforms() {
-    std::vector<gl::Uniform> u = {gl::Uniform::of("u_ambient", glm::vec3(0.0f)),
-                                  gl::Uniform::of("u_environment", glm::vec3(0.0f)),
-                                  gl::Uniform::of("u_light_count", int(test_lights().size()))};
-    std::vector<int> kind, inv;
-    std::vector<float> co, ci, pos, dir, rad;
-    for (const LightDesc& l : test_lights()) {
-        kind.push_back(int(l.type));
-        inv.push_back(l.inverse_square ? 1 : 0);
-        co.push_back(l.cos_outer);
-        ci.push_back(l.cos_inner);
-        for (int c = 0; c < 3; ++c)
-            pos.push_back(l.position[c]), dir.push_back(l.direction[c]), rad.push_back(l.radiance[c]);
-    }
-    u.push_back(gl::Uniform::array("u_light_kind", gl::UniformType::Int, kind));
-    u.push_back(gl::Uniform::array("u_light_inverse_square", gl::UniformType::Int, inv));
-    u.push_back(gl::Uniform::array("u_light_cos_outer", gl::UniformType::Float, co));
-    u.push_back(gl::Uniform::array("u_light_cos_inner", gl::UniformType::Float, ci));
-    u.push_back(gl::Uniform::array("u_light_position", gl::UniformType::Vec3, pos));
-    u.push_back(gl::Uniform::array("u_light_direction", gl::UniformType::Vec3, dir));
-    u.push_back(gl::Uniform::array("u_light_radiance", gl::UniformType::Vec3, rad));
-    return u;
+    return gl::light_uniforms(test_lights(), glm::vec3(0.0f), glm::vec3(0.0f));
 }
 
 gl::Uniform param_uniform(const std::string& name, const Constant& d) {

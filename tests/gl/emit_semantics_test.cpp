@@ -10,6 +10,7 @@
 #include "lang/glsl/validate.h"
 #include "lang/ir/semantics.h"
 #include "lang/light_model.h"
+#include "runtime/gl/light_uniforms.h"
 #include "runtime/gl/shader_program.h"
 #include "runtime/render/tangent_frame.h"
 #include "tests/gl/emit_util.h"
@@ -171,28 +172,9 @@ Scene test_scene() {
 std::vector<gl::Uniform> scene_uniforms(const Scene& s, const Module& m, const glsl::ProgramShaders& p) {
     std::vector<gl::Uniform> u = {gl::Uniform::of("u_view_proj", glm::mat4(1.0f)),
                                   gl::Uniform::of("u_eye", glm::vec3(0.0f, 0.0f, 5.0f)),
-                                  gl::Uniform::of("u_ortho", 1),
-                                  gl::Uniform::of("u_view_dir", s.view_dir),
-                                  gl::Uniform::of("u_ambient", s.ambient),
-                                  gl::Uniform::of("u_environment", s.environment),
-                                  gl::Uniform::of("u_light_count", int(s.lights.size()))};
-    std::vector<int> kind, inv;
-    std::vector<float> co, ci, pos, dir, rad;
-    for (const LightDesc& l : s.lights) {
-        kind.push_back(int(l.type));
-        inv.push_back(l.inverse_square ? 1 : 0);
-        co.push_back(l.cos_outer);
-        ci.push_back(l.cos_inner);
-        for (int c = 0; c < 3; ++c)
-            pos.push_back(l.position[c]), dir.push_back(l.direction[c]), rad.push_back(l.radiance[c]);
-    }
-    u.push_back(gl::Uniform::array("u_light_kind", gl::UniformType::Int, kind));
-    u.push_back(gl::Uniform::array("u_light_inverse_square", gl::UniformType::Int, inv));
-    u.push_back(gl::Uniform::array("u_light_cos_outer", gl::UniformType::Float, co));
-    u.push_back(gl::Uniform::array("u_light_cos_inner", gl::UniformType::Float, ci));
-    u.push_back(gl::Uniform::array("u_light_position", gl::UniformType::Vec3, pos));
-    u.push_back(gl::Uniform::array("u_light_direction", gl::UniformType::Vec3, dir));
-    u.push_back(gl::Uniform::array("u_light_radiance", gl::UniformType::Vec3, rad));
+                                  gl::Uniform::of("u_ortho", 1), gl::Uniform::of("u_view_dir", s.view_dir)};
+    const std::vector<gl::Uniform> lu = gl::light_uniforms(s.lights, s.ambient, s.environment);
+    u.insert(u.end(), lu.begin(), lu.end());
     for (size_t k = 0; k < m.params.size(); ++k) {
         const Constant& d = m.params[k].def;
         const std::string& name = p.param_uniforms[k];
