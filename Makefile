@@ -6,6 +6,9 @@ PACKAGES := cmake make g++ pkg-config libglm-dev glslang-dev glslang-tools spirv
             libgl1-mesa-dri libtinyobjloader-dev nlohmann-json3-dev libcli11-dev libgtest-dev \
             libgmock-dev libbenchmark-dev libsleef-dev fonts-dejavu-core
 
+# What `make sanitize` and `make fuzz` add (.ci/run runs both): clang with libFuzzer and the sanitizers' runtime.
+SAN_PACKAGES := clang libclang-rt-14-dev
+
 BUILD      ?= build
 BUILD_TYPE ?= Release
 JOBS       ?= $(shell nproc 2>/dev/null || echo 2)
@@ -13,9 +16,13 @@ LOBE       := $(BUILD)/lobe
 DEMO       ?= examples/materials/plastic.lobe
 DEMO_SCENE ?= examples/scenes/materials.json
 
-.PHONY: all deps configure build demo test bench accuracy hard-cases difftest format clean
+.PHONY: all deps deps-san configure build demo test sanitize sanitize-build fuzz fuzz-smoke bench accuracy \
+        hard-cases difftest format clean
 
 all: build
+
+deps-san: PACKAGES += $(SAN_PACKAGES)
+deps-san: deps
 
 deps:
 	@missing=""; \
@@ -47,6 +54,30 @@ demo: build
 
 test: build
 	@cd $(BUILD) && MESA_SHADER_CACHE_DISABLE=true ctest --output-on-failure -j $(JOBS)
+
+# The whole CTest suite again, built by clang with AddressSanitizer + UBSan (every report fails its test),
+# and the fuzz targets' corpora replayed (tests/fuzz). RelWithDebInfo keeps it inside CI's time.
+SAN_BUILD ?= build-san
+SAN_ENV   := MESA_SHADER_CACHE_DISABLE=true ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 \
+             UBSAN_OPTIONS=print_stacktrace=1
+sanitize-build: deps-san
+	@cmake -S . -B $(SAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
+	  -DLOBE_SANITIZE=ON -DLOBE_FUZZ=ON >/dev/null
+	@cmake --build $(SAN_BUILD) -j $(JOBS)
+
+sanitize: sanitize-build
+	@cd $(SAN_BUILD) && $(SAN_ENV) ctest --output-on-failure -j $(JOBS)
+
+# Each fuzz target for FUZZ_SECONDS on its seeds and committed corpus, new inputs kept under out/fuzz/;
+# prints execs/s. A finding stops it with the input saved (crash-*, leak-*, timeout-*) and fails.
+FUZZ_SECONDS ?= 60
+FUZZ_TARGETS := fuzz_source fuzz_glsl fuzz_scene fuzz_obj
+fuzz: sanitize-build
+	@tests/fuzz/run_fuzzers.sh $(SAN_BUILD) $(FUZZ_SECONDS) $(FUZZ_TARGETS)
+
+# What CI runs after the sanitized suite: every target for a few seconds.
+fuzz-smoke: FUZZ_SECONDS = 15
+fuzz-smoke: fuzz
 
 bench: build
 	@MESA_SHADER_CACHE_DISABLE=true $(BUILD)/bench/bench_interp_vs_cpp --runs 7

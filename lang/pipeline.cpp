@@ -8,39 +8,57 @@
 namespace lobe {
 
 namespace {
-long long region_iterations(const Region& r, long long instances) {
-    long long total = 0;
-    for (const Inst& in : r.insts) {
-        long long trips = -1;
-        if (in.op == Op::Loop) trips = in.imm;
-        if (in.op == Op::ForeachLight) trips = 16; // the GLSL light loop's bound (lang/glsl/interface.h)
-        if (trips >= 0) {
-            total += instances * (trips + 1);
-            for (const Region& sub : in.regions) total += region_iterations(sub, instances * trips);
-        } else {
-            for (const Region& sub : in.regions) total += region_iterations(sub, instances);
+// Each loop instance's trips and exit test (iterations), and every instruction once per time it runs
+// (work), nested loops multiplied; both saturate far beyond any limit instead of overflowing.
+struct LoopCost {
+    long long iterations = 0, work = 0;
+    static constexpr long long kCap = 1LL << 50;
+    static long long mul(long long a, long long b) { return b != 0 && a > kCap / b ? kCap : a * b; }
+    static void add(long long& to, long long n) { to = to > kCap - n ? kCap : to + n; }
+    void region(const Region& r, long long instances) {
+        for (const Inst& in : r.insts) {
+            add(work, instances);
+            long long trips = -1;
+            if (in.op == Op::Loop) trips = in.imm;
+            if (in.op == Op::ForeachLight) trips = 16; // the GLSL light loop's bound (lang/glsl/interface.h)
+            if (trips >= 0) {
+                add(iterations, mul(instances, trips + 1));
+                for (const Region& sub : in.regions) region(sub, mul(instances, trips));
+            } else {
+                for (const Region& sub : in.regions) region(sub, instances);
+            }
         }
-        if (total > (1LL << 50)) return total; // far beyond any limit: stop before overflowing
     }
-    return total;
+};
+LoopCost loop_cost(const Module& m) {
+    LoopCost c;
+    for (const Function& f : m.functions) c.region(f.body, 1);
+    return c;
 }
 } // namespace
 
 long long loop_iterations(const Module& m) {
-    long long total = 0;
-    for (const Function& f : m.functions) total += region_iterations(f.body, 1);
-    return total;
+    return loop_cost(m).iterations;
+}
+long long work_per_point(const Module& m) {
+    return loop_cost(m).work;
 }
 
 void check_loop_budget(const Module& m, const std::string& what) {
-    const long long n = loop_iterations(m);
-    if (n > kMaxLoopIterations)
+    const LoopCost c = loop_cost(m);
+    if (c.iterations > kMaxLoopIterations)
         throw std::runtime_error(
-            what + ": its loops run " + std::to_string(n) +
+            what + ": its loops run " + std::to_string(c.iterations) +
             " iterations per shading point (each loop's trips and exit test, nested loops "
             "multiplied, with the environment integral's directions), beyond the " +
             std::to_string(kMaxLoopIterations) +
             " that both back ends execute (llvmpipe stops there silently; docs/limits.md)");
+    if (c.work > kMaxWorkPerPoint)
+        throw std::runtime_error(what + ": it executes " + std::to_string(c.work) +
+                                 " IR instructions per shading point (each loop body's size times its trips, "
+                                 "nested loops multiplied, with the environment integral's directions), "
+                                 "beyond the " +
+                                 std::to_string(kMaxWorkPerPoint) + " that lobe runs (docs/limits.md)");
 }
 
 int count_ops(const Module& m) {

@@ -46,7 +46,11 @@ int count_ops(const Module& m);
 // so both back ends refuse a material beyond kMaxLoopIterations (docs/limits.md): what one accepts,
 // the other executes identically.
 long long loop_iterations(const Module& m);
-// Throws std::runtime_error naming `what` (the material) when loop_iterations exceeds the limit.
+// IR instructions executed per shading point: each once per time its loops run it (loop_iterations'
+// counting); the total static work that kMaxWorkPerPoint bounds.
+long long work_per_point(const Module& m);
+// Throws std::runtime_error naming `what` (the material) when loop_iterations or work_per_point
+// exceeds its limit (kMaxLoopIterations, kMaxWorkPerPoint).
 void check_loop_budget(const Module& m, const std::string& what);
 
 } // namespace lobe

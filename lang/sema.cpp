@@ -132,6 +132,7 @@ void Sema::collect() {
 
 void Sema::run() {
     collect();
+    check_function_count();
     for (auto& u : prog_.units) {
         material_ = nullptr;
         material_funcs_ = {};
@@ -144,7 +145,34 @@ void Sema::run() {
     if (!diags_.has_errors()) check_inline_budget(); // needs a sound, recursion-free call graph
 }
 
+// kMaxFunctions: file-scope and material functions of the user's files, in source order.
+void Sema::check_function_count() {
+    int n = 0;
+    for (auto& u : prog_.units) {
+        if (u.is_stdlib) continue;
+        std::vector<const FuncDecl*> fs;
+        for (auto& f : u.funcs) fs.push_back(f.get());
+        for (auto& m : u.materials)
+            for (auto& f : m->funcs) fs.push_back(f.get());
+        std::sort(fs.begin(), fs.end(), [](const FuncDecl* a, const FuncDecl* b) {
+            return a->name_span.begin < b->name_span.begin;
+        });
+        for (const FuncDecl* f : fs)
+            if (++n == kMaxFunctions + 1) {
+                diags_.error(f->name_span, "more than " + std::to_string(kMaxFunctions) +
+                                               " functions in one compilation, the most lobe takes "
+                                               "(docs/limits.md)");
+                return;
+            }
+    }
+}
+
 void Sema::check_material(MaterialDecl& m) {
+    if (m.params.size() > size_t(kMaxParams))
+        diags_.error(m.params[size_t(kMaxParams)]->name_span,
+                     "material '" + m.name + "' declares " + std::to_string(m.params.size()) +
+                         " parameters, beyond the " + std::to_string(kMaxParams) +
+                         " that fit the uniforms a fragment shader may count on (docs/limits.md)");
     const bool parse_errors = error_within(diags_, m.span); // a member may have been dropped
     material_ = &m;
     material_funcs_ = {};

@@ -18,6 +18,19 @@ inline constexpr unsigned long long kMaxInlinedNodes = 1ull << 20;
 // shader's loops beyond about 65535; sema checks the material's own code, the pipeline checks it
 // again with the environment integral (lang/pipeline.h), so both back ends accept the same.
 inline constexpr long long kMaxLoopIterations = 65536;
+// The most work per shading point: operations executed, each loop body's size times its trips,
+// nested loops multiplied (sema counts AST nodes of the material's own code, the pipeline IR
+// instructions of the prepared module with the environment integral). Within it, the loop limit
+// alone allows 65536 trips of a body of any size; this bounds the product: at 2^24 a shading point
+// costs the interpreter well under a second, and every legal environment integral of a stdlib
+// material (32768 directions) fits. docs/limits.md.
+inline constexpr long long kMaxWorkPerPoint = 1LL << 24;
+// The most parameters per material: each is a uniform vector in the GLSL it compiles to, and a
+// fragment shader for essl300 may count on 224 uniform vectors only, 115 of which the lighting
+// uniforms take (lang/glsl/interface.cpp), plus the view's.
+inline constexpr int kMaxParams = 96;
+// The most functions in the user's files together (the stdlib's not counted).
+inline constexpr int kMaxFunctions = 4096;
 
 // Everything visible to a compilation: the stdlib units and the user's units.
 struct AnalyzedProgram {

@@ -66,20 +66,24 @@ struct NodeCount {
 // (LoopCount walks the children itself: how often each runs depends on which child it is.)
 // Loop iterations of one function's own code per call (as lang/pipeline.h's loop_iterations counts
 // them on the IR), and its calls with the number of times each runs.
+// `work` counts every node once per time it runs (kMaxWorkPerPoint).
 struct LoopCount {
-    Size iters = 0;
+    Size iters = 0, work = 0;
     std::vector<std::pair<const FuncDecl*, Size>> calls;
     static Size mul(Size a, Size b) { return b != 0 && a > kSizeCap / b ? kSizeCap : a * b; }
     static constexpr Size kSizeCap = Size(1) << 62;
-    void add(Size n) { iters = iters > kSizeCap - n ? kSizeCap : iters + n; }
+    static void add_to(Size& to, Size n) { to = to > kSizeCap - n ? kSizeCap : to + n; }
+    void add(Size n) { add_to(iters, n); }
     void expr(const Expr* e, Size times) {
         if (!e) return;
+        add_to(work, times);
         if (e->kind == ExprKind::Call && e->ref == RefKind::UserFunc && e->func)
             calls.push_back({e->func, times});
         for (const auto& a : e->args) expr(a.get(), times);
     }
     void stmt(const Stmt* s, Size times) {
         if (!s) return;
+        add_to(work, times);
         Size trips = 0;
         const bool loop = s->kind == StmtKind::For || s->kind == StmtKind::ForLights;
         if (s->kind == StmtKind::For) trips = Size(std::max<long long>(s->trip_count, 0));
@@ -114,20 +118,33 @@ void Sema::check_inline_budget() {
         for (const FuncDecl* g : n.calls) s = add_sat(s, size_of(g));
         return inlined[f] = s;
     };
-    std::map<const FuncDecl*, Size> loops;
-    std::function<Size(const FuncDecl*)> loops_of = [&](const FuncDecl* f) -> Size {
+    std::map<const FuncDecl*, std::pair<Size, Size>> loops; // iterations, work per call
+    std::function<std::pair<Size, Size>(const FuncDecl*)> loops_of = [&](const FuncDecl* f) {
         if (auto it = loops.find(f); it != loops.end()) return it->second;
         LoopCount n;
         n.stmt(f->body.get(), 1);
-        for (const auto& [g, times] : n.calls) n.add(LoopCount::mul(times, loops_of(g)));
-        return loops[f] = n.iters;
+        for (const auto& [g, times] : n.calls) {
+            const auto [it, work] = loops_of(g);
+            n.add(LoopCount::mul(times, it));
+            LoopCount::add_to(n.work, LoopCount::mul(times, work));
+        }
+        return loops[f] = {n.iters, n.work};
     };
     for (auto& [name, m] : prog_.materials)
         for (auto& f : m->funcs) {
             if (f->name != "brdf" && f->name != "surface" && f->name != "sample_brdf" &&
                 f->name != "pdf_brdf")
                 continue;
-            if (const Size it = loops_of(f.get()); it > Size(kMaxLoopIterations))
+            const auto [it, work] = loops_of(f.get());
+            if (it <= Size(kMaxLoopIterations) && work > Size(kMaxWorkPerPoint))
+                diags_.error(f->name_span,
+                             "'" + f->name + "' executes " +
+                                 (work >= LoopCount::kSizeCap ? "more than 2^62" : std::to_string(work)) +
+                                 " operations per shading point (each loop body's size times its trips, "
+                                 "nested loops multiplied, calls counted by their callee's work), beyond "
+                                 "the " +
+                                 std::to_string(kMaxWorkPerPoint) + " that lobe runs (docs/limits.md)");
+            if (it > Size(kMaxLoopIterations))
                 diags_.error(
                     f->name_span,
                     "the loops of '" + f->name + "' run " +

@@ -43,6 +43,7 @@ class Sema {
     void check_assign(Stmt& s);
     bool check_lvalue(Expr& e, const char* what);
     void check_call_graph();
+    void check_function_count();
     void check_inline_budget();
     static bool always_returns(const Stmt& s);
 

@@ -3,3 +3,6 @@ foreach(dir IN ITEMS lang golden interp render render_gl runtime gl tradeoff har
     add_subdirectory(${dir})
   endif()
 endforeach()
+if(LOBE_FUZZ)
+  add_subdirectory(fuzz)
+endif()

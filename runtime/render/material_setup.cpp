@@ -151,8 +151,9 @@ CompiledMaterial compile_material(const Scene& scene, const std::string& key, co
     out.params.reserve(m.params.size());
     for (const auto& p : m.params) out.params.push_back(p.def);
     for (const auto& [pname, value] : ref.params.items()) {
+        const std::string& name = pname; // (clang 14 cannot capture a structured binding)
         auto it =
-            std::find_if(m.params.begin(), m.params.end(), [&](const IrParam& p) { return p.name == pname; });
+            std::find_if(m.params.begin(), m.params.end(), [&](const IrParam& p) { return p.name == name; });
         if (it == m.params.end()) {
             std::vector<std::string> names;
             for (const auto& p : m.params) names.push_back(p.name);

@@ -14,6 +14,14 @@
 namespace lobe {
 
 Mesh load_obj(const std::filesystem::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw SceneError(path.string() + ": error: cannot open the OBJ file");
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (in.bad()) throw SceneError(path.string() + ": error: cannot read the OBJ file");
+    return parse_obj(text, path);
+}
+
+Mesh parse_obj(std::string_view text, const std::filesystem::path& path) {
     tinyobj::ObjReaderConfig config;
     config.triangulate = true;
     config.vertex_color = false;
@@ -22,11 +30,8 @@ Mesh load_obj(const std::filesystem::path& path) {
     auto fail = [&](const std::string& what) -> SceneError {
         return SceneError(path.string() + ": error: " + what);
     };
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw fail("cannot open the OBJ file");
-    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     check_obj_text(text, path); // what tinyobjloader would let through silently (obj_check.h)
-    if (!reader.ParseFromString(text, "", config)) {
+    if (!reader.ParseFromString(std::string(text), "", config)) {
         std::string err = reader.Error();
         while (!err.empty() && (err.back() == '\n' || err.back() == '\r')) err.pop_back();
         throw fail(err.empty() ? "cannot read OBJ file" : err);
