@@ -205,7 +205,7 @@ Sweep plan_sweep(const Scene& scene, const Config& base,
         std::vector<std::string> values;
         for (size_t i : s.rows) values.push_back(sw.configs[i].at(k));
         if (all_numeric(values))
-            std::stable_sort(s.rows.begin(), s.rows.end(), [&](size_t a, size_t b) {
+            std::stable_sort(s.rows.begin(), s.rows.end(), [&, &k = k](size_t a, size_t b) {
                 return std::stod(sw.configs[a].at(k)) < std::stod(sw.configs[b].at(k));
             });
         if (s.rows.size() > 1) sw.series.push_back(std::move(s));
@@ -225,7 +225,7 @@ Sweep plan_sweep(const Scene& scene, const Config& base,
                             if (kk != k && kk != c && base.at(kk) != vv) on = false;
                         if (on) s.rows.push_back(i);
                     }
-                    std::stable_sort(s.rows.begin(), s.rows.end(), [&](size_t a, size_t b) {
+                    std::stable_sort(s.rows.begin(), s.rows.end(), [&, &k = k](size_t a, size_t b) {
                         return std::stod(sw.configs[a].at(k)) < std::stod(sw.configs[b].at(k));
                     });
                     if (s.rows.size() > 1) sw.series.push_back(std::move(s));

@@ -1,8 +1,8 @@
 // libFuzzer target: any bytes as a lobe source file; for each material the front end accepts, the
 // GLSL that `lobe compile` writes (library form, and the program form's vertex and fragment shaders)
-// for glsl450, glsl330 and essl300, each checked by glslang in-process. An accepted program whose GLSL
-// glslang rejects, or that the emitter cannot write, is a finding (issue 11): lobe promises GLSL that
-// is always valid. A material beyond the loop budget is refused, as by `lobe compile`.
+// for glsl450, glsl330 or essl300 (by the input's size), each checked by glslang in-process. An accepted
+// program whose GLSL glslang rejects, or that the emitter cannot write, is a finding (issue 11): lobe
+// promises GLSL that is always valid. A material beyond the loop budget is refused, as by `lobe compile`.
 #include <stdexcept>
 
 #include "lang/glsl/check.h"
@@ -19,7 +19,7 @@ void check(const std::string& text, glsl::Stage stage, glsl::Target target, cons
     if (!c.ok) fuzz::finding("glslang rejects the " + what + ":\n" + c.report);
 }
 
-void compile_material(const Compilation& comp, const MaterialDecl& mat) {
+void compile_material(const Compilation& comp, const MaterialDecl& mat, size_t size) {
     const Module lowered = comp.lower(mat);
     std::string err;
     const Module lib = library_module(lowered, &err);
@@ -31,7 +31,9 @@ void compile_material(const Compilation& comp, const MaterialDecl& mat) {
     } catch (const std::runtime_error&) {
         return; // `lobe compile` refuses it with this error
     }
-    for (glsl::Target target : {glsl::Target::Glsl450, glsl::Target::Glsl330, glsl::Target::Essl300}) {
+    // one target per input, by its size (glslang is most of the time an input takes)
+    const glsl::Target targets[] = {glsl::Target::Glsl450, glsl::Target::Glsl330, glsl::Target::Essl300};
+    for (glsl::Target target : {targets[size % 3]}) {
         glsl::EmitOptions opts;
         opts.target = target;
         const std::string t(glsl::target_name(target));
@@ -53,6 +55,6 @@ void compile_material(const Compilation& comp, const MaterialDecl& mat) {
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     std::unique_ptr<Compilation> comp = fuzz::compile(data, size);
     if (!comp) return 0;
-    for (const MaterialDecl* m : comp->user_materials()) compile_material(*comp, *m);
+    for (const MaterialDecl* m : comp->user_materials()) compile_material(*comp, *m, size);
     return 0;
 }

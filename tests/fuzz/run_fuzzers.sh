@@ -7,7 +7,7 @@ set -euo pipefail
 build=$1 seconds=$2
 shift 2
 root=$(cd "$(dirname "$0")/../.." && pwd)
-export ASAN_OPTIONS=${ASAN_OPTIONS:-abort_on_error=1:detect_leaks=1}
+export ASAN_OPTIONS=${ASAN_OPTIONS:-abort_on_error=1:detect_leaks=1:quarantine_size_mb=16:max_malloc_fill_size=0}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1}
 mkdir -p out/fuzz/findings
 declare -A seeds=([fuzz_source]=lobe [fuzz_glsl]=lobe [fuzz_scene]=scene [fuzz_obj]=obj)

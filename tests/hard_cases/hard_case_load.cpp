@@ -70,7 +70,7 @@ struct Reader {
         if (!j.is_object()) fail(where, "must be an object");
         for (const auto& [k, v] : j.items()) {
             (void)v;
-            if (std::none_of(keys.begin(), keys.end(), [&](const char* a) { return k == a; })) {
+            if (std::none_of(keys.begin(), keys.end(), [&, &k = k](const char* a) { return k == a; })) {
                 std::string list;
                 for (const char* a : keys) list += std::string(list.empty() ? "" : ", ") + a;
                 fail(where + "/" + k, "unknown key (expected one of: " + list + ")");
