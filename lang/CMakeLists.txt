@@ -15,3 +15,8 @@ set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/ir/fast_math_avx2.cpp PR
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/glsl/CMakeLists.txt AND NOT "lang/glsl" IN_LIST LOBE_SKIP_DIRS)
   add_subdirectory(glsl)
 endif()
+
+# The random-material generator and its inputs (difftest and `lobe testgen`).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/testgen/CMakeLists.txt AND NOT "lang/testgen" IN_LIST LOBE_SKIP_DIRS)
+  add_subdirectory(testgen)
+endif()

@@ -20,5 +20,6 @@ void add_lang_commands(CLI::App& app, const CommonOptions& common, int& exit_cod
 void add_render_command(CLI::App& app, const CommonOptions& common, int& exit_code);
 void add_compile_command(CLI::App& app, const CommonOptions& common, int& exit_code);
 void add_tradeoff_command(CLI::App& app, const CommonOptions& common, int& exit_code);
+void add_testgen_command(CLI::App& app, const CommonOptions& common, int& exit_code);
 
 } // namespace lobe

@@ -13,20 +13,11 @@
 #include "lang/driver.h"
 #include "lang/ir/ir.h"
 #include "lang/light_model.h"
+#include "lang/testgen/points.h"
 
 namespace lobe::difftest {
 
-// A shading point: the globals a generated program reads (the others are 0).
-struct Point {
-    float P[3] = {}, N[3] = {}, V[3] = {}, uv[2] = {};
-};
-
-// `count` points from `seed`: half ordinary (unit N and V, P in [-2, 2]^3, uv in [0, 1]^2), half built
-// from hard-case values (0, -0, denormal, tiny, huge, inf, 1 ± ulp, negative) component by component.
-std::vector<Point> make_points(uint64_t seed, int count);
-// The lights of every run: directional, point (at P of no point), spot, and a point without 1/d².
-const std::vector<LightDesc>& test_lights();
-std::string describe(const Point& p); // "P=(..) N=(..) V=(..) uv=(..)", %.9g
+using namespace lobe::testgen; // Point, make_points, test_lights, Compiled (lang/testgen/points.h)
 
 // A disagreement: which comparison, in which policy, at which point, with the values.
 struct Finding {
@@ -43,13 +34,6 @@ struct Outcome {
     std::map<std::string, long long> gl_exempt_why; // reason -> points
     std::vector<Finding> findings;
 };
-
-// The program compiled once (the front end), for the back ends to lower per policy.
-struct Compiled {
-    std::unique_ptr<Compilation> comp;
-    const MaterialDecl* material = nullptr;
-};
-Compiled compile_source(const std::string& source, std::string* diagnostics);
 
 // Which comparisons to make (the reducer asks for one).
 struct Checks {

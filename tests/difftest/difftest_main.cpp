@@ -6,8 +6,8 @@
 //   difftest --print S          the program of seed S
 //   difftest --replay DIR
 #include "tests/difftest/backends.h"
-#include "tests/difftest/builtin_table.h"
-#include "tests/difftest/generator.h"
+#include "lang/testgen/builtin_table.h"
+#include "lang/testgen/generator.h"
 #include "tests/difftest/gl_backend.h"
 #include "tests/difftest/reducer.h"
 #include "tests/difftest/regression.h"

@@ -6,9 +6,11 @@
 #include <functional>
 #include <string>
 
-#include "tests/difftest/program.h"
+#include "lang/testgen/program.h"
 
 namespace lobe::difftest {
+
+using namespace lobe::testgen; // Node (lang/testgen/program.h)
 
 struct ReduceStats {
     int tries = 0, kept = 0;

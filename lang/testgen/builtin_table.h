@@ -4,9 +4,9 @@
 #include <string>
 #include <vector>
 
-#include "tests/difftest/program.h"
+#include "lang/testgen/program.h"
 
-namespace lobe::difftest {
+namespace lobe::testgen {
 
 // One instantiation of a builtin signature: G replaced by float, vec2, vec3 or vec4.
 struct Callable {
@@ -21,4 +21,4 @@ const std::vector<std::string>& builtin_names();
 // Builtins called in a rendered program (by name, "atan" counted once).
 std::vector<std::string> builtins_used(const std::string& source);
 
-} // namespace lobe::difftest
+} // namespace lobe::testgen

@@ -1,12 +1,12 @@
-#include "tests/difftest/generator.h"
+#include "lang/testgen/generator.h"
 
-#include "tests/difftest/builtin_table.h"
+#include "lang/testgen/builtin_table.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 
-namespace lobe::difftest {
+namespace lobe::testgen {
 namespace {
 
 struct Var {
@@ -454,4 +454,4 @@ Node generate(uint64_t seed, const GenOptions& options) {
     return g.material();
 }
 
-} // namespace lobe::difftest
+} // namespace lobe::testgen

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-namespace lobe::difftest {
+namespace lobe::testgen {
 
 enum class Ty { Void, Bool, Int, Float, Vec2, Vec3, Vec4 };
 
@@ -33,4 +33,4 @@ std::string render(const Node& n, int indent = 0);
 void preorder(Node& n, std::vector<Node*>& out);
 int count_nodes(const Node& n);
 
-} // namespace lobe::difftest
+} // namespace lobe::testgen

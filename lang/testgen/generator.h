@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "tests/difftest/program.h"
+#include "lang/testgen/program.h"
 
-namespace lobe::difftest {
+namespace lobe::testgen {
 
 struct GenOptions {
     int max_expr_depth = 4;
@@ -41,4 +41,4 @@ class Rng {
 // The material `g`'s tree (render() gives the source); the material is always named "g".
 Node generate(uint64_t seed, const GenOptions& options = {});
 
-} // namespace lobe::difftest
+} // namespace lobe::testgen

@@ -1,9 +1,9 @@
-#include "tests/difftest/builtin_table.h"
+#include "lang/testgen/builtin_table.h"
 
 #include <cctype>
 #include <set>
 
-namespace lobe::difftest {
+namespace lobe::testgen {
 namespace {
 
 Ty code_type(const std::string& c, Ty g) {
@@ -91,4 +91,4 @@ std::vector<std::string> builtins_used(const std::string& source) {
     return out;
 }
 
-} // namespace lobe::difftest
+} // namespace lobe::testgen

@@ -1,6 +1,6 @@
-#include "tests/difftest/program.h"
+#include "lang/testgen/program.h"
 
-namespace lobe::difftest {
+namespace lobe::testgen {
 
 const char* ty_name(Ty t) {
     switch (t) {
@@ -84,4 +84,4 @@ int count_nodes(const Node& n) {
     return c;
 }
 
-} // namespace lobe::difftest
+} // namespace lobe::testgen
