@@ -106,11 +106,11 @@ double jump_distance(const Inst& inst, std::span<const Constant> args, int k) {
 } // namespace
 
 void Watch::on_inst(const Function&, const Inst& inst, std::span<const Constant> args,
-                const Constant* result) {
+                    const Constant* result) {
     // after an approximate op, an operand within its error of a jump may land on the other side
     const bool same_operands = inst.args.size() == 2 && inst.args[0] == inst.args[1]; // x < x
-    if (ulps > 0 && !exempt && is_discontinuous(inst.op) && !args.empty() &&
-        is_float_based(args[0].type) && !same_operands) {
+    if (ulps > 0 && !exempt && is_discontinuous(inst.op) && !args.empty() && is_float_based(args[0].type) &&
+        !same_operands) {
         const double rel = ulps * kPropagation * 0x1p-23;
         for (int k = 0; k < width(args[0].type) && !exempt; ++k) {
             double mag = 0;
@@ -197,7 +197,8 @@ Allowance allowance_at(const Watch& w) {
 
 bool ill_conditioned(double f, double d) {
     if (std::isnan(f)) return true;
-    return std::isnan(d) || std::isinf(d) != std::isinf(f) || std::fabs(f - d) > kIllConditioned * std::fabs(f);
+    return std::isnan(d) || std::isinf(d) != std::isinf(f) ||
+           std::fabs(f - d) > kIllConditioned * std::fabs(f);
 }
 
 } // namespace lobe::testgen

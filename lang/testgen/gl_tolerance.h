@@ -12,9 +12,9 @@ namespace lobe::testgen {
 // docs/glsl.md, "Known differences from the CPU renderer", as rules. Everything not listed is bit-exact
 // on llvmpipe; a random program still compares within a tolerance because Mesa may refactor
 // a·b + a·c (6 ulps in the hard-case cross-check) and the errors below propagate through what follows.
-inline constexpr int kBaseUlps = 8;                // Mesa's refactoring of sums of products (docs/glsl.md: 6 ulps)
-inline constexpr double kPropagation = 4.0;        // slack for the errors carried through the ops that follow
-inline constexpr double kAmplified = 16.0;         // the same for the amplification measured at the point (below)
+inline constexpr int kBaseUlps = 8;         // Mesa's refactoring of sums of products (docs/glsl.md: 6 ulps)
+inline constexpr double kPropagation = 4.0; // slack for the errors carried through the ops that follow
+inline constexpr double kAmplified = 16.0;  // the same for the amplification measured at the point (below)
 inline constexpr double kTranscendentalAbs = 1e-5; // atan-based ≈ 2e-6 and log ≈ 3e-8 absolute, summed
 inline constexpr float kTrigExemptArg = 65536.0f;  // sin/cos/tan of |x| >= 2^16: exempt (argument reduction)
 inline constexpr double kIllConditioned = 1e-5;    // relative: see below
@@ -31,7 +31,6 @@ inline constexpr double kIllConditioned = 1e-5;    // relative: see below
 // flushed too: a point where a product or quotient of an op's operand components is denormal is exempt,
 // and so is one where such an op has an infinite operand (inf - inf inside dot or faceforward: Mesa's
 // simplifications may make that NaN a number).
-
 
 // What the executed ops of one point imply for the comparison: an EvalObserver on the float (exact
 // policy) evaluation of the library module at the point.

@@ -21,8 +21,10 @@ struct TestgenArgs {
 
 int run_testgen(const TestgenArgs& a) {
     if (a.out.empty() == a.check.empty()) {
-        std::cerr << "lobe: error: testgen needs -o DIR (write a bundle) or --check DIR (run one), not "
-                  << (a.out.empty() ? "neither" : "both") << "\n";
+        std::cerr << "lobe: error: testgen needs "
+                  << (a.out.empty() ? "-o DIR (write a bundle) or --check DIR (run one)"
+                                    : "one of -o DIR (write a bundle) and --check DIR (run one), not both")
+                  << "\n";
         return kExitUsage;
     }
     if (!a.check.empty()) {
@@ -54,7 +56,9 @@ int run_testgen(const TestgenArgs& a) {
     switch (testgen::write_bundle(a.out, o, &error, &summary)) {
     case testgen::BundleStatus::Ok: std::cout << summary << "\n"; return kExitOk;
     case testgen::BundleStatus::BadOutput: std::cerr << "lobe: error: " << error << "\n"; return kExitErrors;
-    case testgen::BundleStatus::Internal: std::cerr << "lobe: internal error: " << error << "\n"; return kExitInternal;
+    case testgen::BundleStatus::Internal:
+        std::cerr << "lobe: internal error: " << error << "\n";
+        return kExitInternal;
     }
     return kExitInternal;
 }
@@ -66,7 +70,8 @@ void add_testgen_command(CLI::App& app, const CommonOptions&, int& exit_code) {
     auto* cmd = app.add_subcommand("testgen", "Write a test bundle of random materials for GL compilers "
                                               "(GLSL, inputs, expected outputs), or check a GL against one");
     cmd->add_option("--seed", a.seed, "first program's seed (case k has seed S + k)");
-    cmd->add_option("--count", a.count, "programs in the bundle")->check(CLI::Range(1, testgen::kMaxBundleCases));
+    cmd->add_option("--count", a.count, "programs in the bundle")
+        ->check(CLI::Range(1, testgen::kMaxBundleCases));
     cmd->add_option("--points", a.points, "shading points per program")
         ->check(CLI::Range(1, testgen::kMaxHarnessPoints));
     cmd->add_option("-o,--output", a.out, "bundle folder to write (must not exist, or be empty)");
@@ -74,7 +79,8 @@ void add_testgen_command(CLI::App& app, const CommonOptions&, int& exit_code) {
         ->check(CLI::ExistingDirectory);
     cmd->add_option("--target,-t", a.targets, "glsl450, glsl330 or essl300 (repeatable; default: all)")
         ->check(CLI::IsMember({"glsl450", "glsl330", "essl300"}));
-    cmd->add_flag("--strict", a.strict, "with --check: a case with a known driver issue counts as a failure too");
+    cmd->add_flag("--strict", a.strict,
+                  "with --check: a case with a known driver issue counts as a failure too");
     cmd->callback([&] { exit_code = run_testgen(a); });
 }
 

@@ -160,7 +160,8 @@ DrawResult draw(std::span<const Pass> passes, const DrawOptions& options) {
         const ShaderProgram& program = *passes[p].program;
         glUseProgram(program.id());
         detail::BoundUniforms bound;
-        if (!detail::bind_uniforms(program.id(), passes[p].uniforms, passes[p].buffers, bound, result.error))
+        if (!detail::bind_uniforms(program.id(), passes[p].uniforms, passes[p].buffers,
+                                   options.allow_trimmed_arrays, bound, result.error))
             return result;
         for (auto& name : bound.inactive) result.inactive_uniforms.push_back(std::move(name));
         for (const GpuMesh& m : gpu[p]) {

@@ -39,6 +39,11 @@ struct DrawOptions {
     bool depth_test = true; // GL_LESS against a depth buffer cleared to 1.0
     Blend blend = Blend::None;
     glm::vec3 background{0.0f};
+    // A driver may report an array uniform's size as the highest element its compiled program reads + 1
+    // (llvmpipe does when a loop never passes element 0). Off: more elements than that are an error (a
+    // caller's mistake, as a rule). On: the extra elements are dropped. For callers that set arrays at
+    // their declared length without knowing what the driver kept (`lobe testgen --check`).
+    bool allow_trimmed_arrays = false;
 };
 
 // Wall-clock milliseconds of each phase of one draw() call.

@@ -105,7 +105,7 @@ struct Block {
 } // namespace
 
 bool bind_uniforms(GLuint program, std::span<const Uniform> uniforms, std::span<const UniformBuffer> raw,
-                   BoundUniforms& out, std::string& error) {
+                   bool allow_trimmed_arrays, BoundUniforms& out, std::string& error) {
     GLint block_count = 0;
     glGetProgramInterfaceiv(program, GL_UNIFORM_BLOCK, GL_ACTIVE_RESOURCES, &block_count);
     std::vector<Block> blocks(size_t(block_count > 0 ? block_count : 0));
@@ -137,6 +137,26 @@ bool bind_uniforms(GLuint program, std::span<const Uniform> uniforms, std::span<
             error = "uniform '" + u.name + "' is " + type_name(GLenum(m.type)) + " in the shader, " +
                     type_name(gl_type(u.type)) + " given";
             return false;
+        }
+        if (u.count > m.array_size && allow_trimmed_arrays && m.array_size >= 1) {
+            Uniform head = u; // the elements past the size the driver reports are unused
+            head.count = m.array_size;
+            const size_t n = size_t(component_count(u.type)) * size_t(m.array_size);
+            if (is_integer(u.type))
+                head.ints.resize(n);
+            else
+                head.floats.resize(n);
+            if (m.block < 0) {
+                set_default_block(program, m, head);
+                continue;
+            }
+            Block& block = blocks[size_t(m.block)];
+            if (!write_block_member(block.bytes, m, head)) {
+                error = "uniform '" + u.name + "' does not fit its block";
+                return false;
+            }
+            block.written = true;
+            continue;
         }
         if (u.count > m.array_size) {
             error = "uniform '" + u.name + "' has " + std::to_string(m.array_size) + " element(s), " +

@@ -17,8 +17,9 @@ struct BoundUniforms {
 
 // Sets default-block uniforms with glProgramUniform*, writes block members into a staging copy of their
 // block at the driver's offsets and strides, uploads and binds every block. Returns false with `error` for
-// a type mismatch, too many array elements, a value count that does not match, or a binding given twice.
+// a type mismatch, too many array elements (with allow_trimmed_arrays: more than the driver reports are
+// dropped instead, DrawOptions), a value count that does not match, or a binding given twice.
 bool bind_uniforms(GLuint program, std::span<const Uniform> uniforms, std::span<const UniformBuffer> raw,
-                   BoundUniforms& out, std::string& error);
+                   bool allow_trimmed_arrays, BoundUniforms& out, std::string& error);
 
 } // namespace lobe::gl::detail

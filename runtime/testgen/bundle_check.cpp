@@ -63,7 +63,8 @@ double number(const json& j, const fs::path& file) {
 }
 
 gl::Uniform uniform_of(const json& u, const fs::path& file) {
-    const std::string name = at(u, "name", file).get<std::string>(), type = at(u, "type", file).get<std::string>();
+    const std::string name = at(u, "name", file).get<std::string>(),
+                      type = at(u, "type", file).get<std::string>();
     const json& values = at(u, "values", file);
     static const std::pair<const char*, gl::UniformType> types[] = {
         {"float", gl::UniformType::Float}, {"vec2", gl::UniformType::Vec2}, {"vec3", gl::UniformType::Vec3},
@@ -74,7 +75,8 @@ gl::Uniform uniform_of(const json& u, const fs::path& file) {
             throw BadBundle(file.string() + ": uniform " + name + ": wrong number of values");
         if (gl::is_integer(t)) {
             std::vector<int32_t> v;
-            for (const json& x : values) v.push_back(x.is_boolean() ? int32_t(x.get<bool>()) : x.get<int32_t>());
+            for (const json& x : values)
+                v.push_back(x.is_boolean() ? int32_t(x.get<bool>()) : x.get<int32_t>());
             return gl::Uniform::array(name, t, v);
         }
         std::vector<float> v;
@@ -114,12 +116,14 @@ bool run_case(const fs::path& dir, const json& c, const std::string& target, con
     for (const json& u : at(c, "uniforms", file)) uniforms.push_back(uniform_of(u, file));
     const json& expected = at(c, "expected", file);
     const int width = int(expected.size());
-    if (width < 1 || width > kMaxHarnessPoints) throw BadBundle(file.string() + ": \"expected\": 1 to 64 points");
+    if (width < 1 || width > kMaxHarnessPoints)
+        throw BadBundle(file.string() + ": \"expected\": 1 to 64 points");
     const gl::Mesh mesh = harness_mesh();
     gl::DrawOptions opt;
     opt.width = width;
     opt.height = 1;
     opt.depth_test = false;
+    opt.allow_trimmed_arrays = true; // the light arrays are given at their declared length
     const gl::DrawResult r = gl::draw(program, {&mesh, 1}, uniforms, opt);
     if (!r.ok) {
         out << where << ": draw: " << r.error << "\n";
@@ -128,7 +132,8 @@ bool run_case(const fs::path& dir, const json& c, const std::string& target, con
     int bad = 0;
     for (int k = 0; k < width; ++k) {
         const json& pt = expected[size_t(k)];
-        if (!pt.is_array() || pt.size() != 3) throw BadBundle(file.string() + ": \"expected\"[" + std::to_string(k) + "]: 3 outputs");
+        if (!pt.is_array() || pt.size() != 3)
+            throw BadBundle(file.string() + ": \"expected\"[" + std::to_string(k) + "]: 3 outputs");
         for (int ch = 0; ch < 3; ++ch) {
             const json& e = pt[size_t(ch)];
             if (e.contains("skip")) {
@@ -136,14 +141,16 @@ bool run_case(const fs::path& dir, const json& c, const std::string& target, con
                 continue;
             }
             ++t.checked;
-            const double want = number(at(e, "value", file), file), tol = number(at(e, "tolerance", file), file);
+            const double want = number(at(e, "value", file), file),
+                         tol = number(at(e, "tolerance", file), file);
             const double have = r.rgb[3 * size_t(k) + size_t(ch)];
             const bool ok = have == want || double(float(want)) == have ||
                             (std::isfinite(have) && std::isfinite(want) && std::fabs(have - want) <= tol);
             if (ok) continue;
             if (bad++ < kLinesPerRun)
-                out << where << " point " << k << " output " << "rgb"[ch] << ": got " << show(have) << ", expected "
-                    << show(want) << " within " << show(tol) << " (off by " << show(std::fabs(have - want)) << ")\n";
+                out << where << " point " << k << " output "
+                    << "rgb"[ch] << ": got " << show(have) << ", expected " << show(want) << " within "
+                    << show(tol) << " (off by " << show(std::fabs(have - want)) << ")\n";
         }
     }
     if (bad > kLinesPerRun) out << where << ": " << bad - kLinesPerRun << " more outputs out of tolerance\n";
@@ -155,7 +162,8 @@ int check(const std::string& root, const CheckOptions& o, std::ostream& out) {
     const json manifest = read_json(manifest_path);
     const json& format = at(manifest, "format", manifest_path);
     if (!format.is_string() || format.get<std::string>() != kBundleFormat)
-        throw BadBundle(manifest_path.string() + ": format " + format.dump() + ", expected \"" + kBundleFormat + "\"");
+        throw BadBundle(manifest_path.string() + ": format " + format.dump() + ", expected \"" +
+                        kBundleFormat + "\"");
     std::vector<std::string> have;
     for (const json& t : at(manifest, "targets", manifest_path)) have.push_back(t.get<std::string>());
     std::vector<std::string> targets = o.targets.empty() ? have : o.targets;
@@ -190,9 +198,9 @@ int check(const std::string& root, const CheckOptions& o, std::ostream& out) {
                 ++t.failed;
         }
     }
-    out << "lobe testgen --check: " << cases.size() << " cases × " << targets.size() << " targets: " << t.passed
-        << " passed, " << t.failed << " failed, " << t.known << " known failures; " << t.checked
-        << " outputs checked, " << t.skipped << " skipped by rule\n";
+    out << "lobe testgen --check: " << cases.size() << " cases × " << targets.size()
+        << " targets: " << t.passed << " passed, " << t.failed << " failed, " << t.known
+        << " known failures; " << t.checked << " outputs checked, " << t.skipped << " skipped by rule\n";
     return t.failed ? 1 : 0;
 }
 

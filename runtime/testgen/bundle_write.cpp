@@ -60,7 +60,8 @@ std::string vec3s(glm::vec3 v) {
 }
 
 std::string uniform_json(const gl::Uniform& u) {
-    std::string s = "{\"name\": " + json_string(u.name) + ", \"type\": " + json_string(uniform_type_name(u.type)) +
+    std::string s = "{\"name\": " + json_string(u.name) +
+                    ", \"type\": " + json_string(uniform_type_name(u.type)) +
                     ", \"count\": " + std::to_string(u.count) + ", \"values\": [";
     if (gl::is_integer(u.type))
         for (size_t k = 0; k < u.ints.size(); ++k) s += (k ? ", " : "") + std::to_string(u.ints[k]);
@@ -70,10 +71,13 @@ std::string uniform_json(const gl::Uniform& u) {
 }
 
 std::string light_json(const LightDesc& l) {
-    const char* type = l.type == LightType::Directional ? "directional" : l.type == LightType::Point ? "point" : "spot";
+    const char* type = l.type == LightType::Directional ? "directional"
+                       : l.type == LightType::Point     ? "point"
+                                                        : "spot";
     std::string s = "{\"type\": \"" + std::string(type) + "\", \"radiance\": " + vec3s(l.radiance);
     if (l.type != LightType::Directional)
-        s += ", \"position\": " + vec3s(l.position) + ", \"inverse_square\": " + (l.inverse_square ? "true" : "false");
+        s += ", \"position\": " + vec3s(l.position) +
+             ", \"inverse_square\": " + (l.inverse_square ? "true" : "false");
     if (l.type != LightType::Point) s += ", \"direction\": " + vec3s(l.direction);
     if (l.type == LightType::Spot)
         s += ", \"cos_outer\": " + json_float(l.cos_outer) + ", \"cos_inner\": " + json_float(l.cos_inner);
@@ -81,15 +85,14 @@ std::string light_json(const LightDesc& l) {
 }
 
 std::string param_json(const IrParam& p) {
-    std::string s = "{\"name\": " + json_string(p.name) + ", \"type\": " + json_string(std::string(type_name(p.type))) +
-                    ", \"value\": [";
+    std::string s = "{\"name\": " + json_string(p.name) +
+                    ", \"type\": " + json_string(std::string(type_name(p.type))) + ", \"value\": [";
     const int w = std::max(1, width(p.type));
     for (int k = 0; k < w; ++k) {
         const double v = p.def.v[size_t(k)];
-        s += (k ? ", " : "") +
-             (p.type == Type::Bool ? std::string(v != 0 ? "true" : "false")
-              : p.type == Type::Int ? std::to_string(int32_t(v))
-                                    : json_float(float(v)));
+        s += (k ? ", " : "") + (p.type == Type::Bool  ? std::string(v != 0 ? "true" : "false")
+                                : p.type == Type::Int ? std::to_string(int32_t(v))
+                                                      : json_float(float(v)));
     }
     return s + "]}";
 }
@@ -128,8 +131,8 @@ Expected expect(double f, double d, const Watch& w) {
         // 2^-24·|d| of d; dividing by (1 - r) covers r·|GL| where GL's value exceeds max(|f|, |d|).
         const Allowance a = allowance_at(w);
         const double amp = std::fabs(f - df);
-        e.tolerance = (a.abs + a.rel * std::max(std::fabs(f), std::fabs(df)) + amp * (a.ulps * kAmplified + 1.0) +
-                       0x1p-24 * std::fabs(d)) /
+        e.tolerance = (a.abs + a.rel * std::max(std::fabs(f), std::fabs(df)) +
+                       amp * (a.ulps * kAmplified + 1.0) + 0x1p-24 * std::fabs(d)) /
                       (1.0 - a.rel);
     } // an infinity that f and d agree on: checked exactly (tolerance 0)
     return e;
@@ -152,7 +155,8 @@ bool make_case(const std::string& name, uint64_t seed, const BundleOptions& o, C
     std::string diag;
     const Compiled c = compile_source(source, &diag);
     if (!c.material) {
-        *error = "case " + name + " (seed " + std::to_string(seed) + "): the generated program is rejected:\n" + diag;
+        *error = "case " + name + " (seed " + std::to_string(seed) +
+                 "): the generated program is rejected:\n" + diag;
         return false;
     }
     std::string err;
@@ -192,9 +196,11 @@ bool make_case(const std::string& name, uint64_t seed, const BundleOptions& o, C
             }
             out->files.push_back({tn + ext, *text});
         }
-        shaders += std::string(t ? ",\n" : "") + "    " + json_string(tn) + ": {\"vertex\": " +
-                   json_string(tn + ".vert") + ", \"fragment\": " + json_string(tn + ".frag") + "}";
-        if (t == 0) first = h;
+        shaders += std::string(t ? ",\n" : "") + "    " + json_string(tn) +
+                   ": {\"vertex\": " + json_string(tn + ".vert") +
+                   ", \"fragment\": " + json_string(tn + ".frag") + "}";
+        if (t == 0)
+            first = h;
         else if (h.param_uniforms != first.param_uniforms || h.globals != first.globals) {
             *error = "case " + name + ": " + tn + " names its uniforms unlike " +
                      std::string(glsl::target_name(o.targets[0]));
@@ -202,13 +208,15 @@ bool make_case(const std::string& name, uint64_t seed, const BundleOptions& o, C
         }
     }
     const std::vector<gl::Uniform> us = harness_uniforms(first, m, pts);
-    for (size_t k = 0; k < us.size(); ++k) uniforms += std::string(k ? ",\n" : "") + "    " + uniform_json(us[k]);
+    for (size_t k = 0; k < us.size(); ++k)
+        uniforms += std::string(k ? ",\n" : "") + "    " + uniform_json(us[k]);
 
     std::string points, expected, lights, params;
     for (size_t k = 0; k < pts.size(); ++k) {
         const Point& p = pts[k];
-        points += std::string(k ? ",\n" : "") + "      {\"P\": " + floats(p.P, 3) + ", \"N\": " + floats(p.N, 3) +
-                  ", \"V\": " + floats(p.V, 3) + ", \"uv\": " + floats(p.uv, 2) + "}";
+        points += std::string(k ? ",\n" : "") + "      {\"P\": " + floats(p.P, 3) +
+                  ", \"N\": " + floats(p.N, 3) + ", \"V\": " + floats(p.V, 3) +
+                  ", \"uv\": " + floats(p.uv, 2) + "}";
         Watch watch;
         const EvalResult f = evaluate(m, inputs_at(p, MathPolicy::Exact), MathPolicy::Exact, &watch);
         const EvalResult d = evaluate(dbl, inputs_at(p, MathPolicy::Double), MathPolicy::Double);
@@ -227,7 +235,8 @@ bool make_case(const std::string& name, uint64_t seed, const BundleOptions& o, C
         expected += "]";
     }
     const std::vector<LightDesc>& ls = test_lights();
-    for (size_t k = 0; k < ls.size(); ++k) lights += std::string(k ? ",\n" : "") + "      " + light_json(ls[k]);
+    for (size_t k = 0; k < ls.size(); ++k)
+        lights += std::string(k ? ",\n" : "") + "      " + light_json(ls[k]);
     for (size_t k = 0; k < m.params.size(); ++k)
         params += std::string(k ? ",\n" : "") + "      " + param_json(m.params[k]);
     const char* bug = known_llvmpipe_bug(m);
@@ -256,7 +265,8 @@ bool write_text(const fs::path& path, const std::string& text, std::string* erro
 
 } // namespace
 
-BundleStatus write_bundle(const std::string& dir, const BundleOptions& o, std::string* error, std::string* summary) {
+BundleStatus write_bundle(const std::string& dir, const BundleOptions& o, std::string* error,
+                          std::string* summary) {
     std::error_code ec;
     const fs::path target(dir);
     const fs::file_status st = fs::symlink_status(target, ec);
@@ -304,11 +314,11 @@ BundleStatus write_bundle(const std::string& dir, const BundleOptions& o, std::s
     std::string targets;
     for (size_t t = 0; t < o.targets.size(); ++t)
         targets += std::string(t ? ", " : "") + json_string(std::string(glsl::target_name(o.targets[t])));
-    const std::string manifest = "{\n  \"format\": \"" + std::string(kBundleFormat) + "\",\n  \"generator\": \"lobe " +
-                                 LOBE_VERSION + " testgen\",\n  \"seed\": " + std::to_string(o.seed) +
-                                 ",\n  \"count\": " + std::to_string(o.count) + ",\n  \"points\": " +
-                                 std::to_string(o.points) + ",\n  \"targets\": [" + targets + "],\n  \"cases\": [" +
-                                 cases + "]\n}\n";
+    const std::string manifest =
+        "{\n  \"format\": \"" + std::string(kBundleFormat) + "\",\n  \"generator\": \"lobe " + LOBE_VERSION +
+        " testgen\",\n  \"seed\": " + std::to_string(o.seed) + ",\n  \"count\": " + std::to_string(o.count) +
+        ",\n  \"points\": " + std::to_string(o.points) + ",\n  \"targets\": [" + targets +
+        "],\n  \"cases\": [" + cases + "]\n}\n";
     if (!write_text(tmp / "manifest.json", manifest, error) || !write_text(tmp / "run.sh", kRunScript, error))
         return fail(BundleStatus::BadOutput);
     fs::permissions(tmp / "run.sh", fs::perms::owner_exec | fs::perms::group_exec | fs::perms::others_exec,
@@ -318,9 +328,9 @@ BundleStatus write_bundle(const std::string& dir, const BundleOptions& o, std::s
         *error = dir + ": " + ec.message();
         return fail(BundleStatus::BadOutput);
     }
-    *summary = "lobe testgen: wrote " + std::to_string(o.count) + " cases × " + std::to_string(o.targets.size()) +
-               " targets to " + dir + " (" + std::to_string(checked) + " outputs checked, " + std::to_string(skipped) +
-               " skipped by rule)";
+    *summary = "lobe testgen: wrote " + std::to_string(o.count) + " cases × " +
+               std::to_string(o.targets.size()) + " targets to " + dir + " (" + std::to_string(checked) +
+               " outputs checked, " + std::to_string(skipped) + " skipped by rule)";
     return BundleStatus::Ok;
 }
 

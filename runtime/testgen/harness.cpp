@@ -48,10 +48,11 @@ Harness make_harness(const glsl::LibraryShader& lib, glsl::Target target, int po
               "];";
         call += std::string(k ? ", " : "") + "lobe_tg_" + g + "[int(gl_FragCoord.x)]";
     }
-    h.fragment = fs + "\nlayout(location = 0) out vec4 lobe_tg_out;\nvoid main() { lobe_tg_out = vec4(" + call +
-                 "), 1.0); }\n";
-    h.vertex = std::string(glsl::version_directive(target)) +
-               "\nlayout(location = 0) in vec3 position;\nvoid main() { gl_Position = vec4(position, 1.0); }\n";
+    h.fragment = fs + "\nlayout(location = 0) out vec4 lobe_tg_out;\nvoid main() { lobe_tg_out = vec4(" +
+                 call + "), 1.0); }\n";
+    h.vertex =
+        std::string(glsl::version_directive(target)) +
+        "\nlayout(location = 0) in vec3 position;\nvoid main() { gl_Position = vec4(position, 1.0); }\n";
     error->clear();
     return h;
 }
@@ -64,8 +65,8 @@ std::vector<gl::Uniform> harness_uniforms(const Harness& h, const Module& m, std
         const int w = global_width(g);
         std::vector<float> values;
         for (const Point& p : pts) values.insert(values.end(), global_of(p, g), global_of(p, g) + w);
-        u.push_back(
-            gl::Uniform::array("lobe_tg_" + g, w == 2 ? gl::UniformType::Vec2 : gl::UniformType::Vec3, values));
+        u.push_back(gl::Uniform::array("lobe_tg_" + g, w == 2 ? gl::UniformType::Vec2 : gl::UniformType::Vec3,
+                                       values));
     }
     return u;
 }

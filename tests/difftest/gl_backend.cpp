@@ -57,6 +57,7 @@ void run_gl(const Compiled& c, std::span<const Point> pts, Outcome& o, bool mask
         gl::DrawOptions opt;
         opt.width = int(n);
         opt.height = 1;
+        opt.allow_trimmed_arrays = true; // as lobe testgen --check: the light arrays at their declared length
         const gl::DrawResult r = gl::draw(program, {&mesh, 1}, u, opt);
         if (!r.ok) return fail("gl draw", -1, r.error);
         for (size_t k = 0; k < n; ++k) {

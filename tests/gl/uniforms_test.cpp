@@ -135,6 +135,31 @@ TEST(GlUniforms, MistakesAreErrors) {
     }
 }
 
+// llvmpipe reports an array read only at element 0 as 1 element long (the declared length is 4): giving
+// 4 is an error unless DrawOptions::allow_trimmed_arrays, which drops the 3 the program never reads.
+TEST(GlUniforms, TrimmedArraysAreDroppedOnlyWhenAllowed) {
+    ASSERT_TRUE(test::require_context());
+    static ShaderProgram p = ShaderProgram::from_source(test::kPassThroughVertex, R"(#version 450 core
+uniform float tarr[4];
+layout(location = 0) out vec4 frag_color;
+void main() { frag_color = vec4(tarr[0], 0.0, 0.0, 1.0); }
+)");
+    ASSERT_TRUE(p.ok()) << p.log();
+    const float four[] = {5, 6, 7, 8};
+    const Uniform u = Uniform::array("tarr", UniformType::Float, four);
+    const Mesh mesh = test::fullscreen_triangle();
+    DrawOptions o;
+    o.width = 1;
+    o.height = 1;
+    DrawResult strict = draw(p, {&mesh, 1}, {&u, 1}, o);
+    EXPECT_FALSE(strict.ok);
+    EXPECT_NE(strict.error.find("has 1 element(s), 4 given"), std::string::npos) << strict.error;
+    o.allow_trimmed_arrays = true;
+    DrawResult trimmed = draw(p, {&mesh, 1}, {&u, 1}, o);
+    ASSERT_TRUE(trimmed.ok) << trimmed.error;
+    EXPECT_EQ(pixel(trimmed, 0, 0, 0).x, 5.0f);
+}
+
 TEST(GlUniforms, RawBufferAndNameForTheSameBlockConflict) {
     ASSERT_TRUE(test::require_context());
     const Uniform named[] = {Uniform::of("albedo", glm::vec3(1))};
