@@ -95,6 +95,8 @@ std::string show(double x) {
 struct Tally {
     int runs = 0, passed = 0, failed = 0, known = 0;
     long long checked = 0, skipped = 0;
+    double worst = 0;     // the largest |GL - expected| / tolerance of a passing output (0: all exact)
+    std::string worst_at; // "CASE TARGET point K output C"
 };
 
 constexpr int kLinesPerRun = 5; // failing outputs printed per case and target; the rest counted
@@ -146,7 +148,14 @@ bool run_case(const fs::path& dir, const json& c, const std::string& target, con
             const double have = r.rgb[3 * size_t(k) + size_t(ch)];
             const bool ok = have == want || double(float(want)) == have ||
                             (std::isfinite(have) && std::isfinite(want) && std::fabs(have - want) <= tol);
-            if (ok) continue;
+            if (ok) {
+                const double ratio =
+                    tol > 0 && std::isfinite(have - want) ? std::fabs(have - want) / tol : 0.0;
+                if (ratio > t.worst)
+                    t.worst = ratio,
+                    t.worst_at = name + " " + target + " point " + std::to_string(k) + " output " + "rgb"[ch];
+                continue;
+            }
             if (bad++ < kLinesPerRun)
                 out << where << " point " << k << " output "
                     << "rgb"[ch] << ": got " << show(have) << ", expected " << show(want) << " within "
@@ -201,6 +210,9 @@ int check(const std::string& root, const CheckOptions& o, std::ostream& out) {
     out << "lobe testgen --check: " << cases.size() << " cases × " << targets.size()
         << " targets: " << t.passed << " passed, " << t.failed << " failed, " << t.known
         << " known failures; " << t.checked << " outputs checked, " << t.skipped << " skipped by rule\n";
+    if (t.worst > 0)
+        out << "lobe testgen --check: the largest passing error is " << show(t.worst) << " of its tolerance ("
+            << t.worst_at << ")\n";
     return t.failed ? 1 : 0;
 }
 
