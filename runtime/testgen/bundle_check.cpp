@@ -146,11 +146,13 @@ bool run_case(const fs::path& dir, const json& c, const std::string& target, con
             const double want = number(at(e, "value", file), file),
                          tol = number(at(e, "tolerance", file), file);
             const double have = r.rgb[3 * size_t(k) + size_t(ch)];
-            const bool ok = have == want || double(float(want)) == have ||
-                            (std::isfinite(have) && std::isfinite(want) && std::fabs(have - want) <= tol);
+            // equal to the expected value rounded to float: passes whatever the tolerance (an expected value
+            // below float's range is 0 there)
+            const bool exact = have == want || double(float(want)) == have;
+            const bool ok =
+                exact || (std::isfinite(have) && std::isfinite(want) && std::fabs(have - want) <= tol);
             if (ok) {
-                const double ratio =
-                    tol > 0 && std::isfinite(have - want) ? std::fabs(have - want) / tol : 0.0;
+                const double ratio = !exact && tol > 0 ? std::fabs(have - want) / tol : 0.0;
                 if (ratio > t.worst)
                     t.worst = ratio,
                     t.worst_at = name + " " + target + " point " + std::to_string(k) + " output " + "rgb"[ch];

@@ -40,7 +40,8 @@ struct Checks {
     unsigned policies = 7; // bit k: MathPolicy(k) (exact, fast, double)
     bool cpu = true;
     bool gl = false;
-    bool mask_llvmpipe_bugs = true; // gl_backend.cpp's known llvmpipe bugs: exempt, counted apart
+    bool mask_llvmpipe_bugs =
+        true; // lang/testgen/gl_tolerance.h's known llvmpipe bugs: exempt, counted apart
 };
 
 Outcome run_program(const std::string& source, std::span<const Point> points, const Checks& checks);

@@ -1,7 +1,8 @@
 // The llvmpipe leg of the differential test: the program's library form (glsl450, exact policy) run on
 // llvmpipe at every point (the globals reach the shader as uniform arrays, so no compiler folds them),
 // compared with the reference evaluator on the same -O2 module within the documented tolerances of
-// docs/glsl.md ("Known differences from the CPU renderer"), which gl_backend.cpp keeps in one table.
+// docs/glsl.md ("Known differences from the CPU renderer"), which lang/testgen/gl_tolerance.cpp keeps in one
+// table.
 #pragma once
 #include <span>
 
