@@ -268,7 +268,12 @@ bool write_text(const fs::path& path, const std::string& text, std::string* erro
 BundleStatus write_bundle(const std::string& dir, const BundleOptions& o, std::string* error,
                           std::string* summary) {
     std::error_code ec;
-    const fs::path target(dir);
+    fs::path target = fs::path(dir).lexically_normal();
+    if (!target.has_filename()) target = target.parent_path(); // "out/" names the folder "out"
+    if (target.empty() || target.filename() == "." || target.filename() == "..") {
+        *error = dir + ": name a new folder for the bundle";
+        return BundleStatus::BadOutput;
+    }
     const fs::file_status st = fs::symlink_status(target, ec);
     if (fs::exists(st)) {
         if (!fs::is_directory(st)) {

@@ -1,7 +1,8 @@
 #!/bin/sh
 # testgen_test.sh MODE LOBE WORK: one `lobe testgen` check (tests/testgen/CMakeLists.txt).
 #   passes         a 20-program bundle passes on this GL (llvmpipe) for every target, via its run.sh
-#   corrupted      one checked expected value changed: run.sh fails and names case, target, point, values
+#   corrupted      one checked expected value changed: run.sh fails and names case, target, point, values;
+#                  marked as a known issue of the case, it is reported and not counted (but with --strict)
 #   deterministic  the same seed and count write byte-identical bundles; another seed does not
 set -u
 mode=$1 lobe=$2 work=$3
@@ -31,6 +32,15 @@ corrupted)
     grep -q '^FAIL 0003 glsl450 point [0-9]* output [rgb]: got .*, expected 12345.5 within ' "$work/run.log" ||
         fail "no FAIL line naming case 0003, the point, the output and the values"
     grep -q '20 cases × 1 targets: 19 passed, 1 failed' "$work/run.log" || fail "summary"
+    # The same failure in a case with a known driver issue: reported, not counted, unless --strict.
+    sed -i 's/"known_issues": \[\]/"known_issues": ["a known bug (test)"]/' "$f"
+    LOBE=$lobe "$work/b/run.sh" --target glsl450 >"$work/known.log" 2>&1
+    rc=$?
+    cat "$work/known.log"
+    [ $rc -eq 0 ] || fail "run.sh exited $rc on a known failure (expected 0)"
+    grep -q '19 passed, 0 failed, 1 known failures' "$work/known.log" || fail "known-failure summary"
+    LOBE=$lobe "$work/b/run.sh" --target glsl450 --strict >"$work/strict.log" 2>&1
+    [ $? -eq 1 ] || fail "run.sh --strict did not fail on a known failure"
     ;;
 deterministic)
     "$lobe" testgen --seed 7 --count 20 -o "$work/again" >/dev/null || fail "second testgen"
