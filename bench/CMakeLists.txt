@@ -15,3 +15,7 @@ target_compile_definitions(bench_specialize PRIVATE LOBE_SOURCE_DIR="${PROJECT_S
 add_executable(bench_cpu_vs_gl cpu_vs_gl.cpp)
 target_link_libraries(bench_cpu_vs_gl PRIVATE lobe_render_gl)
 target_compile_definitions(bench_cpu_vs_gl PRIVATE LOBE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Whole-process start-up of lobe against a baseline lobe and glslangValidator (docs/performance.md,
+# "Start-up"); runs the lobe executable, links nothing of lobe's.
+add_executable(bench_startup startup.cpp)

@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include "runtime/cli/commands.h"
+#include "runtime/image/backend.h"
 #include "runtime/image/image_io.h"
 #include "runtime/render/gl_render.h"
 #include "runtime/render/scene_renderer.h"
@@ -159,6 +160,9 @@ void add_render_command(CLI::App& app, const CommonOptions& common, int& exit_co
             opts.specialize = !no_specialize;
             opts.debug_nan = debug_nan;
             opts.nonfinite_aov = !aov_path.empty();
+            // the image module (OpenImageIO) is loaded when the image is written, after the render:
+            // a missing one is reported now (docs/performance.md, "Start-up", on why not earlier)
+            check_image_backend();
             // a progress bar on stderr when it is a terminal (quiet otherwise)
             std::atomic<int> shown{-1};
             if (isatty(2) && !quiet)

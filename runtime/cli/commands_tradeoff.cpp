@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include "runtime/cli/commands.h"
+#include "runtime/image/backend.h"
 #include "runtime/tradeoff/sweep.h"
 
 namespace lobe {
@@ -89,6 +90,7 @@ void add_tradeoff_command(CLI::App& app, const CommonOptions& common, int& exit_
             std::ostringstream text;
             text << in.rdbuf();
             Scene scene = load_scene(scene_path);
+            check_image_backend(); // a missing image module is reported before the sweep renders
             auto r = tradeoff::run_tradeoff(scene, scene_path, text.str(), out_dir, opts, std::cerr);
             if (!quiet) {
                 std::fprintf(stderr, "lobe: %s: %zu configurations; wrote", out_dir.c_str(),

@@ -1,4 +1,4 @@
-// Image files through OpenImageIO. Pixels in memory are linear float RGB, rows top to bottom.
+// Image files (OpenImageIO, through backend.h). Pixels in memory are linear float RGB, rows top to bottom.
 #pragma once
 
 #include <filesystem>

@@ -6,6 +6,10 @@ if(LOBE_NATIVE)
   target_compile_options(lobe_render PRIVATE -march=native)
 endif()
 
-# --backend gl: the same scenes through the emitted GLSL on llvmpipe.
-add_library(lobe_render_gl STATIC gl_render.cpp)
-target_link_libraries(lobe_render_gl PUBLIC lobe_render lobe_glsl lobe_gl)
+# --backend gl: the same scenes through the emitted GLSL on llvmpipe. The GL harness is reached through
+# gl::backend() (runtime/gl/backend.h): lobe_render_gl has it linked in (tests, benchmarks); the lobe
+# executable links lobe_render_gl_core with lobe_gl_dl, which loads liblobe_gl_backend.so on first use.
+add_library(lobe_render_gl_core STATIC gl_render.cpp)
+target_link_libraries(lobe_render_gl_core PUBLIC lobe_render lobe_glsl lobe_gl_data)
+add_library(lobe_render_gl INTERFACE)
+target_link_libraries(lobe_render_gl INTERFACE lobe_render_gl_core lobe_gl_direct)

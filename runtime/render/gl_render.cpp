@@ -11,9 +11,7 @@
 
 #include "lang/glsl/emit.h"
 #include "lang/glsl/interface.h"
-#include "runtime/gl/context.h"
-#include "runtime/gl/draw.h"
-#include "runtime/gl/shader_program.h"
+#include "runtime/gl/backend.h"
 #include "runtime/render/face.h"
 
 namespace lobe {
@@ -116,13 +114,13 @@ GlRenderResult render_scene_gl(const Scene& scene, const std::string& scene_name
                                std::ostream& diag, int redraws) {
     auto t0 = Clock::now();
     GlRenderResult res;
+    // the GL harness (liblobe_gl_backend.so in the lobe executable: runtime/gl/backend.h)
+    const gl::Backend& gl = gl::backend();
     std::string err;
-    auto tc = Clock::now();
-    gl::Context* ctx = gl::Context::get(&err);
-    if (!ctx) throw std::runtime_error(err.empty() ? "OpenGL (EGL + Mesa llvmpipe) is not available" : err);
-    res.gl.context_ms = ctx->creation_ms();
-    res.gl.renderer = ctx->renderer();
-    (void)tc;
+    gl::ContextInfo ctx;
+    if (!gl.open_context(ctx, err)) throw std::runtime_error(err);
+    res.gl.context_ms = ctx.creation_ms;
+    res.gl.renderer = ctx.renderer;
 
     const int width = opts.width.value_or(scene.image.width);
     const int height = opts.height.value_or(scene.image.height);
@@ -149,8 +147,9 @@ GlRenderResult render_scene_gl(const Scene& scene, const std::string& scene_name
     mo.specialize = opts.specialize;
     std::map<std::string, CompiledMaterial> mats = compile_scene_materials(scene, scene_name, mo, diag);
     // one program per (material, rate)
-    auto tcomp = Clock::now();
-    std::map<std::pair<std::string, int>, gl::ShaderProgram> programs;
+    auto temit = Clock::now();
+    gl::SceneDrawJob job;
+    std::map<std::pair<std::string, int>, int> programs;
     std::map<std::pair<std::string, int>, std::vector<std::string>> param_names;
     for (const auto& obj : scene.objects) {
         Shading s = opts.shading.value_or(scene.shading_of(obj));
@@ -162,57 +161,42 @@ GlRenderResult render_scene_gl(const Scene& scene, const std::string& scene_name
                                                      s == Shading::Gouraud ? glsl::Shading::Gouraud
                                                      : s == Shading::Flat  ? glsl::Shading::Flat
                                                                            : glsl::Shading::Phong);
-        gl::ShaderProgram p = gl::ShaderProgram::from_source(sh.vertex, sh.fragment);
-        if (!p.ok())
-            throw std::runtime_error("internal error: the emitted GLSL of material '" + obj.material +
-                                     "' does not compile:\n" + p.log());
-        programs.emplace(key, std::move(p));
+        programs.emplace(key, static_cast<int>(job.programs.size()));
+        job.programs.push_back({obj.material, std::move(sh.vertex), std::move(sh.fragment)});
         param_names[key] = sh.param_uniforms;
     }
-    res.gl.compile_ms = ms_since(tcomp);
+    const double emit_ms = ms_since(temit);
 
     const float aspect = static_cast<float>(width) / static_cast<float>(height);
     const glm::mat4 vp = scene.camera.projection(aspect) * scene.camera.view();
     const std::vector<gl::Uniform> common = scene_uniforms(scene, vp);
-    std::vector<gl::Mesh> meshes(scene.objects.size());
-    std::vector<std::vector<gl::Uniform>> uniforms(scene.objects.size());
-    std::vector<gl::Pass> passes;
-    for (size_t o = 0; o < scene.objects.size(); ++o) {
-        const Object& obj = scene.objects[o];
+    for (const Object& obj : scene.objects) {
         Mesh mesh = build_mesh(obj, scene);
         res.stats.triangles += mesh.triangle_count();
-        meshes[o] = opts.shading.value_or(scene.shading_of(obj)) == Shading::Flat ? gl_flat_mesh(mesh)
-                                                                                  : gl_mesh(mesh);
-        auto key =
-            std::make_pair(obj.material, static_cast<int>(opts.shading.value_or(scene.shading_of(obj))));
-        uniforms[o] = common;
+        const Shading s = opts.shading.value_or(scene.shading_of(obj));
+        const auto key = std::make_pair(obj.material, static_cast<int>(s));
+        gl::ScenePass pass;
+        pass.program = programs.at(key);
+        pass.mesh = s == Shading::Flat ? gl_flat_mesh(mesh) : gl_mesh(mesh);
+        pass.uniforms = common;
         const CompiledMaterial& cm = mats.at(obj.material);
         const auto& names = param_names.at(key);
         for (size_t p = 0; p < names.size() && p < cm.params.size(); ++p)
-            uniforms[o].push_back(param_uniform(names[p], cm.params[p]));
+            pass.uniforms.push_back(param_uniform(names[p], cm.params[p]));
+        job.passes.push_back(std::move(pass));
     }
-    for (size_t o = 0; o < scene.objects.size(); ++o) {
-        auto key =
-            std::make_pair(scene.objects[o].material,
-                           static_cast<int>(opts.shading.value_or(scene.shading_of(scene.objects[o]))));
-        passes.push_back({&programs.at(key), std::span<const gl::Mesh>(&meshes[o], 1), uniforms[o], {}});
-    }
-    gl::DrawOptions d;
-    d.width = width;
-    d.height = height;
-    d.samples_per_axis = k;
-    d.cull_back = opts.cull_back;
-    d.background = scene.image.background;
-    gl::DrawResult r = gl::draw(passes, d);
-    if (!r.ok) throw std::runtime_error("OpenGL draw failed: " + r.error);
-    res.gl.first_draw_ms = r.times.render_ms;
-    res.gl.draw_ms = r.times.render_ms;
-    for (int i = 0; i < redraws; ++i) {
-        gl::DrawResult again = gl::draw(passes, d);
-        if (!again.ok) throw std::runtime_error("OpenGL draw failed: " + again.error);
-        res.gl.draw_ms = again.times.render_ms;
-        res.gl.redraw_ms.push_back(again.times.render_ms);
-    }
+    job.options.width = width;
+    job.options.height = height;
+    job.options.samples_per_axis = k;
+    job.options.cull_back = opts.cull_back;
+    job.options.background = scene.image.background;
+    job.redraws = redraws;
+    gl::SceneDrawResult r;
+    if (!gl.draw_scene(job, r, err)) throw std::runtime_error(err);
+    res.gl.compile_ms = emit_ms + r.compile_ms; // emitting the GLSL, then the driver's compile + link
+    res.gl.first_draw_ms = r.first_draw_ms;
+    res.gl.draw_ms = r.draw_ms;
+    res.gl.redraw_ms = std::move(r.redraw_ms);
     res.image.width = width;
     res.image.height = height;
     res.image.rgb = std::move(r.rgb);

@@ -2,8 +2,8 @@
 
 #include "runtime/tradeoff/canvas.h"
 
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
+#include "runtime/image/text.h"
+
 #include <cmath>
 #include <system_error>
 
@@ -29,12 +29,12 @@ std::string find_font(const std::string& wanted) {
 struct Label {
     double x, y;
     std::string text;
-    OIIO::ImageBufAlgo::TextAlignX align;
+    TextAlign align;
     int size;
 };
 
 void draw_grid(Canvas& c, const PlotLayout& l, std::vector<Label>& labels) {
-    using AX = OIIO::ImageBufAlgo::TextAlignX;
+    using AX = TextAlign;
     for (int e = l.x_lo; e <= l.x_hi; ++e) {
         for (int m = 2; m <= 9 && e < l.x_hi; ++m) {
             double x = l.px(m * std::pow(10.0, e));
@@ -75,21 +75,17 @@ void polyline(Canvas& c, const std::vector<PlotPoint>& p, double thickness, Colo
 
 bool draw_labels(Canvas& c, const std::vector<Label>& labels, const std::string& font) {
     if (font.empty() || labels.empty()) return false;
-    OIIO::ImageBuf buf(OIIO::ImageSpec(c.width(), c.height(), 3, OIIO::TypeDesc::FLOAT), c.srgb().data());
-    float colour[3] = {float(ink[0]), float(ink[1]), float(ink[2])};
+    std::vector<TextLabel> text;
     for (const Label& t : labels)
-        if (!OIIO::ImageBufAlgo::render_text(buf, int(std::lround(t.x)), int(std::lround(t.y)), t.text,
-                                             t.size, font, colour, t.align)) {
-            OIIO::geterror(); // a font OIIO cannot open: leave the rest unlabelled
-            return false;
-        }
-    return true;
+        text.push_back({int(std::lround(t.x)), int(std::lround(t.y)), t.text, t.align, t.size});
+    const float colour[3] = {float(ink[0]), float(ink[1]), float(ink[2])};
+    return draw_text(c.width(), c.height(), c.srgb().data(), text, font, colour);
 }
 
 } // namespace
 
 PlotImage render_plot(const Table& table, const std::vector<Series>& series, const PlotOptions& options) {
-    using AX = OIIO::ImageBufAlgo::TextAlignX;
+    using AX = TextAlign;
     PlotLayout l = plot_layout(table, series, options);
     Canvas c(l.width, l.height, white);
     std::vector<Label> labels;

@@ -1,10 +1,9 @@
-#include "runtime/image/compare.h"
+#include "runtime/image/oiio.h"
 
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
-#include <sstream>
 
-namespace lobe {
+namespace lobe::oiio {
 
 namespace {
 
@@ -46,15 +45,6 @@ OIIO::ImageBuf to_buf(const ImageData& img) {
 
 } // namespace
 
-std::string CompareResult::summary() const {
-    std::ostringstream s;
-    if (size_mismatch) return "FAIL: image sizes differ";
-    s << (pass ? "PASS" : "FAIL") << ": max error " << max_error << " at (" << max_x << ", " << max_y
-      << ") channel " << max_channel << ", mean " << mean_error << ", " << fail_count << " of " << pixels
-      << " pixels over threshold";
-    return s.str();
-}
-
 CompareResult compare_images(const ImageData& a, const ImageData& b, const CompareThresholds& t) {
     return compare_bufs(to_buf(a), to_buf(b), t);
 }
@@ -70,4 +60,4 @@ CompareResult compare_image_files(const std::filesystem::path& a, const std::fil
     return compare_bufs(ba, bb, t);
 }
 
-} // namespace lobe
+} // namespace lobe::oiio

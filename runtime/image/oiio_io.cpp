@@ -1,40 +1,23 @@
-#include "runtime/image/image_io.h"
+#include "runtime/image/oiio.h"
 
+#include "runtime/image/image_path.h"
 #include "runtime/image/srgb.h"
 #include "runtime/io/atomic_write.h"
 
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
-#include <algorithm>
 #include <atomic>
-#include <cctype>
 #include <cerrno>
 #include <cstring>
 #include <fcntl.h>
 #include <system_error>
 #include <unistd.h>
 
-namespace lobe {
+namespace lobe::oiio {
 
 namespace fs = std::filesystem;
 
 namespace {
-
-enum class Encoding { Srgb8, Float };
-
-std::string lower_extension(const fs::path& p) {
-    std::string e = p.extension().string();
-    std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-    return e;
-}
-
-Encoding encoding_for(const fs::path& path) {
-    std::string e = lower_extension(path);
-    if (e == ".png" || e == ".jpg" || e == ".jpeg" || e == ".tif" || e == ".tiff") return Encoding::Srgb8;
-    if (e == ".exr" || e == ".hdr") return Encoding::Float;
-    throw ImageError(path.string() + ": cannot write: unknown image extension '" + e +
-                     "' (expected .png, .jpg, .jpeg, .tif, .tiff, .exr or .hdr)");
-}
 
 // Encodes the image with OIIO into `file`, or into memory when `memory` is given (a proxy).
 void encode_with_oiio(const fs::path& file, const fs::path& shown, int width, int height, Encoding enc,
@@ -99,18 +82,8 @@ void write_through_file(const fs::path& path, int width, int height, Encoding en
 
 } // namespace
 
-void check_output_path(const fs::path& path) {
-    encoding_for(path);
-    fs::path dir = path.has_parent_path() ? path.parent_path() : fs::path(".");
-    std::error_code ec;
-    if (!fs::is_directory(dir, ec))
-        throw ImageError(path.string() + ": cannot write: no folder '" + dir.string() + "'");
-}
-
 void write_image(const fs::path& path, int width, int height, const float* rgb_linear) {
     Encoding enc = encoding_for(path);
-    if (width <= 0 || height <= 0 || !rgb_linear)
-        throw ImageError(path.string() + ": cannot write: empty image");
     const std::string ext = lower_extension(path);
     if (ext == ".tif" || ext == ".tiff") return write_through_file(path, width, height, enc, rgb_linear);
     // the other formats are encoded in memory, so the encoder never meets a full disk (PNG's
@@ -120,12 +93,6 @@ void write_image(const fs::path& path, int width, int height, const float* rgb_l
     encode_with_oiio(path, path, width, height, enc, rgb_linear, &memory);
     std::string error;
     if (!write_bytes_atomic(path.string(), memory.buffer(), &error)) throw ImageError(error);
-}
-
-void write_image(const fs::path& path, const ImageData& image) {
-    if (image.rgb.size() != size_t(image.width) * size_t(image.height) * 3)
-        throw ImageError(path.string() + ": cannot write: pixel count does not match the size");
-    write_image(path, image.width, image.height, image.rgb.data());
 }
 
 ImageData read_image(const fs::path& path) {
@@ -150,4 +117,4 @@ ImageData read_image(const fs::path& path) {
     return img;
 }
 
-} // namespace lobe
+} // namespace lobe::oiio

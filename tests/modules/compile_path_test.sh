@@ -1,0 +1,29 @@
+# check, ir, params, passes and compile (with validation and SPIR-V) work without the modules and
+# never load OpenImageIO or EGL/GL (LD_DEBUG=libs lists every library the loader opens).
+. "$(dirname "$0")/common.sh"
+mkdir "$TMP/empty"
+export LOBE_MODULE_DIR="$TMP/empty"
+MAT="$SRC/examples/materials/plastic.lobe"
+SCENE="$SRC/examples/scenes/materials.json"
+n=0
+while read -r args; do
+    n=$((n + 1))
+    LD_DEBUG=libs LD_DEBUG_OUTPUT="$TMP/ld.$n" "$LOBE" $args >"$TMP/out" 2>"$TMP/err"
+    status=$?
+    expect_status 0 $status "lobe $args"
+    [ $status = 0 ] || cat "$TMP/err"
+    if grep -h 'calling init:' "$TMP"/ld.$n.* | grep -E 'OpenImageIO|libEGL|libGL|libOpenGL|lobe_image_io|lobe_gl_backend'; then
+        fail "lobe $args loaded the libraries above"
+    fi
+    grep -q 'calling init:.*libstdc' "$TMP"/ld.$n.* || fail "lobe $args: LD_DEBUG=libs showed no library (check the test)"
+done <<LIST
+check $SRC/stdlib/blinn_phong.lobe $MAT
+ir $MAT -O2
+params $MAT
+passes
+compile $MAT --target glsl450 -o $TMP/lib.glsl
+compile $MAT --target glsl450 --emit program --scene $SCENE -o $TMP/prog --spirv $TMP/prog.spv
+LIST
+[ -s "$TMP/prog.frag" ] && [ -s "$TMP/prog.frag.spv" -o -s "$TMP/prog.spv" -o -n "$(ls "$TMP"/prog*.spv 2>/dev/null)" ] ||
+    fail "compile wrote no program or SPIR-V: $(ls "$TMP")"
+finish

@@ -1,0 +1,47 @@
+# A command that needs a missing module says which, exits non-zero and writes nothing.
+. "$(dirname "$0")/common.sh"
+SCENE="$SRC/tests/golden/specialize/one_directional.json"
+mkdir "$TMP/empty" "$TMP/image_only"
+cp "$(dirname "$LOBE")/liblobe_image_io.so" "$TMP/image_only/"
+# expect_error WHAT DIR MODULE_FILE OUTPUT -- ARGS...: run lobe with LOBE_MODULE_DIR=DIR
+expect_error() {
+    what=$1 dir=$2 module=$3 out=$4
+    shift 5
+    LOBE_MODULE_DIR="$dir" "$LOBE" "$@" >"$TMP/stdout" 2>"$TMP/stderr"
+    status=$?
+    [ $status != 0 ] || fail "$what: exit status 0 without $module"
+    grep -q "^lobe: error: cannot load the .* module $dir/$module: no such file" "$TMP/stderr" ||
+        fail "$what: no error naming $dir/$module; stderr: $(cat "$TMP/stderr")"
+    [ ! -e "$out" ] || fail "$what: wrote $out"
+    [ -d "$(dirname "$out")" ] && ls -A "$(dirname "$out")" | grep -q '\.tmp-' && fail "$what: left a temporary file"
+}
+expect_error "render" "$TMP/empty" liblobe_image_io.so "$TMP/a.png" -- render "$SCENE" -o "$TMP/a.png"
+# --backend gl needs both; the image module is checked first
+expect_error "render --backend gl" "$TMP/empty" liblobe_image_io.so "$TMP/b.png" -- render "$SCENE" -o "$TMP/b.png" --backend gl
+expect_error "render --backend gl" "$TMP/image_only" liblobe_gl_backend.so "$TMP/b.png" -- \
+    render "$SCENE" -o "$TMP/b.png" --backend gl
+expect_error "tradeoff" "$TMP/empty" liblobe_image_io.so "$TMP/t/tradeoff.png" -- \
+    tradeoff "$SCENE" -o "$TMP/t" --knob spp=1 --runs 1
+# a module file that is not a shared library: the loader's reason, after the render, and no image
+mkdir "$TMP/junk"
+echo junk >"$TMP/junk/liblobe_image_io.so"
+LOBE_MODULE_DIR="$TMP/junk" "$LOBE" render "$SCENE" -o "$TMP/j.png" 2>"$TMP/stderr"
+status=$?
+[ $status != 0 ] || fail "junk module: exit status 0"
+grep -q "^lobe: error: cannot load the image I/O (OpenImageIO) module $TMP/junk/liblobe_image_io.so: .*file too short" "$TMP/stderr" ||
+    fail "junk module: $(cat "$TMP/stderr")"
+[ ! -e "$TMP/j.png" ] || fail "junk module: wrote j.png"
+# the executable copied alone into a folder: the modules are looked for beside it
+mkdir "$TMP/alone"
+cp "$LOBE" "$TMP/alone/lobe"
+"$TMP/alone/lobe" render "$SCENE" -o "$TMP/c.png" 2>"$TMP/stderr"
+status=$?
+[ $status != 0 ] || fail "lone executable: exit status 0"
+grep -q "^lobe: error: cannot load the image I/O (OpenImageIO) module $TMP/alone/liblobe_image_io.so" "$TMP/stderr" ||
+    fail "lone executable: $(cat "$TMP/stderr")"
+[ ! -e "$TMP/c.png" ] || fail "lone executable wrote c.png"
+"$TMP/alone/lobe" check "$SRC/stdlib/blinn_phong.lobe" || fail "lone executable: check failed"
+# with the modules: the same commands work
+"$LOBE" render "$SCENE" -o "$TMP/d.png" -q || fail "render with the module"
+[ -s "$TMP/d.png" ] || fail "render with the module wrote no d.png"
+finish
