@@ -48,10 +48,14 @@ demo: build
 test: build
 	@cd $(BUILD) && MESA_SHADER_CACHE_DISABLE=true ctest --output-on-failure -j $(JOBS)
 
+# STARTUP_BASELINE=path/to/an/older/lobe: bench_startup also times it, alternating, and prints ratios.
+STARTUP_BASELINE ?=
 bench: build
 	@MESA_SHADER_CACHE_DISABLE=true $(BUILD)/bench/bench_interp_vs_cpp --runs 7
 	@$(BUILD)/bench/bench_specialize --runs 21
 	@$(BUILD)/bench/bench_cpu_vs_gl --runs 7
+	@$(BUILD)/bench/bench_startup --lobe $(LOBE) --runs 21 --source . \
+	  $(if $(STARTUP_BASELINE),--baseline $(STARTUP_BASELINE))
 
 # docs/accuracy.md from a real run of `lobe tradeoff` over the example scenes (a few minutes).
 accuracy: build

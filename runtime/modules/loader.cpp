@@ -35,8 +35,10 @@ void* load_entry(const char* file, const char* entry, const char* purpose) {
     check_present(file, purpose);
     const fs::path path = module_dir() / file;
     // RTLD_LOCAL: the module's libraries (OpenImageIO's 260 dependencies) stay out of lobe's symbol
-    // scope; RTLD_NOW: an unresolvable symbol fails here, with a message, not at the first call.
-    void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+    // scope. RTLD_LAZY, as the executable's own libraries were bound: RTLD_NOW binds every function
+    // of those 260 libraries up front and cost 2-4 % more CPU on a small render (docs/performance.md);
+    // the modules are linked with --no-undefined against the same libraries.
+    void* handle = dlopen(path.c_str(), RTLD_LAZY | RTLD_LOCAL);
     if (!handle) {
         const char* why = dlerror();
         throw ModuleError("cannot load " + describe(file, purpose) + ": " + (why ? why : "dlopen failed"));

@@ -23,7 +23,7 @@ class ModuleError : public std::runtime_error {
 // else the folder of the running executable (/proc/self/exe).
 std::filesystem::path module_dir();
 
-// dlopen(module_dir() / file, RTLD_NOW | RTLD_LOCAL) and the address of `entry` in it. Throws
+// dlopen(module_dir() / file, RTLD_LAZY | RTLD_LOCAL) and the address of `entry` in it. Throws
 // ModuleError naming the module, `purpose` (what lobe needs it for) and the loader's reason.
 void* load_entry(const char* file, const char* entry, const char* purpose);
 

@@ -24,6 +24,7 @@ passes
 compile $MAT --target glsl450 -o $TMP/lib.glsl
 compile $MAT --target glsl450 --emit program --scene $SCENE -o $TMP/prog --spirv $TMP/prog.spv
 LIST
-[ -s "$TMP/prog.frag" ] && [ -s "$TMP/prog.frag.spv" -o -s "$TMP/prog.spv" -o -n "$(ls "$TMP"/prog*.spv 2>/dev/null)" ] ||
-    fail "compile wrote no program or SPIR-V: $(ls "$TMP")"
+for f in lib.glsl prog.vert prog.frag prog.vert.spv prog.frag.spv; do
+    [ -s "$TMP/$f" ] || fail "compile wrote no $f"
+done
 finish
