@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "runtime/cli/commands.h"
+#include "runtime/gl/backend.h"
 #include "runtime/testgen/bundle.h"
 #include "runtime/testgen/harness.h"
 
@@ -35,8 +36,14 @@ int run_testgen(const TestgenArgs& a) {
         testgen::CheckOptions o;
         o.targets = a.targets;
         o.strict = a.strict;
-        std::string error;
-        const int rc = testgen::check_bundle(a.check, o, std::cout, &error);
+        std::string error, output;
+        int rc = 1;
+        try { // through the GL module (runtime/gl/backend.h), loaded here
+            if (!gl::backend().check_bundle(a.check, o, rc, output, error)) rc = 1;
+        } catch (const std::runtime_error& e) { // the module cannot be loaded
+            error = e.what();
+        }
+        std::cout << output;
         if (!error.empty()) std::cerr << "lobe: error: " << error << "\n";
         return rc == 2 ? kExitUsage : rc ? kExitErrors : kExitOk;
     }

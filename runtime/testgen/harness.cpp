@@ -71,11 +71,4 @@ std::vector<gl::Uniform> harness_uniforms(const Harness& h, const Module& m, std
     return u;
 }
 
-gl::Mesh harness_mesh() {
-    gl::Mesh mesh;
-    mesh.attributes = {-1, -1, 0, 3, -1, 0, -1, 3, 0};
-    mesh.layout = {{0, 3, 0}};
-    return mesh;
-}
-
 } // namespace lobe::testgen

@@ -35,6 +35,11 @@ Harness make_harness(const glsl::LibraryShader& lib, glsl::Target target, int po
 std::vector<gl::Uniform> harness_uniforms(const Harness& h, const Module& m, std::span<const Point> pts);
 
 // The one triangle (attribute 0: 3 floats) that covers the viewport.
-gl::Mesh harness_mesh();
+inline gl::Mesh harness_mesh() { // (inline: the bundle checker in the GL module links no lang/ code)
+    gl::Mesh mesh;
+    mesh.attributes = {-1, -1, 0, 3, -1, 0, -1, 3, 0};
+    mesh.layout = {{0, 3, 0}};
+    return mesh;
+}
 
 } // namespace lobe::testgen
