@@ -118,7 +118,8 @@ std::string all_text(const NumericsCheck& c) {
 
 TEST(NumericsMaterials, TheWholeStdlibIsProven) {
     for (const char* name :
-         {"lambert", "phong", "phong_normalized", "phong_classic", "blinn_phong", "blinn_phong_exact"}) {
+         {"lambert", "phong", "phong_normalized", "phong_classic", "blinn_phong", "blinn_phong_exact", "ggx",
+          "ggx_anisotropic", "cook_torrance", "oren_nayar", "ashikhmin_shirley", "disney"}) {
         const NumericsCheck c = check(name);
         EXPECT_TRUE(c.proven) << name << "\n" << all_text(c);
         EXPECT_TRUE(c.output.finite() && !c.output.may_neg()) << name;

@@ -181,7 +181,8 @@ std::string test_scene(const std::string& material, const std::string& params = 
 
 TEST(CpuVsGl, EveryStdlibMaterialAtEveryRate) {
     for (const char* m :
-         {"lambert", "phong", "phong_normalized", "blinn_phong", "blinn_phong_exact", "phong_classic"})
+         {"lambert", "phong", "phong_normalized", "blinn_phong", "blinn_phong_exact", "phong_classic", "ggx",
+          "ggx_anisotropic", "cook_torrance", "oren_nayar", "ashikhmin_shirley", "disney"})
         for (const char* rate : {"phong", "gouraud", "flat"}) {
             SCOPED_TRACE(std::string(m) + " " + rate);
             Scene s = parse_scene(test_scene(m, "{}", rate), LOBE_SOURCE_DIR, "t.json");

@@ -1,0 +1,399 @@
+// The microfacet stdlib (stdlib/microfacet.lobe, stdlib/disney.lobe and the materials built on them)
+// against analytic oracles, evaluated by the reference evaluator in the double policy, so that what is
+// measured is the formula and the quadrature, not float rounding (the literals are float-rounded in
+// every policy: a relative 6e-8 that no tolerance here comes near):
+//   - every NDF is normalized: ∫ D(h) (N·h) dω_h = 1, isotropic and anisotropic, several widths;
+//   - Smith G1 with its own D passes the "weak white furnace" (Heitz 2014 eq. 18):
+//     G1(ω) ∫ D(h) max(ω·h, 0) dω_h = N·ω, and G1, G2 match their closed forms;
+//   - exact Fresnel: ((η − 1)/(η + 1))² at normal incidence (= Schlick's f0), 1 at grazing;
+//   - every new BRDF is reciprocal, f(L, V) = f(V, L), at 128 random pairs in random frames;
+//   - white furnace: directional albedo ≤ 1 (+ quadrature tolerance) for every energy-conserving model,
+//     = ρ for Oren-Nayar at σ = 0, and the quadrature itself is checked against the exact albedos of
+//     shared/oracles/albedo_tables.txt (normalized Phong and exactly normalized Blinn-Phong lobes).
+//
+// Quadrature over directions (h or L) uses s = ln tan θ: the midpoint rule in s and in φ. The
+// integrands are smooth and decay exponentially in |s| at both ends, so the rule converges
+// geometrically; each tolerance below is at least 10 times the difference between the grid used and
+// one twice as fine (QuadratureConverges measures it).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <random>
+#include <string>
+
+#include "lang/ir/eval.h"
+#include "tests/lang/test_util.h"
+
+namespace lobe {
+namespace {
+
+struct Vec {
+    double x, y, z;
+};
+Vec operator+(Vec a, Vec b) {
+    return {a.x + b.x, a.y + b.y, a.z + b.z};
+}
+Vec operator*(double s, Vec a) {
+    return {s * a.x, s * a.y, s * a.z};
+}
+double dot(Vec a, Vec b) {
+    return a.x * b.x + a.y * b.y + a.z * b.z;
+}
+Vec cross(Vec a, Vec b) {
+    return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+Vec unit(Vec a) {
+    return (1 / std::sqrt(dot(a, a))) * a;
+}
+Constant konst(Vec a) {
+    return Constant{Type::Vec3, {a.x, a.y, a.z, 0}};
+}
+Constant rgb(double v) {
+    return Constant::splat(Type::Vec3, v);
+}
+
+// An orthonormal shading frame; directions are given in it by (sin θ cos φ, sin θ sin φ, cos θ).
+struct Frame {
+    Vec T{1, 0, 0}, B{0, 1, 0}, N{0, 0, 1};
+    Vec dir(double theta, double phi) const {
+        return (std::sin(theta) * std::cos(phi)) * T + (std::sin(theta) * std::sin(phi)) * B +
+               std::cos(theta) * N;
+    }
+};
+
+// Probes: one brdf-form material per library function, returning its value in every channel.
+// `L` carries the function's vector argument (h or ω); N, T, B are the globals.
+const char* kProbes = R"(
+material p_ggx_d { param float a = 0.5; color brdf(vec3 L, vec3 V, vec3 N) { return color(ggx_d(dot(N, L), a)); } }
+material p_beckmann_d { param float a = 0.5; color brdf(vec3 L, vec3 V, vec3 N) { return color(beckmann_d(dot(N, L), a)); } }
+material p_gtr1_d { param float a = 0.5; color brdf(vec3 L, vec3 V, vec3 N) { return color(gtr1_d(dot(N, L), a)); } }
+material p_ggx_d_aniso {
+    param float ax = 0.5; param float ay = 0.5;
+    color brdf(vec3 L, vec3 V, vec3 N) { return color(ggx_d_aniso(L, N, T, B, ax, ay)); }
+}
+material p_beckmann_d_aniso {
+    param float ax = 0.5; param float ay = 0.5;
+    color brdf(vec3 L, vec3 V, vec3 N) { return color(beckmann_d_aniso(L, N, T, B, ax, ay)); }
+}
+material p_ggx_g1 { param float a = 0.5; color brdf(vec3 L, vec3 V, vec3 N) { return color(ggx_smith_g1(dot(N, L), a)); } }
+material p_beckmann_g1 { param float a = 0.5; color brdf(vec3 L, vec3 V, vec3 N) { return color(beckmann_smith_g1(dot(N, L), a)); } }
+material p_ggx_g1_aniso {
+    param float ax = 0.5; param float ay = 0.5;
+    color brdf(vec3 L, vec3 V, vec3 N) { return color(ggx_smith_g1_aniso(L, N, T, B, ax, ay)); }
+}
+material p_beckmann_g1_aniso {
+    param float ax = 0.5; param float ay = 0.5;
+    color brdf(vec3 L, vec3 V, vec3 N) { return color(beckmann_smith_g1_aniso(L, N, T, B, ax, ay)); }
+}
+material p_ggx_g2 {
+    param float a = 0.5;
+    color brdf(vec3 L, vec3 V, vec3 N) {
+        float nl = dot(N, L);
+        float nv = dot(N, V);
+        float g1l = ggx_smith_g1(nl, a);
+        float g1v = ggx_smith_g1(nv, a);
+        // separable, correlated from the G1s, and the visibility form times 4 N·L N·V
+        return color(smith_g2_separable(g1l, g1v), smith_g2_correlated(g1l, g1v),
+                     ggx_visibility_correlated(nl, nv, a) * 4.0 * nl * nv);
+    }
+}
+material p_fresnel {
+    param float eta = 1.5;
+    color brdf(vec3 L, vec3 V, vec3 N) {
+        float c = dot(N, L);
+        return color(fresnel_dielectric(c, eta), schlick_fresnel(c, f0_from_ior(eta)), 0.0);
+    }
+}
+)";
+
+class Probes {
+  public:
+    Probes() : comp_(test::compile_ok(kProbes)) {}
+
+    // The material's brdf(L, V, N) in the double policy (the red channel unless asked otherwise).
+    Constant eval(const std::string& material, const std::map<std::string, Constant>& params, Vec L, Vec V,
+                  const Frame& f = {}) {
+        Module& m = module(material);
+        EvalInputs in;
+        for (const IrParam& p : m.params) {
+            auto it = params.find(p.name);
+            in.params.push_back(it == params.end() ? p.def : it->second);
+        }
+        for (const auto& [name, v] : params) {
+            bool found = false;
+            for (const IrParam& p : m.params) found = found || p.name == name;
+            EXPECT_TRUE(found) << material << " has no parameter " << name;
+        }
+        auto g = [](GlobalId id) { return static_cast<size_t>(id); };
+        in.globals[g(GlobalId::N)] = in.globals[g(GlobalId::Ng)] = konst(f.N);
+        in.globals[g(GlobalId::V)] = konst(V);
+        in.globals[g(GlobalId::T)] = konst(f.T);
+        in.globals[g(GlobalId::B)] = konst(f.B);
+        in.args = {konst(L), konst(V), konst(f.N)};
+        const EvalResult r = evaluate(m, in, MathPolicy::Double);
+        EXPECT_TRUE(r.ok) << material << ": " << r.error;
+        return r.value;
+    }
+    double value(const std::string& material, const std::map<std::string, Constant>& params, Vec L, Vec V,
+                 const Frame& f = {}) {
+        return eval(material, params, L, V, f).v[0];
+    }
+
+  private:
+    Module& module(const std::string& name) {
+        auto it = modules_.find(name);
+        if (it != modules_.end()) return it->second;
+        const MaterialDecl* d = comp_->find_material(name);
+        EXPECT_NE(d, nullptr) << name;
+        Module m = comp_->lower(*d);
+        m.math = MathPolicy::Double;
+        return modules_.emplace(name, std::move(m)).first->second;
+    }
+    std::unique_ptr<Compilation> comp_;
+    std::map<std::string, Module> modules_;
+};
+
+Probes& probes() {
+    static Probes p;
+    return p;
+}
+
+using Params = std::map<std::string, Constant>;
+Params P(std::initializer_list<std::pair<const std::string, double>> l) {
+    Params out;
+    for (const auto& [k, v] : l) out[k] = Constant::f(v);
+    return out;
+}
+
+// ∫ g(ω) dω over the hemisphere around f.N by the midpoint rule in s = ln tan θ ∈ [ln(lo), ln(hi)] and
+// φ ∈ [0, 2π): dω = sin θ dθ dφ, dθ = sin θ cos θ ds.
+template <class G>
+double hemisphere(G g, double lo, double hi, int ns, int nphi, const Frame& f = {}) {
+    const double s0 = std::log(lo), ds = (std::log(hi) - s0) / ns, dphi = 2 * M_PI / nphi;
+    double sum = 0;
+    for (int i = 0; i < ns; ++i) {
+        const double theta = std::atan(std::exp(s0 + (i + 0.5) * ds));
+        const double w = std::sin(theta) * std::sin(theta) * std::cos(theta) * ds * dphi;
+        for (int j = 0; j < nphi; ++j) sum += w * g(f.dir(theta, (j + 0.5) * dphi));
+    }
+    return sum;
+}
+
+// ∫ D(h) (N·h) dω_h for an NDF probe, over tan θ from 1e-5 α_min to 1e5 / α_min: the tails beyond
+// hold less than 1e-9 of the integral for GGX (D ~ tan⁻⁴), less for Beckmann and GTR1's c² tail.
+double ndf_integral(const std::string& probe, const Params& params, double amin, int ns, int nphi) {
+    return hemisphere([&](Vec h) { return probes().value(probe, params, h, {0, 0, 1}) * h.z; }, 1e-5 * amin,
+                      1e5 / amin, ns, nphi);
+}
+
+TEST(Microfacet, IsotropicNdfsAreNormalized) {
+    for (double a : {0.05, 0.2, 0.5, 1.0}) {
+        EXPECT_NEAR(ndf_integral("p_ggx_d", P({{"a", a}}), a, 800, 1), 1.0, 1e-6) << "GGX α = " << a;
+        EXPECT_NEAR(ndf_integral("p_beckmann_d", P({{"a", a}}), a, 800, 1), 1.0, 1e-6) << "Beckmann α = " << a;
+    }
+    for (double a : {0.001, 0.01, 0.1, 0.5}) // GTR1, Disney's clearcoat: α in (0, 1)
+        EXPECT_NEAR(ndf_integral("p_gtr1_d", P({{"a", a}}), a, 800, 1), 1.0, 1e-6) << "GTR1 α = " << a;
+}
+
+TEST(Microfacet, AnisotropicNdfsAreNormalized) {
+    for (auto [ax, ay] : {std::pair{0.1, 0.5}, {0.5, 0.1}, {0.3, 0.3}, {1.0, 0.05}}) {
+        const Params p = P({{"ax", ax}, {"ay", ay}});
+        const double amin = std::min(ax, ay);
+        EXPECT_NEAR(ndf_integral("p_ggx_d_aniso", p, amin, 600, 64), 1.0, 1e-5) << ax << " " << ay;
+        EXPECT_NEAR(ndf_integral("p_beckmann_d_aniso", p, amin, 600, 64), 1.0, 1e-5) << ax << " " << ay;
+    }
+}
+
+TEST(Microfacet, AnisotropicFormsReduceToTheIsotropicOnes) {
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> u(0, 1);
+    for (int k = 0; k < 50; ++k) {
+        const double a = 0.02 + u(rng), theta = u(rng) * 1.5, phi = u(rng) * 6.28;
+        const Vec w = Frame{}.dir(theta, phi);
+        const Params iso = P({{"a", a}}), aniso = P({{"ax", a}, {"ay", a}});
+        auto rel = [](double x, double y) { return std::fabs(x - y) / std::max(std::fabs(y), 1e-300); };
+        EXPECT_LT(rel(probes().value("p_ggx_d_aniso", aniso, w, w), probes().value("p_ggx_d", iso, w, w)), 1e-9);
+        EXPECT_LT(rel(probes().value("p_beckmann_d_aniso", aniso, w, w), probes().value("p_beckmann_d", iso, w, w)),
+                  1e-9);
+        EXPECT_LT(rel(probes().value("p_ggx_g1_aniso", aniso, w, w), probes().value("p_ggx_g1", iso, w, w)), 1e-9);
+        EXPECT_LT(rel(probes().value("p_beckmann_g1_aniso", aniso, w, w), probes().value("p_beckmann_g1", iso, w, w)),
+                  1e-9);
+    }
+}
+
+// Smith's Λ in closed form (Heitz 2014 eqs. 72, 86), a = 1 / (α tan θ).
+double lambda_ggx(double c, double alpha) {
+    const double t2 = (1 - c * c) / (c * c);
+    return (-1 + std::sqrt(1 + alpha * alpha * t2)) / 2;
+}
+double lambda_beckmann(double c, double alpha) {
+    const double a = c / (alpha * std::sqrt(1 - c * c));
+    return (std::erf(a) - 1) / 2 + std::exp(-a * a) / (2 * a * std::sqrt(M_PI));
+}
+
+TEST(Microfacet, SmithG1MatchesLambda) {
+    for (double alpha : {0.05, 0.3, 1.0})
+        for (double theta : {0.0, 0.3, 0.8, 1.2, 1.5, 1.5707}) {
+            const Vec w = Frame{}.dir(theta, 0.4);
+            const double c = std::cos(theta);
+            const double ggx = theta == 0 ? 1 : 1 / (1 + lambda_ggx(c, alpha));
+            const double beck = theta == 0 ? 1 : 1 / (1 + lambda_beckmann(c, alpha));
+            EXPECT_NEAR(probes().value("p_ggx_g1", P({{"a", alpha}}), w, w), ggx, 1e-12) << alpha << " " << theta;
+            // Walter et al.'s rational approximation of the erf form: within 0.35 % (their claim)
+            EXPECT_NEAR(probes().value("p_beckmann_g1", P({{"a", alpha}}), w, w), beck, 3.5e-3 * beck + 1e-9)
+                << alpha << " " << theta;
+        }
+}
+
+TEST(Microfacet, SmithG2FormsMatchTheirDefinitions) {
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> u(0, 1);
+    for (int k = 0; k < 100; ++k) {
+        const double alpha = 0.01 + u(rng), tl = 0.01 + 1.55 * u(rng), tv = 0.01 + 1.55 * u(rng);
+        const Vec L = Frame{}.dir(tl, 6.28 * u(rng)), V = Frame{}.dir(tv, 6.28 * u(rng));
+        const Constant g = probes().eval("p_ggx_g2", P({{"a", alpha}}), L, V);
+        const double ll = lambda_ggx(L.z, alpha), lv = lambda_ggx(V.z, alpha);
+        EXPECT_NEAR(g.v[0], 1 / ((1 + ll) * (1 + lv)), 1e-12);
+        EXPECT_NEAR(g.v[1], 1 / (1 + ll + lv), 1e-12);
+        EXPECT_NEAR(g.v[2], 1 / (1 + ll + lv), 1e-12);
+        EXPECT_GE(g.v[1], g.v[0] - 1e-15); // correlated ≥ separable
+    }
+}
+
+// The weak white furnace (Heitz 2014 eq. 18): the visible projected area of the microfacets,
+// G1(ω) ∫ D(h) max(ω·h, 0) dω_h, equals the projected area of the macrosurface, N·ω.
+TEST(Microfacet, SmithG1PassesTheWeakWhiteFurnace) {
+    for (double alpha : {0.1, 0.5, 1.0})
+        for (double theta : {0.0, 0.7, 1.3}) {
+            const Vec w = Frame{}.dir(theta, 0.0);
+            for (auto [d, g1, tol] : {std::tuple{"p_ggx_d", "p_ggx_g1", 1e-5}, {"p_beckmann_d", "p_beckmann_g1", 4e-3}}) {
+                const Params p = P({{"a", alpha}});
+                const double proj = hemisphere(
+                    [&](Vec h) { return probes().value(d, p, h, w) * std::max(dot(w, h), 0.0); }, 1e-5 * alpha,
+                    1e5 / alpha, 400, 48);
+                const double G1 = probes().value(g1, p, w, w);
+                EXPECT_NEAR(G1 * proj, std::cos(theta), tol * std::cos(theta) + 1e-6) << d << " α " << alpha << " θ " << theta;
+            }
+        }
+}
+
+TEST(Microfacet, ExactFresnelAtNormalAndGrazingIncidence) {
+    for (double eta : {1.2, 1.5, 2.4}) {
+        const double f0 = std::pow((eta - 1) / (eta + 1), 2);
+        const Params p = P({{"eta", eta}});
+        const Constant normal = probes().eval("p_fresnel", p, {0, 0, 1}, {0, 0, 1});
+        EXPECT_NEAR(normal.v[0], f0, 1e-7) << eta; // the float-rounded literal η
+        EXPECT_NEAR(normal.v[1], normal.v[0], 1e-12) << eta; // Schlick with f0_from_ior agrees there
+        EXPECT_NEAR(probes().value("p_fresnel", p, {1, 0, 0}, {0, 0, 1}), 1.0, 1e-12) << eta;
+        // and in between, Schlick is an approximation of it: within 0.02 for these η (Schlick 1994)
+        for (double theta : {0.3, 0.8, 1.2, 1.5}) {
+            const Constant c = probes().eval("p_fresnel", p, Frame{}.dir(theta, 0), {0, 0, 1});
+            EXPECT_NEAR(c.v[0], c.v[1], 0.02) << eta << " " << theta;
+            // the textbook closed form (Walter et al. 2007 eq. 22)
+            const double ci = std::cos(theta), g = std::sqrt(eta * eta - 1 + ci * ci);
+            const double walter = 0.5 * std::pow((g - ci) / (g + ci), 2) *
+                                  (1 + std::pow((ci * (g + ci) - 1) / (ci * (g - ci) + 1), 2));
+            EXPECT_NEAR(c.v[0], walter, 1e-7) << eta << " " << theta;
+        }
+    }
+    // total internal reflection from inside glass (η = 1/1.5) beyond the critical angle asin(1/1.5)
+    EXPECT_EQ(probes().value("p_fresnel", P({{"eta", 1 / 1.5}}), Frame{}.dir(0.8, 0), {0, 0, 1}), 1.0);
+}
+
+// ---- whole BRDFs: the stdlib materials ----
+
+struct Brdf {
+    std::string material;
+    Params params;
+    std::string what; // for messages
+};
+
+std::vector<Brdf> brdfs() {
+    Params ggx = {{"kd", rgb(0.3)}, {"ks", rgb(0.7)}, {"alpha", Constant::f(0.3)}};
+    Params aniso = {{"kd", rgb(0.2)}, {"ks", rgb(0.8)}, {"alpha_t", Constant::f(0.5)}, {"alpha_b", Constant::f(0.1)}};
+    Params ct = {{"kd", rgb(0.3)}, {"ks", rgb(1)}, {"m", Constant::f(0.3)}, {"ior", Constant::f(1.5)}};
+    Params on = {{"rho", rgb(0.9)}, {"sigma", Constant::f(0.8)}};
+    Params as = {{"rd", rgb(0.5)}, {"rs", rgb(0.3)}, {"n_u", Constant::f(300)}, {"n_v", Constant::f(30)}};
+    Params disney = {{"base_color", rgb(0.6)}, {"metallic", Constant::f(0.3)}, {"roughness", Constant::f(0.4)},
+                     {"specular_tint", Constant::f(0.5)}, {"sheen", Constant::f(0.7)},
+                     {"clearcoat", Constant::f(0.8)}, {"clearcoat_gloss", Constant::f(0.3)}};
+    return {{"ggx", ggx, "ggx"},
+            {"ggx_anisotropic", aniso, "ggx_anisotropic"},
+            {"cook_torrance", ct, "cook_torrance"},
+            {"oren_nayar", on, "oren_nayar"},
+            {"ashikhmin_shirley", as, "ashikhmin_shirley"},
+            {"disney", disney, "disney"}};
+}
+
+TEST(Microfacet, EveryBrdfIsReciprocal) {
+    std::mt19937 rng(3);
+    std::normal_distribution<double> n(0, 1);
+    auto random_unit = [&] { return unit({n(rng), n(rng), n(rng)}); };
+    for (const Brdf& b : brdfs()) {
+        int nonzero = 0;
+        for (int k = 0; k < 128; ++k) {
+            Frame f; // a random orthonormal frame: anisotropic models see T and B
+            f.N = random_unit();
+            f.T = unit(cross(f.N, random_unit()));
+            f.B = cross(f.N, f.T);
+            Vec L = random_unit(), V = random_unit();
+            if (dot(L, f.N) < 0) L = -1 * L;
+            if (dot(V, f.N) < 0) V = -1 * V;
+            const Constant a = probes().eval(b.material, b.params, L, V, f);
+            const Constant r = probes().eval(b.material, b.params, V, L, f);
+            for (int c = 0; c < 3; ++c)
+                EXPECT_NEAR(a.v[c], r.v[c], 1e-10 * std::fabs(a.v[c]) + 1e-14) << b.what << " pair " << k;
+            nonzero += a.v[0] > 0;
+        }
+        EXPECT_GT(nonzero, 100) << b.what; // the pairs do reach the lobes
+    }
+}
+
+// Directional albedo a(V) = ∫ f(L, V) (N·L) dω_L, integrated over the half vector h around N
+// (L = 2 (V·h) h − V, dω_L = 4 (V·h) dω_h), which follows the microfacet lobes at every width.
+double albedo(const std::string& material, const Params& params, double theta_v, int ns = 240, int nphi = 96,
+              double lo = 1e-4) {
+    const Vec V = Frame{}.dir(theta_v, 0);
+    return hemisphere(
+        [&](Vec h) {
+            const double vh = dot(V, h);
+            if (vh <= 0) return 0.0;
+            const Vec L = (2 * vh) * h + (-1 * V);
+            if (L.z <= 0) return 0.0;
+            return probes().value(material, params, L, V) * L.z * 4 * vh;
+        },
+        lo, 1e4, ns, nphi);
+}
+
+// The quadrature against exact albedos: Lambert (ρ), and shared/oracles/albedo_tables.txt's
+// normalized Phong and exactly normalized Blinn-Phong lobes (kd = 0, ks = 1).
+TEST(Microfacet, QuadratureMatchesTheOracleTables) {
+    auto spec = [](double n) { return Params{{"kd", rgb(0)}, {"ks", rgb(1)}, {"n", Constant::f(n)}}; };
+    auto blinn = [](double n) { return Params{{"kd", rgb(0)}, {"ks", rgb(1)}, {"shininess", Constant::f(n)}}; };
+    const double deg = M_PI / 180;
+    EXPECT_NEAR(albedo("lambert", {{"kd", rgb(0.8)}}, 0.0), 0.8, 2e-4);
+    EXPECT_NEAR(albedo("lambert", {{"kd", rgb(0.8)}}, 60 * deg), 0.8, 2e-4);
+    // table: "Modified Phong", rows n = 10 and 100
+    EXPECT_NEAR(albedo("phong_normalized", spec(10), 0.0), 1.0000, 3e-4);
+    EXPECT_NEAR(albedo("phong_normalized", spec(10), 45 * deg), 0.7074, 3e-4);
+    EXPECT_NEAR(albedo("phong_normalized", spec(10), 75 * deg), 0.2919, 3e-4);
+    EXPECT_NEAR(albedo("phong_normalized", spec(100), 60 * deg), 0.5000, 3e-4);
+    // table: "Blinn-Phong ... K_exact", rows n = 10 and 100
+    EXPECT_NEAR(albedo("blinn_phong_exact", blinn(10), 0.0), 1.0000, 3e-4);
+    EXPECT_NEAR(albedo("blinn_phong_exact", blinn(10), 45 * deg), 0.6070, 3e-4);
+    EXPECT_NEAR(albedo("blinn_phong_exact", blinn(100), 30 * deg), 0.7550, 3e-4);
+}
+
+TEST(Microfacet, OrenNayarAtSigmaZeroIsLambert) {
+    for (double theta : {0.0, 0.5, 1.0, 1.4}) {
+        EXPECT_NEAR(albedo("oren_nayar", {{"rho", rgb(0.7)}, {"sigma", Constant::f(0)}}, theta), 0.7, 2e-4);
+        // and pointwise: exactly ρ/π for every pair
+        const Vec L = Frame{}.dir(theta, 1.0), V = Frame{}.dir(0.3, 2.5);
+        EXPECT_NEAR(probes().value("oren_nayar", {{"rho", rgb(0.7)}, {"sigma", Constant::f(0)}}, L, V), 0.7 / M_PI,
+                    1e-8);
+    }
+}
+
+} // namespace
+} // namespace lobe
