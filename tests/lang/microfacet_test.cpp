@@ -100,6 +100,12 @@ material p_ggx_g2 {
 }
 material p_walter { param float a = 0.5; color brdf(vec3 L, vec3 V, vec3 N) { return color(walter_ggx_lobe(L, V, N, a)); } }
 material p_ct { param float a = 0.5; color brdf(vec3 L, vec3 V, vec3 N) { return color(cook_torrance_lobe(L, V, N, a)); } }
+material p_ct_g {
+    color brdf(vec3 L, vec3 V, vec3 N) {
+        vec3 H = half_vector(L, V);
+        return color(cook_torrance_g(dot(N, L), dot(N, V), dot(N, H), dot(V, H)));
+    }
+}
 material p_fresnel {
     param float eta = 1.5;
     color brdf(vec3 L, vec3 V, vec3 N) {
@@ -266,6 +272,22 @@ TEST(Microfacet, SmithG2FormsMatchTheirDefinitions) {
         EXPECT_NEAR(g.v[2], 1 / (1 + ll + lv), 1e-12);
         EXPECT_GE(g.v[1], g.v[0] - 1e-15); // correlated ≥ separable
     }
+}
+
+// The V-cavity G of Cook & Torrance (1982, eq. 7 and 8) in double.
+TEST(Microfacet, CookTorranceGMatchesItsDefinition) {
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> u(0, 1);
+    int below_one = 0;
+    for (int k = 0; k < 100; ++k) {
+        const Vec L = Frame{}.dir(1.55 * u(rng), 6.28 * u(rng)), V = Frame{}.dir(1.55 * u(rng), 6.28 * u(rng));
+        const Vec H = unit(L + V);
+        const double vh = dot(V, H);
+        const double g = std::min({1.0, 2 * H.z * V.z / vh, 2 * H.z * L.z / vh});
+        EXPECT_NEAR(probes().value("p_ct_g", {}, L, V), g, 1e-12);
+        below_one += g < 1;
+    }
+    EXPECT_GT(below_one, 20); // the pairs reach the masked and the shadowed branches
 }
 
 // The weak white furnace (Heitz 2014 eq. 18): the visible projected area of the microfacets,
