@@ -20,6 +20,7 @@
 #include <cmath>
 #include <map>
 #include <random>
+#include <sstream>
 #include <string>
 
 #include "lang/ir/eval.h"
@@ -61,6 +62,8 @@ struct Frame {
                std::cos(theta) * N;
     }
 };
+
+using Params = std::map<std::string, Constant>;
 
 // Probes: one brdf-form material per library function, returning its value in every channel.
 // `L` carries the function's vector argument (h or ω); N, T, B are the globals.
@@ -120,7 +123,7 @@ class Probes {
     Probes() : comp_(test::compile_ok(kProbes)) {}
 
     // The material's brdf(L, V, N) in the double policy (the red channel unless asked otherwise).
-    Constant eval(const std::string& material, const std::map<std::string, Constant>& params, Vec L, Vec V,
+    Constant eval(const std::string& material, const Params& params, Vec L, Vec V,
                   const Frame& f = {}) {
         Module& m = module(material);
         EvalInputs in;
@@ -143,9 +146,32 @@ class Probes {
         EXPECT_TRUE(r.ok) << material << ": " << r.error;
         return r.value;
     }
-    double value(const std::string& material, const std::map<std::string, Constant>& params, Vec L, Vec V,
+    double value(const std::string& material, const Params& params, Vec L, Vec V,
                  const Frame& f = {}) {
         return eval(material, params, L, V, f).v[0];
+    }
+
+    // The material's sample_brdf(u, V, N) (which = Sample) or pdf_brdf(L, V, N) (Pdf) in the double policy.
+    enum Fn { Sample, Pdf };
+    Constant eval_fn(const std::string& material, Fn which, const Params& params, const Constant& first, Vec V,
+                     const Frame& f = {}) {
+        Module m = module(material);
+        m.entry = which == Sample ? m.sample_fn : m.pdf_fn;
+        EXPECT_GE(m.entry, 0) << material;
+        EvalInputs in;
+        for (const IrParam& p : m.params) {
+            auto it = params.find(p.name);
+            in.params.push_back(it == params.end() ? p.def : it->second);
+        }
+        auto g = [](GlobalId id) { return static_cast<size_t>(id); };
+        in.globals[g(GlobalId::N)] = in.globals[g(GlobalId::Ng)] = konst(f.N);
+        in.globals[g(GlobalId::V)] = konst(V);
+        in.globals[g(GlobalId::T)] = konst(f.T);
+        in.globals[g(GlobalId::B)] = konst(f.B);
+        in.args = {first, konst(V), konst(f.N)};
+        const EvalResult r = evaluate(m, in, MathPolicy::Double);
+        EXPECT_TRUE(r.ok) << material << ": " << r.error;
+        return r.value;
     }
 
   private:
@@ -167,7 +193,6 @@ Probes& probes() {
     return p;
 }
 
-using Params = std::map<std::string, Constant>;
 Params P(std::initializer_list<std::pair<const std::string, double>> l) {
     Params out;
     for (const auto& [k, v] : l) out[k] = Constant::f(v);
@@ -434,7 +459,7 @@ namespace {
 
 // How far the albedo grid is from converged: the default grid against one twice as fine in both
 // directions, on a kinked integrand (Lambert: N·L = 0 cuts the h-grid) and a narrow lobe. The
-// furnace tolerance below is 10 times the larger difference (measured: 1.2e-4).
+// furnace tolerance below is 10 times the bound held here (measured: 9e-5 for Lambert at θ = 0).
 TEST(Microfacet, QuadratureConverges) {
     const double deg = M_PI / 180;
     const Params lambert = {{"kd", rgb(1)}};
@@ -498,6 +523,110 @@ TEST(Microfacet, DisneyDiffuseIsNotEnergyConserving) {
     EXPECT_NEAR(albedo("disney", rough, 85 * deg), 1.415, 2e-3);
     const Params smooth = {{"base_color", rgb(1)}, {"roughness", Constant::f(0)}, {"specular", Constant::f(0)}};
     EXPECT_NEAR(albedo("disney", smooth, 0), 0.976, 2e-3);
+}
+
+} // namespace
+} // namespace lobe
+
+namespace lobe {
+namespace {
+
+// The albedo table of docs/stdlib.md (not a check: run it with
+// `build/tests/lang/lang_tests --gtest_also_run_disabled_tests --gtest_filter=Microfacet.DISABLED_AlbedoTable`).
+TEST(Microfacet, DISABLED_AlbedoTable) {
+    const double deg = M_PI / 180;
+    auto f = [](double v) { return Constant::f(v); };
+    auto row = [&](const std::string& what, const std::string& m, const Params& p) {
+        printf("| %s |", what.c_str());
+        for (double t : {0.0, 30.0, 60.0, 75.0, 85.0}) printf(" %.4f |", albedo(m, p, t * deg));
+        printf("\n");
+    };
+    printf("| model (white) | 0° | 30° | 60° | 75° | 85° |\n|---|---|---|---|---|---|\n");
+    for (double a : {0.05, 0.2, 0.5, 1.0}) {
+        std::ostringstream w;
+        w << a;
+        row("ggx, α = " + w.str(), "ggx", {{"kd", rgb(0)}, {"ks", rgb(1)}, {"alpha", f(a)}});
+        row("walter_ggx_lobe, α = " + w.str(), "p_walter", {{"a", f(a)}});
+        row("cook_torrance_lobe, m = " + w.str(), "p_ct", {{"a", f(a)}});
+        row("ggx_anisotropic, α = " + w.str() + ", " + std::to_string(a / 4).substr(0, 6), "ggx_anisotropic",
+            {{"kd", rgb(0)}, {"ks", rgb(1)}, {"alpha_t", f(a)}, {"alpha_b", f(a / 4)}});
+    }
+    for (double s : {0.3, 0.6, 1.0, 1.5}) {
+        std::ostringstream w;
+        w << s;
+        row("oren_nayar, σ = " + w.str(), "oren_nayar", {{"rho", rgb(1)}, {"sigma", f(s)}});
+    }
+    for (auto [rd, rs] : {std::pair{1.0, 0.0}, {0.5, 0.5}, {0.0, 1.0}})
+        for (double n : {10.0, 100.0, 1000.0}) {
+            std::ostringstream w;
+            w << "ashikhmin_shirley, rd = " << rd << ", rs = " << rs << ", n = " << n << ", " << n / 10;
+            row(w.str(), "ashikhmin_shirley", {{"rd", rgb(rd)}, {"rs", rgb(rs)}, {"n_u", f(n)}, {"n_v", f(n / 10)}});
+        }
+    for (double r : {0.0, 0.5, 1.0}) {
+        std::ostringstream w;
+        w << r;
+        row("disney diffuse only, roughness " + w.str(), "disney",
+            {{"base_color", rgb(1)}, {"roughness", f(r)}, {"specular", f(0)}});
+        row("disney metallic 1, roughness " + w.str(), "disney",
+            {{"base_color", rgb(1)}, {"metallic", f(1)}, {"roughness", f(r)}});
+        row("disney all lobes at 1, roughness " + w.str(), "disney",
+            {{"base_color", rgb(1)}, {"roughness", f(r)}, {"specular", f(1)}, {"sheen", f(1)}, {"clearcoat", f(1)},
+             {"clearcoat_gloss", f(0)}});
+    }
+}
+
+} // namespace
+} // namespace lobe
+
+namespace lobe {
+namespace {
+
+const std::vector<Brdf>& sampled() {
+    static const std::vector<Brdf> b = {
+        {"ggx", {{"kd", rgb(0)}, {"ks", rgb(1)}, {"alpha", Constant::f(0.2)}}, "ggx α 0.2"},
+        {"ggx", {{"kd", rgb(0)}, {"ks", rgb(1)}, {"alpha", Constant::f(0.05)}}, "ggx α 0.05"},
+        {"ggx_anisotropic", {{"kd", rgb(0)}, {"ks", rgb(1)}, {"alpha_t", Constant::f(0.4)}, {"alpha_b", Constant::f(0.08)}},
+         "ggx_anisotropic"}};
+    return b;
+}
+
+// pdf_brdf over the sphere of L (by h: dω_L = 4 (V·h) dω_h, every h of the upper hemisphere has V·h > 0
+// at normal incidence) is 1.
+TEST(Microfacet, GgxSamplingDensitiesIntegrateToOne) {
+    for (const Brdf& b : sampled()) {
+        const Vec V{0, 0, 1};
+        const double total = hemisphere(
+            [&](Vec h) {
+                const Vec L = (2 * h.z) * h + (-1 * V);
+                return probes().eval_fn(b.material, Probes::Pdf, b.params, konst(L), V).v[0] * 4 * h.z;
+            },
+            1e-5 * 0.05, 1e5, 600, 48, true);
+        EXPECT_NEAR(total, 1.0, 1e-5) << b.what;
+    }
+}
+
+// sample_brdf draws what pdf_brdf describes: f · N·L / pdf averaged over a stratified grid of u is the
+// quadrature's albedo (kd = 0: the lobe sampling does not cover a diffuse term, the renderer's balance
+// heuristic with cosine sampling does).
+TEST(Microfacet, GgxSamplingEstimatesTheAlbedo) {
+    const double deg = M_PI / 180;
+    for (const Brdf& b : sampled())
+        for (double theta : {0.0, 50.0}) {
+            const Vec V = Frame{}.dir(theta * deg, 0);
+            const int n = 96;
+            double sum = 0;
+            for (int i = 0; i < n; ++i)
+                for (int j = 0; j < n; ++j) {
+                    const Constant u{Type::Vec2, {(i + 0.5) / n, (j + 0.5) / n, 0, 0}};
+                    const Constant Lc = probes().eval_fn(b.material, Probes::Sample, b.params, u, V);
+                    const Vec L{Lc.v[0], Lc.v[1], Lc.v[2]};
+                    if (L.z <= 0) continue;
+                    const double pdf = probes().eval_fn(b.material, Probes::Pdf, b.params, Lc, V).v[0];
+                    if (pdf > 0) sum += probes().value(b.material, b.params, L, V) * L.z / pdf;
+                }
+            const double ref = albedo(b.material, b.params, theta * deg);
+            EXPECT_NEAR(sum / (n * n), ref, 5e-3 * ref) << b.what << " at " << theta << "°";
+        }
 }
 
 } // namespace
