@@ -231,7 +231,8 @@ TEST(GlEmitProgram, QuadMatchesTheEvaluator) {
         for (const auto& e :
              std::filesystem::directory_iterator(std::filesystem::path(LOBE_SOURCE_DIR) / dir)) {
             // common and microfacet hold only functions (every other file is named after its material)
-            if (e.path().extension() != ".lobe" || e.path().stem() == "common" || e.path().stem() == "microfacet")
+            if (e.path().extension() != ".lobe" || e.path().stem() == "common" ||
+                e.path().stem() == "microfacet")
                 continue;
             std::ifstream in(e.path());
             sources.push_back({e.path().stem().string(), {std::istreambuf_iterator<char>(in), {}}});

@@ -123,8 +123,7 @@ class Probes {
     Probes() : comp_(test::compile_ok(kProbes)) {}
 
     // The material's brdf(L, V, N) in the double policy (the red channel unless asked otherwise).
-    Constant eval(const std::string& material, const Params& params, Vec L, Vec V,
-                  const Frame& f = {}) {
+    Constant eval(const std::string& material, const Params& params, Vec L, Vec V, const Frame& f = {}) {
         Module& m = module(material);
         EvalInputs in;
         for (const IrParam& p : m.params) {
@@ -146,15 +145,14 @@ class Probes {
         EXPECT_TRUE(r.ok) << material << ": " << r.error;
         return r.value;
     }
-    double value(const std::string& material, const Params& params, Vec L, Vec V,
-                 const Frame& f = {}) {
+    double value(const std::string& material, const Params& params, Vec L, Vec V, const Frame& f = {}) {
         return eval(material, params, L, V, f).v[0];
     }
 
     // The material's sample_brdf(u, V, N) (which = Sample) or pdf_brdf(L, V, N) (Pdf) in the double policy.
     enum Fn { Sample, Pdf };
-    Constant eval_fn(const std::string& material, Fn which, const Params& params, const Constant& first, Vec V,
-                     const Frame& f = {}) {
+    Constant eval_fn(const std::string& material, Fn which, const Params& params, const Constant& first,
+                     Vec V, const Frame& f = {}) {
         Module m = module(material);
         m.entry = which == Sample ? m.sample_fn : m.pdf_fn;
         EXPECT_GE(m.entry, 0) << material;
@@ -203,8 +201,7 @@ Params P(std::initializer_list<std::pair<const std::string, double>> l) {
 // φ ∈ [0, 2π): dω = sin θ dθ dφ, dθ = sin θ cos θ ds.
 // `even`: g is even in φ (symmetric about the T–N plane), so φ ∈ [0, π) is enough: the midpoint rule
 // there with nphi points equals the full-circle one with 2 nphi.
-template <class G>
-double hemisphere(G g, double lo, double hi, int ns, int nphi, bool even = false) {
+template <class G> double hemisphere(G g, double lo, double hi, int ns, int nphi, bool even = false) {
     const Frame f;
     const double s0 = std::log(lo), ds = (std::log(hi) - s0) / ns, dphi = (even ? M_PI : 2 * M_PI) / nphi;
     double sum = 0;
@@ -219,14 +216,18 @@ double hemisphere(G g, double lo, double hi, int ns, int nphi, bool even = false
 // ∫ D(h) (N·h) dω_h for an NDF probe, over tan θ from 1e-5 α_min to 1e5 / α_min: the tails beyond
 // hold less than 1e-9 of the integral for GGX (D ~ tan⁻⁴), less for Beckmann and GTR1's c² tail.
 double ndf_integral(const std::string& probe, const Params& params, double amin, int ns, int nphi) {
-    return hemisphere([&](Vec h) { return probes().value(probe, params, h, {0, 0, 1}) * h.z; }, 1e-5 * amin,
-                      1e5 / amin, ns, nphi, true);
+    return hemisphere(
+        [&](Vec h) {
+            return probes().value(probe, params, h, {0, 0, 1}) * h.z;
+        },
+        1e-5 * amin, 1e5 / amin, ns, nphi, true);
 }
 
 TEST(Microfacet, IsotropicNdfsAreNormalized) {
     for (double a : {0.05, 0.2, 0.5, 1.0}) {
         EXPECT_NEAR(ndf_integral("p_ggx_d", P({{"a", a}}), a, 800, 1), 1.0, 1e-6) << "GGX α = " << a;
-        EXPECT_NEAR(ndf_integral("p_beckmann_d", P({{"a", a}}), a, 800, 1), 1.0, 1e-6) << "Beckmann α = " << a;
+        EXPECT_NEAR(ndf_integral("p_beckmann_d", P({{"a", a}}), a, 800, 1), 1.0, 1e-6)
+            << "Beckmann α = " << a;
     }
     for (double a : {0.001, 0.01, 0.1, 0.5}) // GTR1, Disney's clearcoat: α in (0, 1)
         EXPECT_NEAR(ndf_integral("p_gtr1_d", P({{"a", a}}), a, 800, 1), 1.0, 1e-6) << "GTR1 α = " << a;
@@ -251,11 +252,15 @@ TEST(Microfacet, AnisotropicFormsReduceToTheIsotropicOnes) {
         const Vec w = Frame{}.dir(theta, phi);
         const Params iso = P({{"a", a}}), aniso = P({{"ax", a}, {"ay", a}});
         auto rel = [](double x, double y) { return std::fabs(x - y) / std::max(std::fabs(y), 1e-300); };
-        EXPECT_LT(rel(probes().value("p_ggx_d_aniso", aniso, w, w), probes().value("p_ggx_d", iso, w, w)), 1e-9);
-        EXPECT_LT(rel(probes().value("p_beckmann_d_aniso", aniso, w, w), probes().value("p_beckmann_d", iso, w, w)),
+        EXPECT_LT(rel(probes().value("p_ggx_d_aniso", aniso, w, w), probes().value("p_ggx_d", iso, w, w)),
                   1e-9);
-        EXPECT_LT(rel(probes().value("p_ggx_g1_aniso", aniso, w, w), probes().value("p_ggx_g1", iso, w, w)), 1e-9);
-        EXPECT_LT(rel(probes().value("p_beckmann_g1_aniso", aniso, w, w), probes().value("p_beckmann_g1", iso, w, w)),
+        EXPECT_LT(
+            rel(probes().value("p_beckmann_d_aniso", aniso, w, w), probes().value("p_beckmann_d", iso, w, w)),
+            1e-9);
+        EXPECT_LT(rel(probes().value("p_ggx_g1_aniso", aniso, w, w), probes().value("p_ggx_g1", iso, w, w)),
+                  1e-9);
+        EXPECT_LT(rel(probes().value("p_beckmann_g1_aniso", aniso, w, w),
+                      probes().value("p_beckmann_g1", iso, w, w)),
                   1e-9);
     }
 }
@@ -277,7 +282,8 @@ TEST(Microfacet, SmithG1MatchesLambda) {
             const double c = std::cos(theta);
             const double ggx = theta == 0 ? 1 : 1 / (1 + lambda_ggx(c, alpha));
             const double beck = theta == 0 ? 1 : 1 / (1 + lambda_beckmann(c, alpha));
-            EXPECT_NEAR(probes().value("p_ggx_g1", P({{"a", alpha}}), w, w), ggx, 1e-12) << alpha << " " << theta;
+            EXPECT_NEAR(probes().value("p_ggx_g1", P({{"a", alpha}}), w, w), ggx, 1e-12)
+                << alpha << " " << theta;
             // Walter et al.'s rational approximation of the erf form: within 0.35 % (their claim)
             EXPECT_NEAR(probes().value("p_beckmann_g1", P({{"a", alpha}}), w, w), beck, 3.5e-3 * beck + 1e-9)
                 << alpha << " " << theta;
@@ -305,7 +311,8 @@ TEST(Microfacet, CookTorranceGMatchesItsDefinition) {
     std::uniform_real_distribution<double> u(0, 1);
     int below_one = 0;
     for (int k = 0; k < 100; ++k) {
-        const Vec L = Frame{}.dir(1.55 * u(rng), 6.28 * u(rng)), V = Frame{}.dir(1.55 * u(rng), 6.28 * u(rng));
+        const Vec L = Frame{}.dir(1.55 * u(rng), 6.28 * u(rng)),
+                  V = Frame{}.dir(1.55 * u(rng), 6.28 * u(rng));
         const Vec H = unit(L + V);
         const double vh = dot(V, H);
         const double g = std::min({1.0, 2 * H.z * V.z / vh, 2 * H.z * L.z / vh});
@@ -321,13 +328,15 @@ TEST(Microfacet, SmithG1PassesTheWeakWhiteFurnace) {
     for (double alpha : {0.1, 0.5, 1.0})
         for (double theta : {0.0, 0.7, 1.3}) {
             const Vec w = Frame{}.dir(theta, 0.0);
-            for (auto [d, g1, tol] : {std::tuple{"p_ggx_d", "p_ggx_g1", 1e-5}, {"p_beckmann_d", "p_beckmann_g1", 4e-3}}) {
+            for (auto [d, g1, tol] :
+                 {std::tuple{"p_ggx_d", "p_ggx_g1", 1e-5}, {"p_beckmann_d", "p_beckmann_g1", 4e-3}}) {
                 const Params p = P({{"a", alpha}});
-                const double proj = hemisphere(
-                    [&](Vec h) { return probes().value(d, p, h, w) * std::max(dot(w, h), 0.0); }, 1e-5 * alpha,
-                    1e5 / alpha, 400, 24, true);
+                const double proj =
+                    hemisphere([&](Vec h) { return probes().value(d, p, h, w) * std::max(dot(w, h), 0.0); },
+                               1e-5 * alpha, 1e5 / alpha, 400, 24, true);
                 const double G1 = probes().value(g1, p, w, w);
-                EXPECT_NEAR(G1 * proj, std::cos(theta), tol * std::cos(theta) + 1e-6) << d << " α " << alpha << " θ " << theta;
+                EXPECT_NEAR(G1 * proj, std::cos(theta), tol * std::cos(theta) + 1e-6)
+                    << d << " α " << alpha << " θ " << theta;
             }
         }
 }
@@ -337,7 +346,7 @@ TEST(Microfacet, ExactFresnelAtNormalAndGrazingIncidence) {
         const double f0 = std::pow((eta - 1) / (eta + 1), 2);
         const Params p = P({{"eta", eta}});
         const Constant normal = probes().eval("p_fresnel", p, {0, 0, 1}, {0, 0, 1});
-        EXPECT_NEAR(normal.v[0], f0, 1e-7) << eta; // the float-rounded literal η
+        EXPECT_NEAR(normal.v[0], f0, 1e-7) << eta;           // the float-rounded literal η
         EXPECT_NEAR(normal.v[1], normal.v[0], 1e-12) << eta; // Schlick with f0_from_ior agrees there
         EXPECT_NEAR(probes().value("p_fresnel", p, {1, 0, 0}, {0, 0, 1}), 1.0, 1e-12) << eta;
         // and in between, Schlick approximates it: within 0.02 up to 57° for these η, 0.1 beyond
@@ -366,13 +375,18 @@ struct Brdf {
 
 std::vector<Brdf> brdfs() {
     Params ggx = {{"kd", rgb(0.3)}, {"ks", rgb(0.7)}, {"alpha", Constant::f(0.3)}};
-    Params aniso = {{"kd", rgb(0.2)}, {"ks", rgb(0.8)}, {"alpha_t", Constant::f(0.5)}, {"alpha_b", Constant::f(0.1)}};
+    Params aniso = {
+        {"kd", rgb(0.2)}, {"ks", rgb(0.8)}, {"alpha_t", Constant::f(0.5)}, {"alpha_b", Constant::f(0.1)}};
     Params ct = {{"kd", rgb(0.3)}, {"ks", rgb(1)}, {"m", Constant::f(0.3)}, {"ior", Constant::f(1.5)}};
     Params on = {{"rho", rgb(0.9)}, {"sigma", Constant::f(0.8)}};
     Params as = {{"rd", rgb(0.5)}, {"rs", rgb(0.3)}, {"n_u", Constant::f(300)}, {"n_v", Constant::f(30)}};
-    Params disney = {{"base_color", rgb(0.6)}, {"metallic", Constant::f(0.3)}, {"roughness", Constant::f(0.4)},
-                     {"specular_tint", Constant::f(0.5)}, {"sheen", Constant::f(0.7)},
-                     {"clearcoat", Constant::f(0.8)}, {"clearcoat_gloss", Constant::f(0.3)}};
+    Params disney = {{"base_color", rgb(0.6)},
+                     {"metallic", Constant::f(0.3)},
+                     {"roughness", Constant::f(0.4)},
+                     {"specular_tint", Constant::f(0.5)},
+                     {"sheen", Constant::f(0.7)},
+                     {"clearcoat", Constant::f(0.8)},
+                     {"clearcoat_gloss", Constant::f(0.3)}};
     return {{"ggx", ggx, "ggx"},
             {"ggx_anisotropic", aniso, "ggx_anisotropic"},
             {"cook_torrance", ct, "cook_torrance"},
@@ -426,7 +440,9 @@ double albedo(const std::string& material, const Params& params, double theta_v,
 // normalized Phong and exactly normalized Blinn-Phong lobes (kd = 0, ks = 1).
 TEST(Microfacet, QuadratureMatchesTheOracleTables) {
     auto spec = [](double n) { return Params{{"kd", rgb(0)}, {"ks", rgb(1)}, {"n", Constant::f(n)}}; };
-    auto blinn = [](double n) { return Params{{"kd", rgb(0)}, {"ks", rgb(1)}, {"shininess", Constant::f(n)}}; };
+    auto blinn = [](double n) {
+        return Params{{"kd", rgb(0)}, {"ks", rgb(1)}, {"shininess", Constant::f(n)}};
+    };
     const double deg = M_PI / 180;
     EXPECT_NEAR(albedo("lambert", {{"kd", rgb(0.8)}}, 0.0), 0.8, 2e-4);
     EXPECT_NEAR(albedo("lambert", {{"kd", rgb(0.8)}}, 60 * deg), 0.8, 2e-4);
@@ -446,8 +462,8 @@ TEST(Microfacet, OrenNayarAtSigmaZeroIsLambert) {
         EXPECT_NEAR(albedo("oren_nayar", {{"rho", rgb(0.7)}, {"sigma", Constant::f(0)}}, theta), 0.7, 2e-4);
         // and pointwise: exactly ρ/π for every pair
         const Vec L = Frame{}.dir(theta, 1.0), V = Frame{}.dir(0.3, 2.5);
-        EXPECT_NEAR(probes().value("oren_nayar", {{"rho", rgb(0.7)}, {"sigma", Constant::f(0)}}, L, V), 0.7 / M_PI,
-                    1e-8);
+        EXPECT_NEAR(probes().value("oren_nayar", {{"rho", rgb(0.7)}, {"sigma", Constant::f(0)}}, L, V),
+                    0.7 / M_PI, 1e-8);
     }
 }
 
@@ -485,15 +501,19 @@ TEST(Microfacet, WhiteFurnaceAlbedoIsAtMostOne) {
         white.push_back({"ggx", {{"kd", rgb(0)}, {"ks", rgb(1)}, {"alpha", f(a)}}, "ggx" + w});
         white.push_back({"p_walter", {{"a", f(a)}}, "walter_ggx_lobe" + w});
         white.push_back({"p_ct", {{"a", f(a)}}, "cook_torrance_lobe" + w});
-        white.push_back({"ggx_anisotropic", {{"kd", rgb(0)}, {"ks", rgb(1)}, {"alpha_t", f(a)}, {"alpha_b", f(a / 4)}},
+        white.push_back({"ggx_anisotropic",
+                         {{"kd", rgb(0)}, {"ks", rgb(1)}, {"alpha_t", f(a)}, {"alpha_b", f(a / 4)}},
                          "ggx_anisotropic" + w});
-        white.push_back({"disney", {{"base_color", rgb(1)}, {"metallic", f(1)}, {"roughness", f(std::sqrt(a))}},
+        white.push_back({"disney",
+                         {{"base_color", rgb(1)}, {"metallic", f(1)}, {"roughness", f(std::sqrt(a))}},
                          "disney_specular (metallic 1)" + w});
     }
-    for (double s : {0.3, 1.0, 1.5}) white.push_back({"oren_nayar", {{"rho", rgb(1)}, {"sigma", f(s)}}, "oren_nayar"});
+    for (double s : {0.3, 1.0, 1.5})
+        white.push_back({"oren_nayar", {{"rho", rgb(1)}, {"sigma", f(s)}}, "oren_nayar"});
     for (auto [rd, rs] : {std::pair{1.0, 0.0}, {0.5, 0.5}, {0.0, 1.0}})
         for (double n : {10.0, 1000.0})
-            white.push_back({"ashikhmin_shirley", {{"rd", rgb(rd)}, {"rs", rgb(rs)}, {"n_u", f(n)}, {"n_v", f(n / 10)}},
+            white.push_back({"ashikhmin_shirley",
+                             {{"rd", rgb(rd)}, {"rs", rgb(rs)}, {"n_u", f(n)}, {"n_v", f(n / 10)}},
                              "ashikhmin_shirley rd " + std::to_string(rd) + " n " + std::to_string(n)});
     for (const Brdf& b : white)
         for (double theta : {0.0, 45.0, 80.0}) {
@@ -502,15 +522,15 @@ TEST(Microfacet, WhiteFurnaceAlbedoIsAtMostOne) {
             EXPECT_GT(a, 0.2) << b.what << " at " << theta << "°";
         }
     const Params narrow = {{"kd", rgb(0)}, {"ks", rgb(1)}, {"alpha", f(0.05)}};
-    EXPECT_GT(albedo("ggx", narrow, 0), 0.995); // measured 0.9973
+    EXPECT_GT(albedo("ggx", narrow, 0), 0.995);            // measured 0.9973
     EXPECT_GT(albedo("p_ct", {{"a", f(0.05)}}, 0), 0.999); // measured 1.0000
 }
 
 // GGX at α = 1 is the uniform D = 1/π; at normal incidence G1(V) = 1 and G1(L) = cos 2θ_h / cos²θ_h, so
 // a(0) = 2 ∫_0^{π/4} cos 2θ tan θ dθ = 1 − ln 2, for the separable and the height-correlated G2 alike.
 TEST(Microfacet, GgxAtAlphaOneHasAClosedFormAlbedo) {
-    EXPECT_NEAR(albedo("ggx", {{"kd", rgb(0)}, {"ks", rgb(1)}, {"alpha", Constant::f(1)}}, 0), 1 - std::log(2.0),
-                kFurnaceTol);
+    EXPECT_NEAR(albedo("ggx", {{"kd", rgb(0)}, {"ks", rgb(1)}, {"alpha", Constant::f(1)}}, 0),
+                1 - std::log(2.0), kFurnaceTol);
     EXPECT_NEAR(albedo("p_walter", {{"a", Constant::f(1)}}, 0), 1 - std::log(2.0), kFurnaceTol);
 }
 
@@ -518,10 +538,12 @@ TEST(Microfacet, GgxAtAlphaOneHasAClosedFormAlbedo) {
 // retro-reflection exceeds 1 at grazing angles on rough surfaces, and sheen and clearcoat add to it.
 TEST(Microfacet, DisneyDiffuseIsNotEnergyConserving) {
     const double deg = M_PI / 180;
-    const Params rough = {{"base_color", rgb(1)}, {"roughness", Constant::f(1)}, {"specular", Constant::f(0)}};
+    const Params rough = {
+        {"base_color", rgb(1)}, {"roughness", Constant::f(1)}, {"specular", Constant::f(0)}};
     EXPECT_NEAR(albedo("disney", rough, 0), 1.036, 2e-3);
     EXPECT_NEAR(albedo("disney", rough, 85 * deg), 1.415, 2e-3);
-    const Params smooth = {{"base_color", rgb(1)}, {"roughness", Constant::f(0)}, {"specular", Constant::f(0)}};
+    const Params smooth = {
+        {"base_color", rgb(1)}, {"roughness", Constant::f(0)}, {"specular", Constant::f(0)}};
     EXPECT_NEAR(albedo("disney", smooth, 0), 0.976, 2e-3);
 }
 
@@ -532,7 +554,8 @@ namespace lobe {
 namespace {
 
 // The albedo table of docs/stdlib.md (not a check: run it with
-// `build/tests/lang/lang_tests --gtest_also_run_disabled_tests --gtest_filter=Microfacet.DISABLED_AlbedoTable`).
+// `build/tests/lang/lang_tests --gtest_also_run_disabled_tests
+// --gtest_filter=Microfacet.DISABLED_AlbedoTable`).
 TEST(Microfacet, DISABLED_AlbedoTable) {
     const double deg = M_PI / 180;
     auto f = [](double v) { return Constant::f(v); };
@@ -560,7 +583,8 @@ TEST(Microfacet, DISABLED_AlbedoTable) {
         for (double n : {10.0, 100.0, 1000.0}) {
             std::ostringstream w;
             w << "ashikhmin_shirley, rd = " << rd << ", rs = " << rs << ", n = " << n << ", " << n / 10;
-            row(w.str(), "ashikhmin_shirley", {{"rd", rgb(rd)}, {"rs", rgb(rs)}, {"n_u", f(n)}, {"n_v", f(n / 10)}});
+            row(w.str(), "ashikhmin_shirley",
+                {{"rd", rgb(rd)}, {"rs", rgb(rs)}, {"n_u", f(n)}, {"n_v", f(n / 10)}});
         }
     for (double r : {0.0, 0.5, 1.0}) {
         std::ostringstream w;
@@ -570,7 +594,11 @@ TEST(Microfacet, DISABLED_AlbedoTable) {
         row("disney metallic 1, roughness " + w.str(), "disney",
             {{"base_color", rgb(1)}, {"metallic", f(1)}, {"roughness", f(r)}});
         row("disney all lobes at 1, roughness " + w.str(), "disney",
-            {{"base_color", rgb(1)}, {"roughness", f(r)}, {"specular", f(1)}, {"sheen", f(1)}, {"clearcoat", f(1)},
+            {{"base_color", rgb(1)},
+             {"roughness", f(r)},
+             {"specular", f(1)},
+             {"sheen", f(1)},
+             {"clearcoat", f(1)},
              {"clearcoat_gloss", f(0)}});
     }
 }
@@ -585,7 +613,8 @@ const std::vector<Brdf>& sampled() {
     static const std::vector<Brdf> b = {
         {"ggx", {{"kd", rgb(0)}, {"ks", rgb(1)}, {"alpha", Constant::f(0.2)}}, "ggx α 0.2"},
         {"ggx", {{"kd", rgb(0)}, {"ks", rgb(1)}, {"alpha", Constant::f(0.05)}}, "ggx α 0.05"},
-        {"ggx_anisotropic", {{"kd", rgb(0)}, {"ks", rgb(1)}, {"alpha_t", Constant::f(0.4)}, {"alpha_b", Constant::f(0.08)}},
+        {"ggx_anisotropic",
+         {{"kd", rgb(0)}, {"ks", rgb(1)}, {"alpha_t", Constant::f(0.4)}, {"alpha_b", Constant::f(0.08)}},
          "ggx_anisotropic"}};
     return b;
 }

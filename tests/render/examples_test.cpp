@@ -138,8 +138,8 @@ INSTANTIATE_TEST_SUITE_P(Examples, ExampleScene, ::testing::ValuesIn(scene_names
 TEST(Examples, TheDocumentedScenesExist) {
     std::vector<std::string> names = scene_names();
     std::set<std::string> have(names.begin(), names.end());
-    for (const char* n :
-         {"shading_rates", "phong_vs_blinn", "three_lights", "lambert_sky", "obj_mesh", "materials"})
+    for (const char* n : {"shading_rates", "phong_vs_blinn", "three_lights", "lambert_sky", "obj_mesh",
+                          "materials", "microfacet"})
         EXPECT_TRUE(have.count(n)) << "examples/scenes/" << n << ".json is missing";
 }
 
@@ -272,6 +272,37 @@ TEST(Examples, MaterialsRowShowsEveryMaterial) {
     EXPECT_GT(gooch.x + gooch.y + gooch.z, 0.5f) << "gooch is bright (not a BRDF)";
     EXPECT_LT(std::abs(steel.x - steel.z), 0.2f * (steel.x + steel.z) + 1e-3f) << "grey steel";
     EXPECT_GT(steel.x + steel.y + steel.z, 0.0f);
+}
+
+// The microfacet stdlib side by side: every sphere shows its material's colour, and the gold row keeps
+// its colour at every α (the lobe's energy is spread, not lost: the means stay within a factor 3).
+TEST(Examples, MicrofacetRowsShowEveryModel) {
+    const Rendered& r = render_example("microfacet");
+    const auto& res = r.result;
+    auto mean_of = [&](const std::string& key) {
+        auto objs = objects_with(r.scene, key);
+        EXPECT_EQ(objs.size(), 1u) << key;
+        glm::vec3 s(0.0f);
+        if (objs.empty()) return s;
+        auto px = pixels_in(res, disc_of(r.scene, *objs[0], res.image.width, res.image.height), 0.8f);
+        for (auto c : px) s += c;
+        return px.empty() ? s : s / float(px.size());
+    };
+    std::vector<float> gold;
+    for (const char* k : {"gold_003", "gold_01", "gold_02", "gold_04", "gold_08"}) {
+        const glm::vec3 g = mean_of(k);
+        EXPECT_GT(g.x, 1.5f * g.z) << k << " is gold";
+        gold.push_back(g.x + g.y + g.z);
+    }
+    EXPECT_LT(*std::max_element(gold.begin(), gold.end()),
+              3.0f * *std::min_element(gold.begin(), gold.end()));
+    const glm::vec3 plastic = mean_of("plastic"), steel = mean_of("steel"), as = mean_of("as"),
+                    clay = mean_of("clay"), disney = mean_of("disney");
+    EXPECT_GT(plastic.x, 3.0f * plastic.y) << "red plastic";
+    EXPECT_LT(std::abs(steel.x - steel.z), 0.2f * (steel.x + steel.z) + 1e-3f) << "grey steel";
+    EXPECT_GT(as.y, as.x) << "green ashikhmin_shirley";
+    EXPECT_GT(clay.x, clay.z) << "clay";
+    EXPECT_GT(disney.z, disney.x) << "blue disney";
 }
 
 } // namespace
