@@ -615,13 +615,16 @@ const std::vector<Brdf>& sampled() {
         {"ggx", {{"kd", rgb(0)}, {"ks", rgb(1)}, {"alpha", Constant::f(0.05)}}, "ggx α 0.05"},
         {"ggx_anisotropic",
          {{"kd", rgb(0)}, {"ks", rgb(1)}, {"alpha_t", Constant::f(0.4)}, {"alpha_b", Constant::f(0.08)}},
-         "ggx_anisotropic"}};
+         "ggx_anisotropic"},
+        {"cook_torrance",
+         {{"kd", rgb(0)}, {"ks", rgb(1)}, {"m", Constant::f(0.15)}},
+         "cook_torrance m 0.15"}};
     return b;
 }
 
 // pdf_brdf over the sphere of L (by h: dω_L = 4 (V·h) dω_h, every h of the upper hemisphere has V·h > 0
 // at normal incidence) is 1.
-TEST(Microfacet, GgxSamplingDensitiesIntegrateToOne) {
+TEST(Microfacet, SamplingDensitiesIntegrateToOne) {
     for (const Brdf& b : sampled()) {
         const Vec V{0, 0, 1};
         const double total = hemisphere(
@@ -637,7 +640,7 @@ TEST(Microfacet, GgxSamplingDensitiesIntegrateToOne) {
 // sample_brdf draws what pdf_brdf describes: f · N·L / pdf averaged over a stratified grid of u is the
 // quadrature's albedo (kd = 0: the lobe sampling does not cover a diffuse term, the renderer's balance
 // heuristic with cosine sampling does).
-TEST(Microfacet, GgxSamplingEstimatesTheAlbedo) {
+TEST(Microfacet, SamplingEstimatesTheAlbedo) {
     const double deg = M_PI / 180;
     for (const Brdf& b : sampled())
         for (double theta : {0.0, 50.0}) {
