@@ -3,7 +3,7 @@
 // measured is the formula and the quadrature, not float rounding (the literals are float-rounded in
 // every policy: a relative 6e-8 that no tolerance here comes near):
 //   - every NDF is normalized: ∫ D(h) (N·h) dω_h = 1, isotropic and anisotropic, several widths;
-//   - Smith G1 with its own D passes the "weak white furnace" (Heitz 2014 eq. 18):
+//   - Smith G1 with its own D passes the "weak white furnace" (Heitz 2014):
 //     G1(ω) ∫ D(h) max(ω·h, 0) dω_h = N·ω, and G1, G2 match their closed forms;
 //   - exact Fresnel: ((η − 1)/(η + 1))² at normal incidence (= Schlick's f0), 1 at grazing;
 //   - every new BRDF is reciprocal, f(L, V) = f(V, L), at 128 random pairs in random frames;
@@ -265,7 +265,7 @@ TEST(Microfacet, AnisotropicFormsReduceToTheIsotropicOnes) {
     }
 }
 
-// Smith's Λ in closed form (Heitz 2014 eqs. 72, 86), a = 1 / (α tan θ).
+// Smith's Λ in closed form (Heitz 2014), a = 1 / (α tan θ).
 double lambda_ggx(double c, double alpha) {
     const double t2 = (1 - c * c) / (c * c);
     return (-1 + std::sqrt(1 + alpha * alpha * t2)) / 2;
@@ -305,7 +305,7 @@ TEST(Microfacet, SmithG2FormsMatchTheirDefinitions) {
     }
 }
 
-// The V-cavity G of Cook & Torrance (1982, eq. 7 and 8) in double.
+// The V-cavity G of Cook & Torrance (1982) in double.
 TEST(Microfacet, CookTorranceGMatchesItsDefinition) {
     std::mt19937 rng(5);
     std::uniform_real_distribution<double> u(0, 1);
@@ -322,7 +322,7 @@ TEST(Microfacet, CookTorranceGMatchesItsDefinition) {
     EXPECT_GT(below_one, 20); // the pairs reach the masked and the shadowed branches
 }
 
-// The weak white furnace (Heitz 2014 eq. 18): the visible projected area of the microfacets,
+// The weak white furnace (Heitz 2014): the visible projected area of the microfacets,
 // G1(ω) ∫ D(h) max(ω·h, 0) dω_h, equals the projected area of the macrosurface, N·ω.
 TEST(Microfacet, SmithG1PassesTheWeakWhiteFurnace) {
     for (double alpha : {0.1, 0.5, 1.0})
