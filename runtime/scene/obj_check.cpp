@@ -17,9 +17,10 @@ bool is_space(char c) {
 struct LineScanner {
     std::string_view line;
     size_t at = 0;
-    std::string_view next() { // the next whitespace-separated token, "" at the end (or at a comment)
+    // The next whitespace-separated token, "" at the end (or at a comment unless `comments` is false).
+    std::string_view next(bool comments = true) {
         while (at < line.size() && is_space(line[at])) ++at;
-        if (at >= line.size() || line[at] == '#') return {};
+        if (at >= line.size() || (comments && line[at] == '#')) return {};
         const size_t start = at;
         while (at < line.size() && !is_space(line[at])) ++at;
         return line.substr(start, at - start);
@@ -58,12 +59,28 @@ void check_obj_text(std::string_view text, const std::filesystem::path& path) {
         const std::string_view kw = s.next();
         if (kw == "v" || kw == "vt" || kw == "vn") {
             ++counts[kw == "v" ? 0 : kw == "vt" ? 1 : 2];
-            for (std::string_view t = s.next(); !t.empty(); t = s.next()) {
+            // tinyobjloader reads the coordinates lobe uses (x y z; u; x y z) whatever they are: a
+            // '#' there is no comment to it but a number that fails to parse and reads as 0, and a
+            // missing one reads as 0 too, silently
+            const int needed = kw == "vt" ? 1 : 3;
+            for (int read = 0;; ++read) {
+                const std::string_view t = s.next(read >= needed);
+                if (t.empty()) {
+                    if (read < needed)
+                        fail(line.substr(line.size()), "'" + std::string(kw) + "' has " +
+                                                           std::to_string(read) + " coordinates, needs " +
+                                                           std::to_string(needed));
+                    break;
+                }
+                if (t[0] == '#')
+                    fail(t, "a comment where '" + std::string(kw) + "' needs coordinate " +
+                                std::to_string(read + 1) + " of " + std::to_string(needed));
                 const std::string token(t);
                 char* stop = nullptr;
                 errno = 0;
                 const double x = std::strtod(token.c_str(), &stop);
-                if (stop != token.c_str() + token.size())
+                // (strtod reads hexadecimal floats, which OBJ has not and tinyobjloader reads otherwise)
+                if (stop != token.c_str() + token.size() || token.find_first_of("xX") != std::string::npos)
                     fail(t, "'" + token + "' is not a number (in '" + std::string(kw) + "')");
                 if (!std::isfinite(x) || !std::isfinite(static_cast<float>(x)))
                     fail(t,

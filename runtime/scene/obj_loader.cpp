@@ -37,6 +37,11 @@ Mesh parse_obj(std::string_view text, const std::filesystem::path& path) {
         throw fail(err.empty() ? "cannot read OBJ file" : err);
     }
     const tinyobj::attrib_t& attrib = reader.GetAttrib();
+    // check_obj_text read every number lobe uses; this is the net under it, should tinyobjloader
+    // read a number otherwise
+    for (const auto* values : {&attrib.vertices, &attrib.texcoords, &attrib.normals})
+        for (float x : *values)
+            if (!std::isfinite(x)) throw fail("vertex data that is not a finite float");
     size_t npos = attrib.vertices.size() / 3, nnorm = attrib.normals.size() / 3,
            nuv = attrib.texcoords.size() / 2;
 

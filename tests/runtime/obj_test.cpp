@@ -138,6 +138,23 @@ TEST(Obj, NonFiniteCoordinatesAndWildIndicesAreErrorsWithTheirLine) {
               "3:5: error: vertex data 'inf' is not a finite float (in 'v')");
     // comments are skipped
     EXPECT_EQ(obj_error(tri + "# nan inf 1e400\nf 1 2 3\n"), "no error");
+    EXPECT_EQ(obj_error("v 0 0 0 # nan\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"), "no error");
+}
+
+// Found by fuzz_obj (tests/fuzz/corpus/fuzz_obj/): tinyobjloader reads the coordinates whatever they
+// are, so a '#' among them is no comment to it but a 0, and the numbers after it shift into place
+// ("v # 1 1e39" gave the position (0, 1, inf)); a missing coordinate reads as 0 as well.
+TEST(Obj, ACommentOrAGapAmongTheCoordinatesIsAnError) {
+    const std::string tri = "v 0 0 0\nv 1 0 0\n";
+    EXPECT_EQ(obj_error(tri + "v # 1 1e39\nf 1 2 3\n"),
+              "3:3: error: a comment where 'v' needs coordinate 1 of 3");
+    EXPECT_EQ(obj_error(tri + "v 0 1 #\nf 1 2 3\n"),
+              "3:7: error: a comment where 'v' needs coordinate 3 of 3");
+    EXPECT_EQ(obj_error(tri + "v 0 1\nf 1 2 3\n"), "3:6: error: 'v' has 2 coordinates, needs 3");
+    EXPECT_EQ(obj_error(tri + "v 0 1 0\nvn 0 1\nf 1//1 2//1 3//1\n"),
+              "4:7: error: 'vn' has 2 coordinates, needs 3");
+    EXPECT_EQ(obj_error(tri + "v 0 1 0\nvt 0.5\nf 1/1 2/1 3/1\n"), "no error"); // vt's v is optional
+    EXPECT_EQ(obj_error(tri + "v 0x10 1 0\nf 1 2 3\n"), "3:3: error: '0x10' is not a number (in 'v')");
 }
 
 } // namespace
