@@ -36,4 +36,7 @@ target_link_libraries(lobe_gl_backend PRIVATE lobe_gl_direct)
 set_target_properties(lobe_gl_backend PROPERTIES
   PREFIX "lib" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
-target_link_options(lobe_gl_backend PRIVATE -Wl,--exclude-libs,ALL -Wl,--no-undefined -Wl,-Bsymbolic)
+target_link_options(lobe_gl_backend PRIVATE -Wl,--exclude-libs,ALL -Wl,-Bsymbolic)
+if(NOT LOBE_SANITIZE) # clang links the sanitizers' runtime into the executable only: the module
+  target_link_options(lobe_gl_backend PRIVATE -Wl,--no-undefined) # then refers to it, undefined until loaded
+endif()

@@ -24,4 +24,7 @@ target_link_libraries(lobe_image_io PRIVATE lobe_image)
 set_target_properties(lobe_image_io PROPERTIES
   PREFIX "lib" OUTPUT_NAME lobe_image_io LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
-target_link_options(lobe_image_io PRIVATE -Wl,--exclude-libs,ALL -Wl,--no-undefined -Wl,-Bsymbolic)
+target_link_options(lobe_image_io PRIVATE -Wl,--exclude-libs,ALL -Wl,-Bsymbolic)
+if(NOT LOBE_SANITIZE) # clang links the sanitizers' runtime into the executable only: the module
+  target_link_options(lobe_image_io PRIVATE -Wl,--no-undefined) # then refers to it, undefined until loaded
+endif()

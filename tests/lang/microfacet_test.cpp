@@ -331,9 +331,9 @@ TEST(Microfacet, SmithG1PassesTheWeakWhiteFurnace) {
             for (auto [d, g1, tol] :
                  {std::tuple{"p_ggx_d", "p_ggx_g1", 1e-5}, {"p_beckmann_d", "p_beckmann_g1", 4e-3}}) {
                 const Params p = P({{"a", alpha}});
-                const double proj =
-                    hemisphere([&](Vec h) { return probes().value(d, p, h, w) * std::max(dot(w, h), 0.0); },
-                               1e-5 * alpha, 1e5 / alpha, 400, 24, true);
+                const double proj = hemisphere(
+                    [&, d = d](Vec h) { return probes().value(d, p, h, w) * std::max(dot(w, h), 0.0); },
+                    1e-5 * alpha, 1e5 / alpha, 400, 24, true);
                 const double G1 = probes().value(g1, p, w, w);
                 EXPECT_NEAR(G1 * proj, std::cos(theta), tol * std::cos(theta) + 1e-6)
                     << d << " α " << alpha << " θ " << theta;
