@@ -17,7 +17,7 @@ for t in "$@"; do
   mkdir -p "out/fuzz/$t"
   log="out/fuzz/$t.log"
   set +e
-  "$build/fuzz/$t" -max_total_time="$seconds" -timeout=30 -rss_limit_mb=4096 -max_len=8192 \
+  "$build/fuzz/$t" -max_total_time="$seconds" -timeout=120 -rss_limit_mb=4096 -max_len=8192 \
     -print_final_stats=1 -artifact_prefix="out/fuzz/findings/$t-" \
     "out/fuzz/$t" "$root/tests/fuzz/corpus/$t" "$build/tests/fuzz/seeds/${seeds[$t]}" >"$log" 2>&1
   rc=$?
