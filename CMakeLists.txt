@@ -42,6 +42,7 @@ find_package(nlohmann_json 3 CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(tinyobjloader CONFIG REQUIRED)
 find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
+find_package(PNG REQUIRED)                     # .png written in-process (runtime/image/png_write.h)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 pkg_check_modules(SLEEF REQUIRED IMPORTED_TARGET sleef)  # the fast policy's elementary functions  # the CMake config hard-codes /usr/include/opencv4

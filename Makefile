@@ -4,7 +4,7 @@
 PACKAGES := cmake make g++ pkg-config libglm-dev glslang-dev glslang-tools spirv-tools \
             libopenimageio-dev openimageio-tools libegl-dev libopengl-dev libgl-dev libegl-mesa0 \
             libgl1-mesa-dri libtinyobjloader-dev nlohmann-json3-dev libcli11-dev libgtest-dev \
-            libgmock-dev libbenchmark-dev libsleef-dev fonts-dejavu-core
+            libgmock-dev libbenchmark-dev libsleef-dev libpng-dev fonts-dejavu-core
 
 # What `make sanitize` and `make fuzz` add (.ci/run runs both): clang with libFuzzer and the sanitizers' runtime.
 SAN_PACKAGES := clang libclang-rt-14-dev

@@ -10,6 +10,7 @@
 #include "runtime/cli/commands.h"
 #include "runtime/image/backend.h"
 #include "runtime/image/image_io.h"
+#include "runtime/image/image_path.h"
 #include "runtime/render/gl_render.h"
 #include "runtime/render/scene_renderer.h"
 #include "runtime/scene/quality_preset.h"
@@ -161,8 +162,10 @@ void add_render_command(CLI::App& app, const CommonOptions& common, int& exit_co
             opts.debug_nan = debug_nan;
             opts.nonfinite_aov = !aov_path.empty();
             // the image module (OpenImageIO) is loaded when the image is written, after the render:
-            // a missing one is reported now (docs/performance.md, "Start-up", on why not earlier)
-            check_image_backend();
+            // a missing one is reported now (docs/performance.md, "Start-up", on why not earlier).
+            // PNG is written in-process (libpng) and needs no module.
+            if (needs_image_module(out_path) || (!aov_path.empty() && needs_image_module(aov_path)))
+                check_image_backend();
             // a progress bar on stderr when it is a terminal (quiet otherwise)
             std::atomic<int> shown{-1};
             if (isatty(2) && !quiet)

@@ -1,8 +1,10 @@
 // image_io.h, compare.h and text.h over image_backend() (backend.h): the checks that need no image
-// library, then the call, its message rethrown as ImageError. Compiled into both lobe_image and
+// library, then the call, its message rethrown as ImageError; .png files are written by libpng
+// here instead (png_write.h). Compiled into both lobe_image and
 // lobe_image_dl, beside their image_backend().
 #include "runtime/image/backend.h"
 #include "runtime/image/image_path.h"
+#include "runtime/image/png_write.h"
 
 #include <sstream>
 
@@ -14,6 +16,8 @@ void write_image(const fs::path& path, int width, int height, const float* rgb_l
     encoding_for(path);
     if (width <= 0 || height <= 0 || !rgb_linear)
         throw ImageError(path.string() + ": cannot write: empty image");
+    // PNG in-process (libpng), so that the commonest output never loads the image module
+    if (!needs_image_module(path)) return write_png(path, width, height, rgb_linear);
     std::string error;
     if (!image_backend().write(path.string(), width, height, rgb_linear, error)) throw ImageError(error);
 }

@@ -24,6 +24,11 @@ Encoding encoding_for(const fs::path& path) {
                      "' (expected .png, .jpg, .jpeg, .tif, .tiff, .exr or .hdr)");
 }
 
+bool needs_image_module(const fs::path& path) {
+    encoding_for(path);
+    return lower_extension(path) != ".png";
+}
+
 void check_output_path(const fs::path& path) {
     encoding_for(path);
     fs::path dir = path.has_parent_path() ? path.parent_path() : fs::path(".");

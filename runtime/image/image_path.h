@@ -15,4 +15,8 @@ std::string lower_extension(const std::filesystem::path& p);
 // .png .jpg .jpeg .tif .tiff: 8-bit sRGB; .exr .hdr: linear float. Throws ImageError otherwise.
 Encoding encoding_for(const std::filesystem::path& path);
 
+// Whether writing `path` needs the image module (OpenImageIO): false for .png, which write_image
+// encodes in-process with libpng (png_write.h), true for the other formats. Throws as encoding_for.
+bool needs_image_module(const std::filesystem::path& path);
+
 } // namespace lobe

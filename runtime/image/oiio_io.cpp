@@ -29,8 +29,7 @@ void encode_with_oiio(const fs::path& file, const fs::path& shown, int width, in
     size_t n = size_t(width) * size_t(height) * 3;
     bool ok;
     if (enc == Encoding::Srgb8) {
-        std::vector<uint8_t> bytes(n);
-        for (size_t i = 0; i < n; ++i) bytes[i] = linear_to_srgb8(rgb[i]);
+        const std::vector<uint8_t> bytes = to_srgb8(rgb, n);
         OIIO::ImageSpec spec(width, height, 3, OIIO::TypeDesc::UINT8);
         spec.attribute("oiio:ColorSpace", "sRGB");
         ok = out->open(file.string(), spec) && out->write_image(OIIO::TypeDesc::UINT8, bytes.data());

@@ -18,4 +18,10 @@ uint8_t linear_to_srgb8(float linear) {
     return uint8_t(std::floor(v * 255.0 + 0.5));
 }
 
+std::vector<uint8_t> to_srgb8(const float* linear, size_t n) {
+    std::vector<uint8_t> bytes(n);
+    for (size_t i = 0; i < n; ++i) bytes[i] = linear_to_srgb8(linear[i]);
+    return bytes;
+}
+
 } // namespace lobe

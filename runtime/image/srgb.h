@@ -1,7 +1,9 @@
 // The sRGB transfer function (IEC 61966-2-1), exact piecewise form, and its 8-bit quantization.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
+#include <vector>
 
 namespace lobe {
 
@@ -11,5 +13,8 @@ double srgb_encode(double linear);
 double srgb_decode(double encoded);
 // Linear float -> 8-bit sRGB: clamp to [0, 1] (NaN -> 0), encode, round half up: floor(255 v + 0.5).
 uint8_t linear_to_srgb8(float linear);
+// linear_to_srgb8 of each of n values: the bytes of every 8-bit file lobe writes (PNG through
+// libpng, JPEG and TIFF through OIIO, which is given these bytes and converts nothing).
+std::vector<uint8_t> to_srgb8(const float* linear, size_t n);
 
 } // namespace lobe
