@@ -1,4 +1,5 @@
-// Image files (OpenImageIO, through backend.h). Pixels in memory are linear float RGB, rows top to bottom.
+// Image files: .png written in-process by libpng (png_write.h), everything else through OpenImageIO
+// (backend.h). Pixels in memory are linear float RGB, rows top to bottom.
 #pragma once
 
 #include <filesystem>

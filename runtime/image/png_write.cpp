@@ -19,6 +19,8 @@ namespace {
 // every object it needs before its setjmp.
 struct PngError {
     char message[256] = "";
+    char warning[256] = ""; // the last warning: libpng often gives the reason there ("Invalid IHDR data"
+                            // follows "Image width exceeds user limit in IHDR")
 };
 
 void on_error(png_structp png, png_const_charp message) {
@@ -27,7 +29,10 @@ void on_error(png_structp png, png_const_charp message) {
     png_longjmp(png, 1);
 }
 
-void on_warning(png_structp, png_const_charp) {} // none for what lobe writes; nothing to show
+void on_warning(png_structp png, png_const_charp message) {
+    auto* e = static_cast<PngError*>(png_get_error_ptr(png));
+    std::snprintf(e->warning, sizeof e->warning, "%s", message ? message : "");
+}
 
 void on_write(png_structp png, png_bytep data, size_t n) {
     auto* out = static_cast<std::vector<unsigned char>*>(png_get_io_ptr(png));
@@ -70,6 +75,7 @@ bool encode_png_srgb8(int width, int height, const uint8_t* rgb, std::vector<uns
     if (setjmp(png_jmpbuf(png))) {
         png_destroy_write_struct(&png, &info);
         error = e.message;
+        if (*e.warning) error += std::string(" (") + e.warning + ")";
         return false;
     }
     png_set_write_fn(png, &out, on_write, on_flush);

@@ -1,5 +1,6 @@
-# check, ir, params, passes, compile (with validation and SPIR-V) and testgen -o work without the modules and
-# never load OpenImageIO or EGL/GL (LD_DEBUG=libs lists every library the loader opens).
+# check, ir, params, passes, compile (with validation and SPIR-V), testgen -o and render to .png (written
+# in-process by libpng) work without the modules and never load OpenImageIO or EGL/GL (LD_DEBUG=libs
+# lists every library the loader opens).
 . "$(dirname "$0")/common.sh"
 mkdir "$TMP/empty"
 export LOBE_MODULE_DIR="$TMP/empty"
@@ -24,8 +25,11 @@ passes
 compile $MAT --target glsl450 -o $TMP/lib.glsl
 compile $MAT --target glsl450 --emit program --scene $SCENE -o $TMP/prog --spirv $TMP/prog.spv
 testgen --seed 3 --count 2 -o $TMP/bundle
+render $SRC/tests/golden/specialize/one_directional.json -o $TMP/render.png -q --threads 1
+render $SRC/tests/golden/specialize/one_directional.json -o $TMP/aov.png -q --aov nonfinite=$TMP/aov_nonfinite.png
 LIST
-for f in lib.glsl prog.vert prog.frag prog.vert.spv prog.frag.spv bundle/manifest.json; do
-    [ -s "$TMP/$f" ] || fail "compile wrote no $f"
+for f in lib.glsl prog.vert prog.frag prog.vert.spv prog.frag.spv bundle/manifest.json render.png aov.png \
+    aov_nonfinite.png; do
+    [ -s "$TMP/$f" ] || fail "lobe wrote no $f"
 done
 finish

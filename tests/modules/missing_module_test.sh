@@ -15,9 +15,20 @@ expect_error() {
     [ ! -e "$out" ] || fail "$what: wrote $out"
     [ -d "$(dirname "$out")" ] && ls -A "$(dirname "$out")" | grep -q '\.tmp-' && fail "$what: left a temporary file"
 }
-expect_error "render" "$TMP/empty" liblobe_image_io.so "$TMP/a.png" -- render "$SCENE" -o "$TMP/a.png"
-# --backend gl needs both; the image module is checked first
-expect_error "render --backend gl" "$TMP/empty" liblobe_image_io.so "$TMP/b.png" -- render "$SCENE" -o "$TMP/b.png" --backend gl
+# .png is written by lobe itself (libpng); every other format needs the image module, checked before
+# the render
+for ext in exr hdr tif jpg; do
+    expect_error "render -o a.$ext" "$TMP/empty" liblobe_image_io.so "$TMP/a.$ext" -- render "$SCENE" -o "$TMP/a.$ext"
+done
+expect_error "render --aov nonfinite=x.exr" "$TMP/empty" liblobe_image_io.so "$TMP/x.exr" -- \
+    render "$SCENE" -o "$TMP/x.png" --aov "nonfinite=$TMP/x.exr"
+[ ! -e "$TMP/x.png" ] || fail "render --aov nonfinite=x.exr: wrote x.png"
+LOBE_MODULE_DIR="$TMP/empty" "$LOBE" render "$SCENE" -o "$TMP/a.png" -q || fail "render to .png without the modules"
+[ -s "$TMP/a.png" ] || fail "render to .png without the modules wrote no a.png"
+# --backend gl needs the GL module (and the image module for formats other than .png)
+expect_error "render --backend gl" "$TMP/empty" liblobe_gl_backend.so "$TMP/b.png" -- render "$SCENE" -o "$TMP/b.png" --backend gl
+expect_error "render --backend gl -o b.exr" "$TMP/empty" liblobe_image_io.so "$TMP/b.exr" -- \
+    render "$SCENE" -o "$TMP/b.exr" --backend gl
 expect_error "render --backend gl" "$TMP/image_only" liblobe_gl_backend.so "$TMP/b.png" -- \
     render "$SCENE" -o "$TMP/b.png" --backend gl
 "$LOBE" testgen --seed 3 --count 2 -o "$TMP/bundle" || fail "testgen -o"
@@ -25,25 +36,28 @@ expect_error "testgen --check" "$TMP/empty" liblobe_gl_backend.so "$TMP/none" --
 expect_error "tradeoff" "$TMP/empty" liblobe_image_io.so "$TMP/t/tradeoff.png" -- \
     tradeoff "$SCENE" -o "$TMP/t" --knob spp=1 --runs 1
 # a module file that is not a shared library: the loader's reason, after the render, and no image
+# (a .png does not touch it)
 mkdir "$TMP/junk"
 echo junk >"$TMP/junk/liblobe_image_io.so"
-LOBE_MODULE_DIR="$TMP/junk" "$LOBE" render "$SCENE" -o "$TMP/j.png" 2>"$TMP/stderr"
+LOBE_MODULE_DIR="$TMP/junk" "$LOBE" render "$SCENE" -o "$TMP/j.exr" 2>"$TMP/stderr"
 status=$?
 [ $status != 0 ] || fail "junk module: exit status 0"
 grep -q "^lobe: error: cannot load the image I/O (OpenImageIO) module $TMP/junk/liblobe_image_io.so: .*file too short" "$TMP/stderr" ||
     fail "junk module: $(cat "$TMP/stderr")"
-[ ! -e "$TMP/j.png" ] || fail "junk module: wrote j.png"
+[ ! -e "$TMP/j.exr" ] || fail "junk module: wrote j.exr"
+LOBE_MODULE_DIR="$TMP/junk" "$LOBE" render "$SCENE" -o "$TMP/j.png" -q || fail "junk module: render to .png failed"
 # the executable copied alone into a folder: the modules are looked for beside it
 mkdir "$TMP/alone"
 cp "$LOBE" "$TMP/alone/lobe"
-"$TMP/alone/lobe" render "$SCENE" -o "$TMP/c.png" 2>"$TMP/stderr"
+"$TMP/alone/lobe" render "$SCENE" -o "$TMP/c.exr" 2>"$TMP/stderr"
 status=$?
 [ $status != 0 ] || fail "lone executable: exit status 0"
 grep -q "^lobe: error: cannot load the image I/O (OpenImageIO) module $TMP/alone/liblobe_image_io.so" "$TMP/stderr" ||
     fail "lone executable: $(cat "$TMP/stderr")"
-[ ! -e "$TMP/c.png" ] || fail "lone executable wrote c.png"
+[ ! -e "$TMP/c.exr" ] || fail "lone executable wrote c.exr"
 "$TMP/alone/lobe" check "$SRC/stdlib/blinn_phong.lobe" || fail "lone executable: check failed"
+"$TMP/alone/lobe" render "$SCENE" -o "$TMP/c.png" -q || fail "lone executable: render to .png failed"
 # with the modules: the same commands work
-"$LOBE" render "$SCENE" -o "$TMP/d.png" -q || fail "render with the module"
-[ -s "$TMP/d.png" ] || fail "render with the module wrote no d.png"
+"$LOBE" render "$SCENE" -o "$TMP/d.exr" -q || fail "render with the module"
+[ -s "$TMP/d.exr" ] || fail "render with the module wrote no d.exr"
 finish

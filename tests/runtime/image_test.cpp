@@ -124,7 +124,8 @@ TEST(ImageIo, FailedWritesLeaveNoFile) {
 // A full disk, simulated by a file-size limit (RLIMIT_FSIZE's soft limit: writes past it fail with
 // EFBIG, SIGXFSZ ignored as lobe's main does): every format fails with an ImageError naming the
 // file, and leaves nothing behind. Before the encoders wrote to memory, PNG reported success with a
-// truncated file and libjpeg exited the process, leaving its temporary.
+// truncated file and libjpeg exited the process, leaving its temporary. .png is libpng's in-process
+// path (png_write.h), the others OIIO's.
 TEST(ImageIo, AFullDiskLeavesNoFileInAnyFormat) {
     TempDir dir;
     ImageData img = gradient(256, 256); // noise: every format's file is well over the 4 KiB allowed
