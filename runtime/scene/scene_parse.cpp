@@ -54,6 +54,11 @@ fs::path resolve(const fs::path& dir, const std::string& p) {
     return (dir / p).lexically_normal();
 }
 
+// What is wrong with a path beyond its absence ("" when it is just not there).
+std::string why_not(const std::error_code& ec) {
+    return ec && ec != std::errc::no_such_file_or_directory ? " (" + ec.message() + ")" : "";
+}
+
 Image parse_image(const JsonReader& r) {
     r.expect_keys({"width", "height", "background", "samples"});
     Image img;
@@ -162,7 +167,11 @@ MaterialRef parse_material(const JsonReader& r, const fs::path& dir) {
         s.find('/') != std::string::npos || s.find('\\') != std::string::npos || ends_with_icase(s, ".lobe");
     if (is_path) {
         m.file = resolve(dir, s);
-        if (!fs::is_regular_file(m.file)) shader.fail("shader file not found: " + m.file.string());
+        // the error_code form: a name too long for the file system made the throwing one escape
+        // parse_scene (found by fuzz_scene)
+        std::error_code ec;
+        if (!fs::is_regular_file(m.file, ec))
+            shader.fail("shader file not found: " + m.file.string() + why_not(ec));
     } else {
         bool ident = !s.empty() && !std::isdigit((unsigned char)s[0]) &&
                      std::all_of(s.begin(), s.end(),
@@ -209,7 +218,9 @@ Object parse_object(const JsonReader& r, const Scene& scene) {
         o.kind = MeshKind::Obj;
         r.expect_keys({"mesh", "material", "shading", "transform"});
         o.file = resolve(scene.dir, name);
-        if (!fs::is_regular_file(o.file)) mesh.fail("mesh file not found: " + o.file.string());
+        std::error_code ec;
+        if (!fs::is_regular_file(o.file, ec))
+            mesh.fail("mesh file not found: " + o.file.string() + why_not(ec));
     } else {
         mesh.fail("unknown mesh '" + name +
                   "' (expected one of: sphere, plane, cube, torus, or a path to an .obj file)");

@@ -198,6 +198,20 @@ TEST(SceneErrors, MissingKeysAndFiles) {
               "not both");
 }
 
+// Found by fuzz_scene (tests/fuzz/corpus/fuzz_scene/): a file name too long for the file system made
+// std::filesystem throw out of parse_scene (lobe render: "internal error") instead of an error at the key.
+TEST(SceneErrors, AFileNameTooLongIsAnErrorAtItsKey) {
+    const std::string longname(300, 'a');
+    json j = test::base_scene();
+    j["materials"]["mine"] = {{"shader", longname + "/m.lobe"}};
+    EXPECT_EQ(error_of(j), "scene.json: error: /materials/mine/shader: shader file not found: " +
+                               (kExamples / longname / "m.lobe").string() + " (File name too long)");
+    j = test::base_scene();
+    j["objects"][0]["mesh"] = longname + ".obj";
+    EXPECT_EQ(error_of(j), "scene.json: error: /objects/0/mesh: mesh file not found: " +
+                               (kExamples / (longname + ".obj")).string() + " (File name too long)");
+}
+
 TEST(SceneErrors, SyntaxErrorsGiveLineAndColumn) {
     // Line 3, column 14 is the '}' where a value was expected.
     EXPECT_EQ(
