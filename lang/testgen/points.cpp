@@ -1,5 +1,6 @@
 #include "lang/testgen/points.h"
 
+#include "lang/eval_light.h"
 #include "lang/testgen/generator.h"
 #include "stdlib/stdlib_sources.h"
 
@@ -63,6 +64,16 @@ const std::vector<LightDesc>& test_lights() {
         return ls;
     }();
     return lights;
+}
+
+EvalInputs inputs_at(const Point& p, MathPolicy policy) {
+    EvalInputs in;
+    in.globals[static_cast<int>(GlobalId::P)] = {Type::Vec3, {p.P[0], p.P[1], p.P[2], 0}};
+    in.globals[static_cast<int>(GlobalId::N)] = {Type::Vec3, {p.N[0], p.N[1], p.N[2], 0}};
+    in.globals[static_cast<int>(GlobalId::V)] = {Type::Vec3, {p.V[0], p.V[1], p.V[2], 0}};
+    in.globals[static_cast<int>(GlobalId::UV)] = {Type::Vec2, {p.uv[0], p.uv[1], 0, 0}};
+    for (const LightDesc& l : test_lights()) in.lights.push_back(eval_light_at(l, p.P, policy));
+    return in;
 }
 
 std::string describe(const Point& p) {

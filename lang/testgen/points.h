@@ -8,6 +8,8 @@
 #include <vector>
 
 #include "lang/driver.h"
+#include "lang/ir/eval.h"
+#include "lang/ir/policy.h"
 #include "lang/light_model.h"
 
 namespace lobe::testgen {
@@ -23,6 +25,9 @@ std::vector<Point> make_points(uint64_t seed, int count);
 // The lights of every run: directional, point (at P of no point), spot, and a point without 1/d².
 const std::vector<LightDesc>& test_lights();
 std::string describe(const Point& p); // "P=(..) N=(..) V=(..) uv=(..)", %.9g
+// The reference evaluator's inputs at the point: its globals and test_lights() seen from P, computed in
+// the policy's arithmetic (lang/eval_light.h).
+EvalInputs inputs_at(const Point& p, MathPolicy policy);
 // The point's value of a global the generated programs read ("P", "N", "V", "uv"), nullptr for others.
 const float* global_of(const Point& p, const std::string& global);
 int global_width(const std::string& global); // 2 for uv, 3 for P, N, V

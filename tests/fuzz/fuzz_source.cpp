@@ -9,40 +9,23 @@
 #include <stdexcept>
 
 #include "lang/analysis/numerics.h"
-#include "lang/eval_light.h"
 #include "lang/ir/eval.h"
 #include "lang/pipeline.h"
+#include "lang/testgen/points.h"
 #include "tests/fuzz/fuzz_front_end.h"
 
 namespace {
 
 using namespace lobe;
 
-struct Point {
-    float P[3], N[3], V[3];
-};
-
-// Ordinary, grazing, back-facing and degenerate points (docs/hard_cases.md).
-const Point kPoints[] = {
+// Ordinary, grazing, back-facing and degenerate points (docs/hard_cases.md), lit by the lights of the
+// differential tester (lang/testgen/points.h).
+const testgen::Point kPoints[] = {
     {{0.1f, 0.2f, 0.3f}, {0, 0, 1}, {0.6f, 0, 0.8f}},
     {{1, -1, 2}, {0, 1, 0}, {1, 1e-7f, 0}},
     {{0, 0, 0}, {0, 0, -1}, {0, 0, 1}},
     {{1e30f, 0, -1e30f}, {0, 0, 0}, {0, 0, 0}},
 };
-
-const std::vector<LightDesc>& lights() {
-    static const std::vector<LightDesc> ls = [] {
-        std::vector<LightDesc> v(2);
-        v[0].type = LightType::Directional;
-        v[0].direction = glm::normalize(glm::vec3(-1, -2, -1));
-        v[0].radiance = glm::vec3(1.0f, 0.9f, 0.8f);
-        v[1].type = LightType::Point;
-        v[1].position = glm::vec3(0.5f, 1.5f, 2.0f);
-        v[1].radiance = glm::vec3(20.0f);
-        return v;
-    }();
-    return ls;
-}
 
 bool same_bits(double a, double b) {
     return (std::isnan(a) && std::isnan(b)) || std::memcmp(&a, &b, 8) == 0;
@@ -70,12 +53,8 @@ void run_material(const Compilation& comp, const MaterialDecl& mat, MathPolicy p
     }
     NumericsAssumptions a;
     (void)analyze_numerics(m2.module, a);
-    for (const Point& p : kPoints) {
-        EvalInputs in;
-        in.globals[int(GlobalId::P)] = {Type::Vec3, {p.P[0], p.P[1], p.P[2], 0}};
-        in.globals[int(GlobalId::N)] = {Type::Vec3, {p.N[0], p.N[1], p.N[2], 0}};
-        in.globals[int(GlobalId::V)] = {Type::Vec3, {p.V[0], p.V[1], p.V[2], 0}};
-        for (const LightDesc& l : lights()) in.lights.push_back(eval_light_at(l, p.P, policy));
+    for (const testgen::Point& p : kPoints) {
+        const EvalInputs in = testgen::inputs_at(p, policy);
         EvalResult r0 = evaluate(m0.module, in, policy), r2 = evaluate(m2.module, in, policy);
         if (!r0.ok || !r2.ok) fuzz::finding("evaluator: " + (r0.ok ? r2.error : r0.error));
         for (int c = 0; c < 4; ++c)
