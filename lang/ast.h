@@ -39,6 +39,7 @@ enum class RefKind {
     MaterialParam,
     Const,
     Global,
+    GlobalVar, // a non-const file- or material-scope global (konst points at its declaration)
     BuiltinConst,
     LightField,
     Builtin,
@@ -64,7 +65,7 @@ struct Expr {
     RefKind ref = RefKind::None;
     const VarDecl* local = nullptr;   // Local
     const ParamDecl* param = nullptr; // MaterialParam
-    const ConstDecl* konst = nullptr; // Const
+    const ConstDecl* konst = nullptr; // Const, GlobalVar
     const FuncDecl* func = nullptr;   // UserFunc, or Arg's function
     int index = 0; // Arg index, Global id, BuiltinConst id, LightField id, builtin overload,
                    // swizzle code
@@ -139,6 +140,7 @@ struct FuncDecl {
     // sema results
     bool uses_surface_only = false; // reads `ambient` or loops over lights (directly)
     Span surface_only_span;
+    bool writes_globals = false; // assigns a non-const global, itself or through a call
     std::vector<const FuncDecl*> callees;
 };
 
@@ -157,8 +159,11 @@ struct ParamDecl {
     std::optional<Constant> lo, hi;
 };
 
+// A file- or material-scope global: a `const`, or (var.is_const false) a variable whose value each
+// evaluation of an entry point starts from (GLSL's per-invocation globals). Either way the
+// initializer is a constant expression (none: zero).
 struct ConstDecl {
-    VarDecl var; // is_const = true
+    VarDecl var;
     Span span;
     // sema: the folded value (filled once checked)
     bool evaluated = false;

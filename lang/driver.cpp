@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "lang/brdf_import.h"
 #include "lang/lower.h"
 #include "lang/parser.h"
 
@@ -24,11 +25,26 @@ bool Compilation::load(const std::vector<SourceInput>& user, const std::vector<S
             }
         if (!replaced) prog_.units.push_back(parse(sm_, sm_.add(s.name, s.text), diags_, true));
     }
+    bool brdf_ok = true;
     for (size_t k = 0; k < user.size(); ++k) {
         uint32_t id = sm_.add(user[k].name, user[k].text);
+        if (is_brdf_path(user[k].name)) { // a BRDF Explorer file: its lobe material, shown at its lines
+            auto imported = import_brdf(sm_, id, diags_);
+            if (!imported) {
+                brdf_ok = false;
+                continue;
+            }
+            const uint32_t brdf = id;
+            id = sm_.add_generated(user[k].name, std::move(imported->text), brdf, std::move(imported->map));
+            prog_.units.push_back(parse(sm_, id, diags_, false));
+            brdf_ok =
+                check_brdf_entry(prog_.units.back(), sm_, brdf, imported->shader_begin, diags_) && brdf_ok;
+        } else {
+            prog_.units.push_back(parse(sm_, id, diags_, user_is_stdlib[k]));
+        }
         user_files_.push_back(id);
-        prog_.units.push_back(parse(sm_, id, diags_, user_is_stdlib[k]));
     }
+    if (!brdf_ok) return false; // sema would only repeat the missing BRDF
     if (!diags_.too_many()) analyze(prog_, sm_, diags_);
     return !diags_.has_errors();
 }

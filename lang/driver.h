@@ -23,7 +23,9 @@ class Compilation {
     Compilation(const Compilation&) = delete;
 
     // Parses and analyzes. A user file named like a stdlib file (".../stdlib/NAME.lobe") replaces
-    // the embedded copy, so editing the stdlib and checking it works. Returns false on errors.
+    // the embedded copy, so editing the stdlib and checking it works. A file named *.brdf is a BRDF
+    // Explorer file, read as the lobe material lang/brdf_import.h makes of it (every command that
+    // loads sources reaches it here). Returns false on errors.
     bool load(const std::vector<SourceInput>& user, const std::vector<SourceInput>& stdlib);
 
     const SourceManager& sources() const { return sm_; }

@@ -58,6 +58,8 @@ class Lowerer {
             }
         }
         drain();
+        for (int e : {mod_.entry, mod_.sample_fn, mod_.pdf_fn})
+            if (e >= 0) init_global_vars(e);
         for (auto& f : funcs_) mod_.functions.push_back(std::move(f));
         return std::move(mod_);
     }
@@ -69,6 +71,33 @@ class Lowerer {
             pending_.pop_back();
             lower_function(*f, index_[f]);
         }
+    }
+
+    // A non-const global the module uses: its index in Module::global_vars.
+    int global_index(const ConstDecl* g) {
+        auto [it, fresh] = global_index_.emplace(g, static_cast<int>(global_decls_.size()));
+        if (fresh) {
+            global_decls_.push_back(g);
+            mod_.global_vars.push_back({g->var.name, g->var.type});
+        }
+        return it->second;
+    }
+    // An entry function starts by storing every global's initial value (prepended to its body).
+    void init_global_vars(int idx) {
+        if (global_decls_.empty()) return;
+        fn_ = &funcs_[idx];
+        Region init;
+        cur_ = &init;
+        for (size_t k = 0; k < global_decls_.size(); ++k) {
+            const ConstDecl& g = *global_decls_[k];
+            emit(Op::StoreGlobalVar, Type::Void, {konst(g.value, g.var.name_span)}, static_cast<int>(k),
+                 g.var.name_span);
+        }
+        auto& body = fn_->body.insts;
+        body.insert(body.begin(), std::make_move_iterator(init.insts.begin()),
+                    std::make_move_iterator(init.insts.end()));
+        fn_ = nullptr;
+        cur_ = nullptr;
     }
 
     int func_index(const FuncDecl* f) {
@@ -268,7 +297,11 @@ class Lowerer {
         case StmtKind::IncDec:
             assign(*s.target, s.op == Tok::PlusPlus ? Tok::PlusEq : Tok::MinusEq, nullptr, s.span);
             break;
-        case StmtKind::Expr: break; // pure: no effect
+        case StmtKind::Expr: // pure, unless it calls a function that writes a global
+            if (s.value->kind == ExprKind::Call && s.value->ref == RefKind::UserFunc &&
+                s.value->func->writes_globals)
+                expr(*s.value);
+            break;
         case StmtKind::If: {
             ValueId c = expr(*s.value);
             Inst inst = make_control(Op::If, 2, s.span);
@@ -328,21 +361,34 @@ class Lowerer {
             v = emit(binary_op(op), t, {cur, rhs}, 0, loc);
         }
         if (target.kind == ExprKind::Name) {
-            store(var, v, loc);
+            store_to(var, v, loc);
             return;
         }
-        ValueId whole = load(var, loc);
+        ValueId whole = load_from(var, loc);
         if (target.kind == ExprKind::Member) {
-            store(var, emit(Op::Insert, base.type, {whole, v}, target.index, loc), loc);
+            store_to(var, emit(Op::Insert, base.type, {whole, v}, target.index, loc), loc);
         } else if (const Expr& idx = *target.args[1]; idx.kind == ExprKind::IntLit) {
             int comp = static_cast<int>(idx.ival);
-            store(var, emit(Op::Insert, base.type, {whole, v}, make_swizzle(&comp, 1), loc), loc);
+            store_to(var, emit(Op::Insert, base.type, {whole, v}, make_swizzle(&comp, 1), loc), loc);
         } else {
-            store(var, emit(Op::InsertDyn, base.type, {whole, expr(idx), v}, 0, loc), loc);
+            store_to(var, emit(Op::InsertDyn, base.type, {whole, expr(idx), v}, 0, loc), loc);
         }
     }
+    void store_to(int place, ValueId v, Span loc) {
+        if (place >= 0)
+            store(place, v, loc);
+        else
+            emit(Op::StoreGlobalVar, Type::Void, {v}, -1 - place, loc);
+    }
+    ValueId load_from(int place, Span loc) {
+        if (place >= 0) return load(place, loc);
+        return emit(Op::LoadGlobalVar, mod_.global_vars[static_cast<size_t>(-1 - place)].type, {}, -1 - place,
+                    loc);
+    }
 
+    // A place to store to: a variable of the function (>= 0) or global variable k (-1 - k).
     int var_of(const Expr& name) {
+        if (name.ref == RefKind::GlobalVar) return -1 - global_index(name.konst);
         if (name.ref == RefKind::Local) return vars_.at(name.local);
         assert(name.ref == RefKind::Arg);
         return arg_vars_[name.index];
@@ -406,6 +452,7 @@ class Lowerer {
             return emit(Op::Param, e.type, {}, idx, e.span);
         }
         case RefKind::Const: return konst(e.konst->value, e.span);
+        case RefKind::GlobalVar: return load_from(var_of(e), e.span);
         case RefKind::BuiltinConst: return konst(Constant::f(kBuiltinConstValues[e.index]), e.span);
         case RefKind::Global: return emit(Op::Global, e.type, {}, e.index, e.span);
         default: assert(false); return 0;
@@ -447,6 +494,8 @@ class Lowerer {
     std::deque<Function> funcs_;
     std::map<const FuncDecl*, int> index_;
     std::vector<const FuncDecl*> pending_;
+    std::map<const ConstDecl*, int> global_index_;
+    std::vector<const ConstDecl*> global_decls_; // Module::global_vars, in order
     Function* fn_ = nullptr;
     Region* cur_ = nullptr;
     std::map<const VarDecl*, int> vars_;

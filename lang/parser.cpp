@@ -27,6 +27,8 @@ void Parser::top_level() {
         material();
     } else if (at(Tok::KwConst)) {
         unit_.consts.push_back(const_decl());
+    } else if (at_global_var()) {
+        global_vars(unit_.consts);
     } else if (at_type()) {
         unit_.funcs.push_back(function(nullptr));
     } else if (at_unknown_type_decl()) {
@@ -54,6 +56,8 @@ void Parser::material() {
                 mp->params.push_back(param());
             else if (at(Tok::KwConst))
                 mp->consts.push_back(const_decl());
+            else if (at_global_var())
+                global_vars(mp->consts);
             else if (at_type())
                 mp->funcs.push_back(function(mp));
             else if (at_unknown_type_decl())
@@ -159,6 +163,24 @@ std::unique_ptr<ConstDecl> Parser::const_decl() {
     return c;
 }
 
+void Parser::global_vars(std::vector<std::unique_ptr<ConstDecl>>& out) {
+    Span ts;
+    const Type t = parse_type(&ts);
+    if (t == Type::Void) fail(ts, "a variable cannot have type 'void'");
+    do {
+        auto g = std::make_unique<ConstDecl>();
+        g->var.type = t;
+        g->var.type_span = ts;
+        const Token& name = expect_ident("a variable name");
+        g->var.name = std::string(text(name));
+        g->var.name_span = name.span;
+        if (accept(Tok::Eq)) g->var.init = expression();
+        g->span = Span::join(ts, toks_[pos_ - 1].span);
+        out.push_back(std::move(g));
+    } while (accept(Tok::Comma));
+    expect(Tok::Semi, "after the variable declaration");
+}
+
 std::unique_ptr<FuncDecl> Parser::function(MaterialDecl* m) {
     auto f = std::make_unique<FuncDecl>();
     f->material = m;
@@ -168,13 +190,7 @@ std::unique_ptr<FuncDecl> Parser::function(MaterialDecl* m) {
     const Token& name = expect_ident("a function name");
     f->name = std::string(text(name));
     f->name_span = name.span;
-    if (!at(Tok::LParen)) {
-        if (at(Tok::Eq) || at(Tok::Semi))
-            fail(name.span, "global variables are not supported: make '" + f->name +
-                                "' a 'const' (or a 'param' inside a material)");
-        expect(Tok::LParen, "after the function name");
-    }
-    advance();
+    expect(Tok::LParen, "after the function name");
     if (at(Tok::KwVoid) && peek().kind == Tok::RParen) advance();
     if (!at(Tok::RParen)) {
         do {

@@ -189,6 +189,12 @@ class Parser {
     // The `// ...` comment on the same line after `offset`, if any.
     std::string trailing_comment(uint32_t offset) const;
     std::unique_ptr<ConstDecl> const_decl();
+    // `float g = 1.0;` (not followed by '('): a non-const global, one per declarator
+    bool at_global_var() const {
+        return at_type() && peek().kind == Tok::Ident &&
+               (peek(2).kind == Tok::Eq || peek(2).kind == Tok::Semi || peek(2).kind == Tok::Comma);
+    }
+    void global_vars(std::vector<std::unique_ptr<ConstDecl>>& out);
     std::unique_ptr<FuncDecl> function(MaterialDecl* m);
 
     // ---- statements ----

@@ -108,17 +108,22 @@ static Span material_span(MaterialDecl* m) {
     return m->name_span;
 }
 
+// A const or global variable at file or material scope. It may hide a predefined constant (PI) as a
+// user function hides a builtin, never a shading global.
+void Sema::add_global(std::map<std::string, ConstDecl*, std::less<>>& scope, ConstDecl& c) {
+    const char* what = c.var.is_const ? "constant" : "global variable";
+    if (is_global_name(c.var.name))
+        diags_.error(c.var.name_span, std::string(what) + " '" + c.var.name +
+                                          "' would hide the shading global '" + c.var.name + "'");
+    add_named(scope, c.var.name, &c, c.var.name_span, const_span, diags_, what);
+}
+
 void Sema::collect() {
     for (auto& u : prog_.units) {
         FuncLevel& funcs = u.is_stdlib ? stdlib_funcs_ : user_funcs_;
         auto& consts = u.is_stdlib ? stdlib_consts_ : user_consts_;
         for (auto& f : u.funcs) add_func(funcs, f.get(), diags_, sm_);
-        for (auto& c : u.consts) {
-            if (is_global_name(c->var.name))
-                diags_.error(c->var.name_span, "constant '" + c->var.name +
-                                                   "' would hide the shading global '" + c->var.name + "'");
-            add_named(consts, c->var.name, c.get(), c->var.name_span, const_span, diags_, "constant");
-        }
+        for (auto& c : u.consts) add_global(consts, *c);
         for (auto& m : u.materials) {
             if (u.is_stdlib)
                 add_named(stdlib_materials_, m->name, m.get(), m->name_span, material_span, diags_,
@@ -142,6 +147,7 @@ void Sema::run() {
         for (auto& m : u.materials) check_material(*m);
     }
     check_call_graph();
+    check_global_writes();
     if (!diags_.has_errors()) check_inline_budget(); // needs a sound, recursion-free call graph
 }
 
@@ -178,12 +184,7 @@ void Sema::check_material(MaterialDecl& m) {
     material_funcs_ = {};
     material_consts_.clear();
     std::map<std::string, ParamDecl*> params;
-    for (auto& c : m.consts) {
-        if (is_global_name(c->var.name))
-            diags_.error(c->var.name_span, "constant '" + c->var.name + "' would hide the shading global '" +
-                                               c->var.name + "'");
-        add_named(material_consts_, c->var.name, c.get(), c->var.name_span, const_span, diags_, "constant");
-    }
+    for (auto& c : m.consts) add_global(material_consts_, *c);
     for (auto& f : m.funcs) add_func(material_funcs_, f.get(), diags_, sm_);
 
     for (auto& p : m.params) {
@@ -443,6 +444,8 @@ void Sema::check_stmt(StmtPtr& sp) {
         if (check_expr(s.value) != Type::Error) {
             if (s.value->kind == ExprKind::Binary && s.value->op == Tok::EqEq)
                 diags_.warning(s.value->span, "comparison result unused; did you mean '='?");
+            else if (s.value->kind == ExprKind::Call && s.value->ref == RefKind::UserFunc)
+                call_stmts_.push_back(&s); // decided once the call graph says whether it writes globals
             else
                 diags_.warning(s.value->span,
                                "expression result unused (lobe expressions have no side effects)");
@@ -618,6 +621,9 @@ bool Sema::check_lvalue(Expr& e, const char* what) {
             }
         return true;
     case RefKind::Arg: func_->args[base->index].assigned = true; return true;
+    case RefKind::GlobalVar:
+        if (func_) func_->writes_globals = true;
+        return true;
     case RefKind::MaterialParam: {
         Diagnostic& d =
             diags_.error(e.span, "cannot " + std::string(what) + " material parameter '" + n + "'");

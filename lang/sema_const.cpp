@@ -31,11 +31,12 @@ Constant Sema::const_value(ConstDecl& c) {
     scopes_.clear();
     light_vars_.clear();
     c.value = Constant::zero(c.var.type);
-    if (check_expr(c.var.init) != Type::Error) {
+    if (c.var.init && check_expr(c.var.init) != Type::Error) {
         if (!coerce(c.var.init, c.var.type)) {
-            diags_.error(c.var.init->span, "cannot initialize 'const " + std::string(type_name(c.var.type)) +
-                                               " " + c.var.name + "' with a value of type '" +
-                                               std::string(type_name(c.var.init->type)) + "'");
+            diags_.error(c.var.init->span,
+                         "cannot initialize '" + std::string(c.var.is_const ? "const " : "") +
+                             std::string(type_name(c.var.type)) + " " + c.var.name +
+                             "' with a value of type '" + std::string(type_name(c.var.init->type)) + "'");
         } else if (auto v = eval_const(*c.var.init)) {
             c.value = *v;
         }
@@ -71,6 +72,8 @@ std::optional<Constant> Sema::eval_const(const Expr& e, bool report) {
     case ExprKind::Name:
         switch (e.ref) {
         case RefKind::Const: return const_value(*const_cast<ConstDecl*>(e.konst));
+        case RefKind::GlobalVar:
+            return fail(e, "'" + e.name + "' is a global variable, not a constant (declare it 'const')");
         case RefKind::BuiltinConst:
             return round_to(Constant::f(kBuiltinConstValues[e.index]), MathPolicy::Exact);
         case RefKind::Local:

@@ -185,7 +185,7 @@ Type Sema::check_name(Expr& e) {
         if (m == &material_consts_ && !material_) continue;
         auto it = m->find(n);
         if (it != m->end()) {
-            e.ref = RefKind::Const;
+            e.ref = it->second->var.is_const ? RefKind::Const : RefKind::GlobalVar;
             e.konst = it->second;
             const_value(*it->second); // evaluate now (any declaration order) so lowering has the value
             return it->second->var.type;

@@ -35,6 +35,7 @@ class Sema {
     friend struct ExprChecker;
     // declarations and statements (sema.cpp)
     void collect();
+    void add_global(std::map<std::string, ConstDecl*, std::less<>>& scope, ConstDecl& c);
     void check_material(MaterialDecl& m);
     void check_sampling(MaterialDecl& m, bool surface_form);
     void check_function(FuncDecl& f);
@@ -43,6 +44,7 @@ class Sema {
     void check_assign(Stmt& s);
     bool check_lvalue(Expr& e, const char* what);
     void check_call_graph();
+    void check_global_writes(); // sema_globals.cpp
     void check_function_count();
     void check_inline_budget();
     static bool always_returns(const Stmt& s);
@@ -78,6 +80,7 @@ class Sema {
     std::vector<std::string> light_vars_; // innermost light-loop variable last
     int loop_depth_ = 0;
     std::vector<const VarDecl*> loop_counters_; // counters of the enclosing bounded loops
+    std::vector<const Stmt*> call_stmts_;      // `f(...);` statements: an effect if f writes a global
 };
 
 } // namespace lobe

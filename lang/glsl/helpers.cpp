@@ -27,6 +27,8 @@ constexpr OpGlsl kOps[] = {
     {Op::LightField, OpForm::Special, "", ""},
     {Op::Load, OpForm::Special, "", ""},
     {Op::Store, OpForm::Special, "", ""},
+    {Op::LoadGlobalVar, OpForm::Special, "", ""},
+    {Op::StoreGlobalVar, OpForm::Special, "", ""},
     {Op::Call, OpForm::Special, "", ""},
     // int + - * and negation wrap in GLSL (low-order 32 bits), as lobe's int arithmetic does
     {Op::Neg, OpForm::Prefix, "-", "-"},

@@ -84,6 +84,8 @@ class Evaluator {
         }
         case Op::Load: fr.values[i.result] = fr.vars[i.imm]; return Flow::Next;
         case Op::Store: fr.vars[i.imm] = arg(0); return Flow::Next;
+        case Op::LoadGlobalVar: fr.values[i.result] = global_var(i.imm); return Flow::Next;
+        case Op::StoreGlobalVar: global_var(i.imm) = arg(0); return Flow::Next;
         case Op::Call: {
             std::vector<Constant> args;
             for (size_t k = 0; k < i.args.size(); ++k) args.push_back(arg(k));
@@ -125,8 +127,16 @@ class Evaluator {
         }
     }
 
+    // one copy per evaluation, shared by every call (the entry stores the initial values first)
+    Constant& global_var(int k) {
+        if (gvars_.empty())
+            for (const Var& v : m_.global_vars) gvars_.push_back(Constant::zero(v.type));
+        return gvars_.at(static_cast<size_t>(k));
+    }
+
     const Module& m_;
     const EvalInputs& in_;
+    std::vector<Constant> gvars_;
     MathPolicy p_;
     EvalObserver* obs_;
     const Function* fn_ = nullptr;

@@ -80,6 +80,10 @@ struct Module {
     // `vec3 sample_brdf(vec2 u, vec3 V, vec3 N)`, functions[pdf_fn] `float pdf_brdf(vec3 L, vec3 V,
     // vec3 N)`; -1 when the material declares none. The environment integral's `lobe` scheme calls them.
     int sample_fn = -1, pdf_fn = -1;
+    // Non-const file- and material-scope globals the functions read and write (gload / gstore #k).
+    // Every entry function (brdf, surface, sample_brdf, pdf_brdf) starts by storing their initial
+    // values, so each evaluation starts afresh; the inline pass turns them into the entry's locals.
+    std::vector<Var> global_vars;
     Span loc;
     // The arithmetic the module is to be executed in (lang/ir/policy.h): the folder folds in it and
     // the back ends run it. Set by the material pipeline (lang/pipeline.h).

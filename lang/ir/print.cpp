@@ -86,6 +86,12 @@ class Printer {
         case Op::LightField: imm = kLightFieldNames[i.imm]; break;
         case Op::Load:
         case Op::Store: imm = var(i.imm); break;
+        case Op::LoadGlobalVar:
+        case Op::StoreGlobalVar:
+            imm = i.imm >= 0 && i.imm < static_cast<int>(m_.global_vars.size())
+                      ? "$$" + m_.global_vars[i.imm].name
+                      : "?";
+            break;
         case Op::Call: imm = func_name(i.imm); break;
         case Op::Swizzle:
         case Op::Insert: imm = "." + swizzle_text(i.imm); break;

@@ -187,6 +187,16 @@ class Verifier {
             if (i.op == Op::Load ? i.type != vt : arg(0) != vt) bad("variable type mismatch");
             break;
         }
+        case Op::LoadGlobalVar:
+        case Op::StoreGlobalVar: {
+            if (i.imm < 0 || i.imm >= static_cast<int>(m_.global_vars.size())) {
+                bad("unknown global variable");
+                break;
+            }
+            Type vt = m_.global_vars[i.imm].type;
+            if (i.op == Op::LoadGlobalVar ? i.type != vt : arg(0) != vt) bad("global variable type mismatch");
+            break;
+        }
         case Op::Call: {
             if (i.imm < 0 || i.imm >= static_cast<int>(m_.functions.size())) {
                 bad("unknown function");

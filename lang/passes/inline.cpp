@@ -1,6 +1,6 @@
 // inline: splices each callee's body in place of its call (callees end in their only `ret`,
 // see lang/lower.h), renumbering values and variables, until the entry function has no calls.
-// Then the module holds only the entry function.
+// Then the module holds only the entry function, and the module's global variables are its locals.
 #include "lang/passes/passes.h"
 
 namespace lobe {
@@ -49,6 +49,21 @@ bool has_calls(const Region& r) {
     return any;
 }
 
+// With one function left, the module's global variables become locals of it: each entry (brdf, …)
+// stored their initial values first, so a call inlined twice starts afresh both times.
+bool localize_global_vars(Module& m) {
+    if (m.global_vars.empty()) return false;
+    Function& f = m.functions[m.entry];
+    const int base = static_cast<int>(f.vars.size());
+    for (const Var& v : m.global_vars) f.vars.push_back({v.name, v.type});
+    for_each_inst(f.body, [&](Inst& i) {
+        if (i.op == Op::LoadGlobalVar) i.op = Op::Load, i.imm += base;
+        if (i.op == Op::StoreGlobalVar) i.op = Op::Store, i.imm += base;
+    });
+    m.global_vars.clear();
+    return true;
+}
+
 } // namespace
 
 bool inline_calls(Module& m) {
@@ -69,7 +84,7 @@ bool inline_calls(Module& m) {
         m.sample_fn = m.pdf_fn = -1; // only the entry is left
         changed = true;
     }
-    return changed;
+    return localize_global_vars(m) || changed;
 }
 
 } // namespace lobe

@@ -34,7 +34,7 @@ class Compiler {
 
     Bytecode run() {
         for_each_inst(f_.body, [](const Inst& i) {
-            if (i.op == Op::Call)
+            if (i.op == Op::Call || i.op == Op::LoadGlobalVar || i.op == Op::StoreGlobalVar)
                 throw std::runtime_error("interpreter: run the inline pass first (calls remain)");
         });
         comps_.assign(f_.values.size(), {});

@@ -2,6 +2,8 @@
 #include "runtime/scene/json_reader.h"
 #include "runtime/scene/scene.h"
 
+#include "lang/brdf_import.h"
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -163,8 +165,8 @@ MaterialRef parse_material(const JsonReader& r, const fs::path& dir) {
     MaterialRef m;
     JsonReader shader = r.at("shader");
     std::string s = shader.string();
-    bool is_path =
-        s.find('/') != std::string::npos || s.find('\\') != std::string::npos || ends_with_icase(s, ".lobe");
+    bool is_path = s.find('/') != std::string::npos || s.find('\\') != std::string::npos ||
+                   ends_with_icase(s, ".lobe") || is_brdf_path(s);
     if (is_path) {
         m.file = resolve(dir, s);
         // the error_code form: a name too long for the file system made the throwing one escape
@@ -176,7 +178,8 @@ MaterialRef parse_material(const JsonReader& r, const fs::path& dir) {
         bool ident = !s.empty() && !std::isdigit((unsigned char)s[0]) &&
                      std::all_of(s.begin(), s.end(),
                                  [](char c) { return std::isalnum((unsigned char)c) || c == '_'; });
-        if (!ident) shader.fail("'" + s + "' is neither a stdlib material name nor a path to a .lobe file");
+        if (!ident)
+            shader.fail("'" + s + "' is neither a stdlib material name nor a path to a .lobe or .brdf file");
         m.stdlib = s;
     }
     if (auto p = r.find("params")) {
