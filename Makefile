@@ -71,7 +71,7 @@ sanitize: sanitize-build
 # Each fuzz target for FUZZ_SECONDS on its seeds and committed corpus, new inputs kept under out/fuzz/;
 # prints execs/s. A finding stops it with the input saved (crash-*, leak-*, timeout-*) and fails.
 FUZZ_SECONDS ?= 60
-FUZZ_TARGETS := fuzz_source fuzz_glsl fuzz_scene fuzz_obj
+FUZZ_TARGETS := fuzz_source fuzz_glsl fuzz_scene fuzz_obj fuzz_brdf
 fuzz: sanitize-build
 	@tests/fuzz/run_fuzzers.sh $(SAN_BUILD) $(FUZZ_SECONDS) $(FUZZ_TARGETS)
 

@@ -190,9 +190,9 @@ class Importer {
         if (in != Section::None)
             error(opened, "section '" + std::string(opened.text) + "' is not closed: expected '::end " +
                               std::string(opened.text) + "'");
-        if (!seen[int(Section::Shader)] && !diags_.has_errors())
+        if (!seen[int(Section::Shader)] && !failed_)
             error({lines[0].begin, lines[0].text}, "the file has no '::begin shader' section");
-        if (diags_.has_errors()) return std::nullopt;
+        if (failed_) return std::nullopt;
         out_.point(shader_begin_);
         out_.raw("\n    color brdf(vec3 L, vec3 V, vec3 N) { return BRDF(L, V, N, T, B); }\n}\n");
         return BrdfImport{std::move(out_.text_), std::move(out_.map_), shader_begin_};
@@ -202,7 +202,10 @@ class Importer {
     Span span(const Word& w) const {
         return {file_, w.begin, w.begin + static_cast<uint32_t>(std::max<size_t>(1, w.text.size()))};
     }
-    void error(const Word& w, std::string msg) { diags_.error(span(w), std::move(msg)); }
+    void error(const Word& w, std::string msg) {
+        diags_.error(span(w), std::move(msg));
+        failed_ = true;
+    }
 
     static std::string base_name(const std::string& path) {
         size_t s = path.find_last_of('/');
@@ -240,7 +243,9 @@ class Importer {
         for (size_t k = 2; k < want; ++k)
             if (!number(w[k], v[k - 2])) return;
         if (kind == "float") {
-            if (v[0] > v[1]) return error(w[3], "the maximum is below the minimum " + std::string(w[2].text));
+            if (v[0] > v[1])
+                return error(w[3], "the maximum " + std::string(w[3].text) + " is below the minimum " +
+                                       std::string(w[2].text));
             if (v[2] < v[0] || v[2] > v[1])
                 return error(w[4], "the default " + std::string(w[4].text) + " lies outside [" +
                                        std::string(w[2].text) + ", " + std::string(w[3].text) + "]");
@@ -276,6 +281,7 @@ class Importer {
     Diagnostics& diags_;
     Writer out_;
     uint32_t shader_begin_ = 0;
+    bool failed_ = false;
 };
 
 } // namespace

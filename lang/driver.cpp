@@ -35,10 +35,12 @@ bool Compilation::load(const std::vector<SourceInput>& user, const std::vector<S
                 continue;
             }
             const uint32_t brdf = id;
+            const int errors_before = diags_.error_count();
             id = sm_.add_generated(user[k].name, std::move(imported->text), brdf, std::move(imported->map));
             prog_.units.push_back(parse(sm_, id, diags_, false));
-            brdf_ok =
-                check_brdf_entry(prog_.units.back(), sm_, brdf, imported->shader_begin, diags_) && brdf_ok;
+            if (diags_.error_count() == errors_before) // else the parser dropped what it reported
+                brdf_ok = check_brdf_entry(prog_.units.back(), sm_, brdf, imported->shader_begin, diags_) &&
+                          brdf_ok;
         } else {
             prog_.units.push_back(parse(sm_, id, diags_, user_is_stdlib[k]));
         }

@@ -36,7 +36,8 @@ void Parser::top_level() {
     } else if (at(Tok::KwParam)) {
         fail(cur().span, "'param' is only allowed inside a material");
     } else {
-        fail(cur().span, "expected a material, a function or a const declaration, found " + describe(cur()));
+        fail(cur().span,
+             "expected a material, a function, a const or a global variable, found " + describe(cur()));
     }
 }
 

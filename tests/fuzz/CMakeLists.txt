@@ -1,5 +1,5 @@
 # libFuzzer targets (docs/testing.md, "Fuzzing"), built with -DLOBE_FUZZ=ON (clang) and, as `make fuzz`
-# builds them, with AddressSanitizer + UBSan. Seeds: every .lobe, scene and OBJ file of the repository
+# builds them, with AddressSanitizer + UBSan. Seeds: every .lobe, scene, OBJ and .brdf file of the repository
 # (stdlib, examples, tests), collected here at configure time, plus tests/fuzz/corpus/TARGET (the
 # committed inputs: hand-written seeds and every finding, kept as a regression input).
 set(LOBE_FUZZ_SEEDS ${CMAKE_CURRENT_BINARY_DIR}/seeds)
@@ -20,6 +20,7 @@ endfunction()
 lobe_fuzz_seeds(lobe stdlib/*.lobe examples/*.lobe tests/*.lobe)
 lobe_fuzz_seeds(scene examples/*.json tests/golden/*.json tests/hard_cases/*.json)
 lobe_fuzz_seeds(obj examples/*.obj tests/*.obj)
+lobe_fuzz_seeds(brdf examples/*.brdf tests/*.brdf)
 
 set(LOBE_FUZZ_TARGETS)
 function(lobe_fuzz_target name seeds)
@@ -36,6 +37,7 @@ function(lobe_fuzz_target name seeds)
   set_property(GLOBAL APPEND PROPERTY LOBE_FUZZ_TARGETS ${name})
 endfunction()
 lobe_fuzz_target(fuzz_source lobe lobe_lang lobe_testgen lobe_stdlib)
-lobe_fuzz_target(fuzz_glsl lobe lobe_glsl lobe_stdlib)
+lobe_fuzz_target(fuzz_glsl lobe lobe_glsl lobe_testgen lobe_stdlib)
+lobe_fuzz_target(fuzz_brdf brdf lobe_lang lobe_testgen lobe_glsl lobe_stdlib)
 lobe_fuzz_target(fuzz_scene scene lobe_scene)
 lobe_fuzz_target(fuzz_obj obj lobe_scene)

@@ -54,8 +54,10 @@ inline bool mentions_stdlib(std::string_view text) {
     return false;
 }
 
-// The front end on `data`; null when it reports errors (a correct refusal, not a finding).
-inline std::unique_ptr<Compilation> compile(const uint8_t* data, size_t size) {
+// The front end on `data` as the file `name` (a .brdf name reads it as BRDF Explorer's format); null
+// when it reports errors (a correct refusal, not a finding).
+inline std::unique_ptr<Compilation> compile(const uint8_t* data, size_t size,
+                                            const char* name = "fuzz.lobe") {
     static const std::vector<SourceInput> stdlib = [] {
         std::vector<SourceInput> s;
         for (const auto& e : stdlib_sources()) s.push_back({e.name, e.text});
@@ -63,8 +65,7 @@ inline std::unique_ptr<Compilation> compile(const uint8_t* data, size_t size) {
     }();
     const std::string text(reinterpret_cast<const char*>(data), size);
     auto comp = std::make_unique<Compilation>();
-    const bool ok =
-        comp->load({{"fuzz.lobe", text}}, mentions_stdlib(text) ? stdlib : std::vector<SourceInput>{});
+    const bool ok = comp->load({{name, text}}, mentions_stdlib(text) ? stdlib : std::vector<SourceInput>{});
     std::ostringstream rendered; // the diagnostics as `lobe check` prints them: carets under any bytes
     comp->diagnostics().render(rendered);
     return ok ? std::move(comp) : nullptr;

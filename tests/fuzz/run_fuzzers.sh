@@ -10,7 +10,7 @@ root=$(cd "$(dirname "$0")/../.." && pwd)
 export ASAN_OPTIONS=${ASAN_OPTIONS:-abort_on_error=1:detect_leaks=1:quarantine_size_mb=16:max_malloc_fill_size=0}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1}
 mkdir -p out/fuzz/findings
-declare -A seeds=([fuzz_source]=lobe [fuzz_glsl]=lobe [fuzz_scene]=scene [fuzz_obj]=obj)
+declare -A seeds=([fuzz_source]=lobe [fuzz_glsl]=lobe [fuzz_scene]=scene [fuzz_obj]=obj [fuzz_brdf]=brdf)
 status=0
 printf '%-12s %10s %9s %8s  %s\n' target execs execs/s corpus result
 for t in "$@"; do

@@ -139,7 +139,7 @@ TEST(Examples, TheDocumentedScenesExist) {
     std::vector<std::string> names = scene_names();
     std::set<std::string> have(names.begin(), names.end());
     for (const char* n : {"shading_rates", "phong_vs_blinn", "three_lights", "lambert_sky", "obj_mesh",
-                          "materials", "microfacet"})
+                          "materials", "microfacet", "brdf"})
         EXPECT_TRUE(have.count(n)) << "examples/scenes/" << n << ".json is missing";
 }
 

@@ -12,6 +12,7 @@
 
 #include "runtime/image/compare.h"
 #include "runtime/render/gl_render.h"
+#include "tests/render/brdf_files.h"
 
 namespace lobe {
 namespace {
@@ -20,11 +21,16 @@ ImageData to_image(const raster::Framebuffer& f) {
     return {f.width, f.height, f.rgb};
 }
 
-void expect_same_picture(const Scene& scene, const std::string& name, RenderOptions o) {
+// `warnings`: the material may warn (a .brdf's ignored isFunc), never fail
+void expect_same_picture(const Scene& scene, const std::string& name, RenderOptions o,
+                         bool warnings = false) {
     std::ostringstream diag;
     RenderResult cpu = render_scene(scene, name, o, diag);
     GlRenderResult gl = render_scene_gl(scene, name, o, diag);
-    ASSERT_EQ(diag.str(), "");
+    if (warnings)
+        ASSERT_EQ(diag.str().find("error"), std::string::npos) << diag.str();
+    else
+        ASSERT_EQ(diag.str(), "");
     CompareResult c = compare_images(to_image(cpu.image), to_image(gl.image));
     EXPECT_TRUE(c.pass) << name << ": " << c.summary();
     for (float v : gl.image.rgb) ASSERT_TRUE(std::isfinite(v)) << name << ": GL produced a non-finite value";
@@ -239,6 +245,18 @@ TEST(CpuVsGl, NegativeRadianceIsClampedAlike) {
     s.clamp_negative = false; // the same scene kept: negative pixels exist, so the clamp did something
     RenderResult kept = render_scene(s, "clamp.json", {}, std::cerr);
     EXPECT_LT(*std::min_element(kept.image.rgb.begin(), kept.image.rgb.end()), 0.0f);
+}
+
+// Every BRDF Explorer file of the repository, read as a lobe material (docs/brdf.md).
+TEST(CpuVsGl, EveryBrdfFile) {
+    int n = 0;
+    for (const auto& f : repository_brdf_files()) {
+        SCOPED_TRACE(f.string());
+        Scene s = parse_scene(brdf_test_scene(f.string()), LOBE_SOURCE_DIR, "brdf.json");
+        expect_same_picture(s, f.filename().string(), {}, true);
+        ++n;
+    }
+    EXPECT_GE(n, 8);
 }
 
 } // namespace
