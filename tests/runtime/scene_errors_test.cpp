@@ -155,7 +155,7 @@ TEST(SceneErrors, OutOfRangeValues) {
         {"/objects/0/transform", {{"scale", 0}}, "/objects/0/transform/scale: scale must be non-zero"},
         {"/materials/red/shader", "blinn-phong",
          "/materials/red/shader: 'blinn-phong' is neither a stdlib material "
-         "name nor a path to a .lobe file"},
+         "name nor a path to a .lobe or .brdf file"},
     };
     for (const Case& c : cases) {
         json j = test::base_scene();
