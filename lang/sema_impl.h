@@ -80,7 +80,7 @@ class Sema {
     std::vector<std::string> light_vars_; // innermost light-loop variable last
     int loop_depth_ = 0;
     std::vector<const VarDecl*> loop_counters_; // counters of the enclosing bounded loops
-    std::vector<const Stmt*> call_stmts_;      // `f(...);` statements: an effect if f writes a global
+    std::vector<const Stmt*> call_stmts_;       // `f(...);` statements: an effect if f writes a global
 };
 
 } // namespace lobe
