@@ -1,6 +1,8 @@
-// The same scene, drawn by the same rasterizer, shaded once by the batched interpreter running the
-// stdlib's blinn_phong and once by that material written by hand in C++ (the baseline). Prints
-// the median frame times and their ratio (interpreted / C++). Usage:
+// The same scene, drawn by the same rasterizer, shaded by the batched interpreter running the
+// stdlib's blinn_phong and by that material written by hand in C++ twice (the baselines): once as
+// the natural scalar loop over the points, once batch-wise (structure-of-arrays loops over the same
+// batches the interpreter gets, which g++ vectorizes where it can: issue 13, item 5). Prints the
+// median frame times and the ratios interpreted / C++. Usage:
 //   bench_interp_vs_cpp [--runs N] [--threads T] [--width W --height H] [--segments S]
 #include <algorithm>
 #include <chrono>
@@ -56,6 +58,40 @@ void blinn_phong_cpp(const Scene& scene, const ShadingGlobals& g, float* const r
     }
 }
 
+// The same material and arithmetic, batch-wise: the lights sampled for the whole batch
+// (sample_light_batch, as the interpreter's light loop does), then one loop per step over the
+// batch's lanes. Every loop but the pow one is free of calls, so g++ -O2/-O3 vectorizes them; pow
+// is glibc's, as in the scalar version and the interpreter. Same operations in the same order per
+// point as blinn_phong_cpp, so the two C++ versions give the same bits.
+void blinn_phong_cpp_batched(const std::vector<LightDesc>& lights, const ShadingGlobals& g,
+                             float* const rgb[3]) {
+    const float kd = 0.6f, ks = 0.3f, n = 64.0f, pi = 3.14159265f;
+    const float norm = (n + 8.0f) / (8.0f * pi), diffuse = kd / pi;
+    const int count = g.count;
+    static thread_local std::vector<float> buf;
+    buf.resize(size_t(count) * 8);
+    float* L[3] = {buf.data(), buf.data() + count, buf.data() + 2 * count};
+    float* C[3] = {buf.data() + 3 * count, buf.data() + 4 * count, buf.data() + 5 * count};
+    float* nh = buf.data() + 6 * count; // max(N.H, 0), then the lobe
+    float* ndl = buf.data() + 7 * count;
+    for (int k = 0; k < 3; ++k) std::fill(rgb[k], rgb[k] + count, 0.0f);
+    const float *Nx = g.N[0], *Ny = g.N[1], *Nz = g.N[2], *Vx = g.V[0], *Vy = g.V[1], *Vz = g.V[2];
+    for (const LightDesc& l : lights) {
+        sample_light_batch(l, count, g.P[0], g.P[1], g.P[2], L, C, static_cast<float*>(nullptr));
+        for (int i = 0; i < count; ++i) {
+            const float N[3] = {Nx[i], Ny[i], Nz[i]}, Li[3] = {L[0][i], L[1][i], L[2][i]};
+            const float h[3] = {Li[0] + Vx[i], Li[1] + Vy[i], Li[2] + Vz[i]};
+            float H[3];
+            sem::normalize(h, H, 3);
+            nh[i] = sem::max(sem::dot(N, H, 3), 0.0f);
+            ndl[i] = sem::max(sem::dot(N, Li, 3), 0.0f);
+        }
+        for (int i = 0; i < count; ++i) nh[i] = norm * sem::pow(nh[i], n);
+        for (int k = 0; k < 3; ++k)
+            for (int i = 0; i < count; ++i) rgb[k][i] += C[k][i] * (diffuse + ks * nh[i]) * ndl[i];
+    }
+}
+
 double median(std::vector<double> v) {
     std::sort(v.begin(), v.end());
     return v[v.size() / 2];
@@ -86,34 +122,51 @@ int main(int argc, char** argv) {
     NativeShader native = [&](const ShadingGlobals& g, float* const rgb[3]) {
         blinn_phong_cpp(scene, g, rgb);
     };
+    std::vector<LightDesc> light_descs;
+    for (const Light& l : scene.lights) light_descs.push_back(l.desc());
+    NativeShader batched = [&](const ShadingGlobals& g, float* const rgb[3]) {
+        blinn_phong_cpp_batched(light_descs, g, rgb);
+    };
 
     // warm-up (page faults, first allocations), then interleaved runs
     // each prepared once, then frames drawn into reused framebuffers
-    SceneRenderer ri(scene, "bench.json", opts, diag), rc(scene, "bench.json", opts, diag, &native);
-    raster::Framebuffer fi, fc;
+    SceneRenderer ri(scene, "bench.json", opts, diag), rc(scene, "bench.json", opts, diag, &native),
+        rb(scene, "bench.json", opts, diag, &batched);
+    raster::Framebuffer fi, fc, fb;
     RenderStats a = ri.render(fi);
     rc.render(fc);
-    double max_diff = 0;
-    for (size_t k = 0; k < fi.rgb.size(); ++k)
+    rb.render(fb);
+    double max_diff = 0, max_diff_batched = 0;
+    for (size_t k = 0; k < fi.rgb.size(); ++k) {
         max_diff = std::max<double>(max_diff, std::fabs(fi.rgb[k] - fc.rgb[k]));
-    std::vector<double> t_interp, t_cpp, s_interp, s_cpp;
+        max_diff_batched = std::max<double>(max_diff_batched, std::fabs(fb.rgb[k] - fc.rgb[k]));
+    }
+    std::vector<double> t_interp, t_cpp, s_interp, s_cpp, t_batched, s_batched;
     for (int r = 0; r < runs; ++r) {
         RenderStats si = ri.render(fi);
         RenderStats sc = rc.render(fc);
+        RenderStats sb = rb.render(fb);
         t_interp.push_back(si.frame.total_ms);
         t_cpp.push_back(sc.frame.total_ms);
+        t_batched.push_back(sb.frame.total_ms);
         s_interp.push_back(si.frame.shade_ms);
         s_cpp.push_back(sc.frame.shade_ms);
+        s_batched.push_back(sb.frame.shade_ms);
     }
     std::printf("scene: %dx%d, %zu triangles, 3 point lights, blinn_phong; %llu samples shaded; %d threads; "
                 "%d runs\n",
                 width, height, a.triangles, static_cast<unsigned long long>(a.frame.samples_shaded),
                 a.frame.threads, runs);
-    std::printf("max |interpreted - C++| over the image: %g\n", max_diff);
-    std::printf("frame (raster + shade + resolve), median: interpreted %.1f ms, C++ %.1f ms, ratio %.3f\n",
-                median(t_interp), median(t_cpp), median(t_interp) / median(t_cpp));
-    std::printf("shading only (summed over threads), median: interpreted %.1f ms, C++ %.1f ms, ratio %.3f\n",
-                median(s_interp), median(s_cpp), median(s_interp) / median(s_cpp));
+    std::printf("max |interpreted - C++| over the image: %g; max |C++ batch-wise - C++ scalar|: %g\n",
+                max_diff, max_diff_batched);
+    std::printf("frame (raster + shade + resolve), median: interpreted %.1f ms, C++ scalar %.1f ms (ratio "
+                "%.3f), C++ batch-wise %.1f ms (ratio %.3f; goal <= 1.0)\n",
+                median(t_interp), median(t_cpp), median(t_interp) / median(t_cpp), median(t_batched),
+                median(t_interp) / median(t_batched));
+    std::printf("shading only (summed over threads), median: interpreted %.1f ms, C++ scalar %.1f ms (ratio "
+                "%.3f), C++ batch-wise %.1f ms (ratio %.3f)\n",
+                median(s_interp), median(s_cpp), median(s_interp) / median(s_cpp), median(s_batched),
+                median(s_interp) / median(s_batched));
 
     // The arithmetic policies (docs/accuracy.md) on the same scene, interleaved with exact: their time
     // and the error each costs against the double policy (the reference).

@@ -65,10 +65,24 @@ struct RasterOptions {
 };
 
 // Linear float RGB image, rows top to bottom, 3 floats per pixel.
+// An allocator whose resize() leaves new floats uninitialized (default-initialized) instead of zeroing
+// them: the rasterizer writes every pixel of a frame, and zero-filling a 1600x1200 frame first cost
+// about a tenth of a whole-process render (the memset and its page faults).
+template <class T> struct UninitializedAllocator : std::allocator<T> {
+    template <class U> struct rebind { using other = UninitializedAllocator<U>; };
+    UninitializedAllocator() = default;
+    template <class U> UninitializedAllocator(const UninitializedAllocator<U>&) noexcept {}
+    template <class U> void construct(U* p) noexcept { ::new (static_cast<void*>(p)) U; }
+    template <class U, class... A> void construct(U* p, A&&... a) {
+        ::new (static_cast<void*>(p)) U(std::forward<A>(a)...);
+    }
+};
+using PixelBuffer = std::vector<float, UninitializedAllocator<float>>;
+
 struct Framebuffer {
     int width = 0;
     int height = 0;
-    std::vector<float> rgb;
+    PixelBuffer rgb; // width * height * 3, rows top to bottom; resize() does not clear it
     glm::vec3 at(int x, int y) const {
         const float* p = &rgb[3 * (size_t(y) * size_t(width) + size_t(x))];
         return {p[0], p[1], p[2]};

@@ -199,7 +199,7 @@ GlRenderResult render_scene_gl(const Scene& scene, const std::string& scene_name
     res.gl.redraw_ms = std::move(r.redraw_ms);
     res.image.width = width;
     res.image.height = height;
-    res.image.rgb = std::move(r.rgb);
+    res.image.rgb.assign(r.rgb.begin(), r.rgb.end());
     for (const auto& [key, m] : mats)
         res.stats.explain.insert(res.stats.explain.end(), m.explain.begin(), m.explain.end());
     res.stats.total_ms = ms_since(t0);

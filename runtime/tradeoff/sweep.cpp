@@ -267,7 +267,7 @@ Measured measure(const Scene& scene, const std::string& scene_name, int runs, in
     m.time_ms = times[times.size() / 2];
     m.image.width = fb.width;
     m.image.height = fb.height;
-    m.image.rgb = std::move(fb.rgb);
+    m.image.rgb.assign(fb.rgb.begin(), fb.rgb.end());
     return m;
 }
 

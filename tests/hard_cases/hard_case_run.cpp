@@ -227,7 +227,7 @@ Render render_case(const HardCase& c, Backend b) {
         out.ok = true;
         out.width = image.width;
         out.height = image.height;
-        out.rgb = std::move(image.rgb);
+        out.rgb.assign(image.rgb.begin(), image.rgb.end());
         out.counts = count_pixels(out.rgb);
     } catch (const std::exception& e) {
         out.error = e.what();

@@ -32,7 +32,7 @@ TEST(Analytic, LambertSphereShowsTheCosineAtEveryPixelCentre) {
         write_image(exr, rendered.image.width, rendered.image.height, rendered.image.rgb.data());
         ImageData back = read_image(exr);
         std::filesystem::remove(exr);
-        ASSERT_EQ(back.rgb, rendered.image.rgb); // EXR keeps the floats
+        ASSERT_EQ(back.rgb, std::vector<float>(rendered.image.rgb.begin(), rendered.image.rgb.end())); // EXR keeps the floats
         const raster::Framebuffer& img = rendered.image;
         int checked = 0;
         double worst = 0;

@@ -71,7 +71,7 @@ TEST(Determinism, ImagesAreBitIdenticalForAnyThreadCount) {
   "objects": [ { "mesh": "sphere", "segments": 32, "rings": 16, "material": "a", "transform": { "translate": [-1, 0, 0] } },
                { "mesh": "torus", "material": "b", "transform": { "translate": [1, 0, 0] } },
                { "mesh": "plane", "size": 6, "material": "c", "shading": "gouraud", "transform": { "translate": [0, -1, 0] } } ] })";
-    std::vector<float> first;
+    raster::PixelBuffer first;
     for (int t : {1, 2, 3, 7}) {
         RenderOptions o;
         o.threads = t;

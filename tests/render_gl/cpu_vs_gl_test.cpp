@@ -17,7 +17,7 @@ namespace lobe {
 namespace {
 
 ImageData to_image(const raster::Framebuffer& f) {
-    return {f.width, f.height, f.rgb};
+    return {f.width, f.height, {f.rgb.begin(), f.rgb.end()}};
 }
 
 void expect_same_picture(const Scene& scene, const std::string& name, RenderOptions o) {

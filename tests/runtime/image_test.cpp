@@ -3,8 +3,10 @@
 #include "runtime/image/image_io.h"
 #include "runtime/image/srgb.h"
 
+#include <bit>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <gtest/gtest.h>
 #include <csignal>
 #include <sys/resource.h>
@@ -49,6 +51,39 @@ TEST(Srgb, TransferFunction) {
     double v = 100.5 / 255.0, x = srgb_decode(v);
     EXPECT_EQ(linear_to_srgb8(float(std::nextafter(x, 1.0) + 1e-7)), 101);
     EXPECT_EQ(linear_to_srgb8(float(x - 1e-6)), 100);
+}
+
+// to_srgb8 answers from tables (srgb.cpp); it must give linear_to_srgb8's byte for every float.
+// Every float of [0, 1] is 1.07e9 values (about a minute: checked once when the tables were written);
+// here a stride through all of them, every float near each step the stride crosses (where a table
+// off by one would show), and the values outside [0, 1].
+TEST(Srgb, TablesGiveTheFormulasByteForEveryFloat) {
+    auto same = [](uint32_t bits) {
+        const float f = std::bit_cast<float>(bits);
+        return linear_to_srgb8_table(f) == linear_to_srgb8(f);
+    };
+    const uint32_t one = std::bit_cast<uint32_t>(1.0f);
+    size_t checked = 0, steps = 0;
+    uint8_t last = 0;
+    for (uint32_t b = 0; b <= one; b += 4099) {
+        const uint8_t byte = linear_to_srgb8(std::bit_cast<float>(b));
+        if (byte != last) { // a step lies in (b - 4099, b]: check every float there
+            ++steps;
+            for (uint32_t c = b >= 4099 ? b - 4099 : 0; c <= b; ++c, ++checked)
+                ASSERT_TRUE(same(c)) << std::bit_cast<float>(c);
+            last = byte;
+        }
+        ASSERT_TRUE(same(b)) << std::bit_cast<float>(b);
+        ++checked;
+    }
+    EXPECT_EQ(steps, 255u); // every byte value is reached
+    EXPECT_GT(checked, 1000000u);
+    for (float f : {-0.0f, -1e-30f, -1.0f, 1.0f, 1.0000001f, 7.0f, 1e38f,
+                    std::numeric_limits<float>::infinity(), -std::numeric_limits<float>::infinity(),
+                    std::nanf(""), -std::nanf(""), std::numeric_limits<float>::denorm_min()})
+        EXPECT_EQ(linear_to_srgb8_table(f), linear_to_srgb8(f)) << f;
+    const float values[] = {0.0f, 0.25f, 0.5f, 2.0f};
+    EXPECT_EQ(to_srgb8(values, 4), (std::vector<uint8_t>{0, 137, 188, 255}));
 }
 
 TEST(ImageIo, PngRoundTripWithin8BitQuantization) {

@@ -133,7 +133,7 @@ TEST(RasterSupersample, EqualsRenderingLargerAndBoxFiltering) {
         raster::render(big, std::vector{g.draw(test::varyings_as_rgb(3))}, test::options(w * k, h * k, 1, 2));
         std::vector<float> resolved(size_t(w * h * 3));
         raster::resolve_box(big.rgb.data(), w, h, k, true, resolved.data());
-        EXPECT_EQ(small.rgb, resolved) << "k = " << k;
+        EXPECT_EQ(std::vector<float>(small.rgb.begin(), small.rgb.end()), resolved) << "k = " << k;
     }
 }
 
