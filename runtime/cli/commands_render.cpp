@@ -1,6 +1,7 @@
 // lobe render: draw a scene with the CPU renderer and write the image.
 #include <CLI/CLI.hpp>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -17,6 +18,11 @@
 
 namespace lobe {
 namespace {
+
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point t) {
+    return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
+}
 
 // out.png -> out.nonfinite.png
 std::string nonfinite_aov_path(const std::string& out) {
@@ -119,6 +125,7 @@ void add_render_command(CLI::App& app, const CommonOptions& common, int& exit_co
     cmd->add_flag("--no-specialize", no_specialize,
                   "render with the generic shaders (same pixels; for tests and benchmarks)");
     cmd->callback([&] {
+        const Clock::time_point t_command = Clock::now();
         try {
             check_output_path(out_path); // refuse before rendering, not after
             std::string aov_path;
@@ -131,7 +138,9 @@ void add_render_command(CLI::App& app, const CommonOptions& common, int& exit_co
                 check_output_path(aov_path);
             }
             if (debug_nan && backend == "gl") throw std::runtime_error("--debug-nan needs the CPU back end");
+            const Clock::time_point t_load = Clock::now();
             Scene scene = load_scene(scene_path);
+            const double load_ms = ms_since(t_load); // the scene file and its OBJ meshes (with their normals)
             warn_bad_lights(std::cerr, scene_path, scene);
             if (!quality.empty()) apply_quality_preset(scene, *quality_preset(quality));
             if (tessellation > 0) scene.quality.tessellation = tessellation;
@@ -195,25 +204,30 @@ void add_render_command(CLI::App& app, const CommonOptions& common, int& exit_co
                 return;
             }
             RenderResult r = render_scene(scene, scene_path, opts, std::cerr);
+            const Clock::time_point t_write = Clock::now();
             write_image(out_path, r.image.width, r.image.height, r.image.rgb.data());
             if (!aov_path.empty())
                 write_image(aov_path, r.nonfinite.width, r.nonfinite.height, r.nonfinite.rgb.data());
+            const double write_ms = ms_since(t_write);
             warn_bad_samples(std::cerr, r.stats.numerics, debug_nan);
             warn_bad_pixels(std::cerr, out_path, r.image);
             for (const auto& report : r.stats.debug_nan) std::cerr << report;
             if (explain)
                 for (const auto& line : r.stats.explain) std::cout << line << "\n";
             if (!quiet) {
+                // Every stage of the command: wall-clock times, except those marked *, which are
+                // summed over the worker threads (docs/rendering.md, "The summary line").
                 const RenderStats& s = r.stats;
-                std::fprintf(stderr,
-                             "lobe: %s: %dx%d, %zu triangles, %llu samples shaded, %d threads; compile %.1f "
-                             "ms, meshes %.1f ms, "
-                             "raster %.1f ms, shade %.1f ms (material %.1f ms; all summed over threads), "
-                             "total %.1f ms\n",
-                             out_path.c_str(), r.image.width, r.image.height, s.triangles,
-                             static_cast<unsigned long long>(s.frame.samples_shaded), s.frame.threads,
-                             s.compile_ms, s.mesh_ms, s.frame.raster_ms, s.frame.shade_ms, s.material_ms,
-                             s.total_ms);
+                std::fprintf(
+                    stderr,
+                    "lobe: %s: %dx%d, %zu triangles, %llu samples shaded, %d threads; load %.1f ms, "
+                    "compile %.1f ms, meshes %.1f ms, set-up %.1f ms, raster %.1f ms*, shade %.1f ms* "
+                    "(material %.1f ms*), resolve %.1f ms*, write %.1f ms; render %.1f ms, command "
+                    "%.1f ms (* summed over threads)\n",
+                    out_path.c_str(), r.image.width, r.image.height, s.triangles,
+                    static_cast<unsigned long long>(s.frame.samples_shaded), s.frame.threads, load_ms,
+                    s.compile_ms, s.mesh_ms, s.frame.setup_ms, s.frame.raster_ms, s.frame.shade_ms,
+                    s.material_ms, s.frame.resolve_ms, write_ms, s.total_ms, ms_since(t_command));
             }
             exit_code = kExitOk;
         } catch (const SceneError& e) {
