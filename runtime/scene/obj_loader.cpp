@@ -7,9 +7,10 @@
 #include <cmath>
 #include <fstream>
 #include <iterator>
-#include <map>
+#include <sstream>
+#include <streambuf>
 #include <tiny_obj_loader.h>
-#include <tuple>
+#include <vector>
 
 namespace lobe {
 
@@ -21,22 +22,68 @@ Mesh load_obj(const std::filesystem::path& path) {
     return parse_obj(text, path);
 }
 
+namespace {
+
+// The text as a read-only stream buffer, without copying it (ObjReader::ParseFromString takes a
+// std::string and copies it into a stringbuf: two copies of a large file, and their page faults).
+struct ViewBuf : std::streambuf {
+    explicit ViewBuf(std::string_view text) {
+        char* p = const_cast<char*>(text.data()); // get area only: never written through
+        setg(p, p, p + text.size());
+    }
+};
+
+// The mesh's vertices are the distinct (position, uv, normal) triples of the faces, numbered in the
+// order of first use. Most positions are used with one uv and one normal only, so the vertices of
+// a position are kept as a chain from first_[position]: a lookup is an array access and, rarely, a
+// walk along the chain.
+class VertexNumbering {
+  public:
+    explicit VertexNumbering(size_t positions) : first_(positions, kNone) {}
+    // The vertex of the triple, and whether it is new (then it is numbered size() - 1).
+    std::pair<uint32_t, bool> find_or_add(int position, int uv, int normal) {
+        uint32_t* link = &first_[size_t(position)];
+        while (*link != kNone) {
+            const Entry& e = entries_[*link];
+            if (e.uv == uv && e.normal == normal) return {*link, false};
+            link = &entries_[*link].next;
+        }
+        *link = uint32_t(entries_.size());
+        entries_.push_back({uv, normal, kNone});
+        return {*link, true};
+    }
+
+  private:
+    static constexpr uint32_t kNone = UINT32_MAX;
+    struct Entry {
+        int uv, normal;
+        uint32_t next; // the next vertex with the same position
+    };
+    std::vector<uint32_t> first_;
+    std::vector<Entry> entries_;
+};
+
+} // namespace
+
 Mesh parse_obj(std::string_view text, const std::filesystem::path& path) {
-    tinyobj::ObjReaderConfig config;
-    config.triangulate = true;
-    config.vertex_color = false;
-    config.mtl_search_path = path.parent_path().string(); // materials are ignored, but keep lookups local
-    tinyobj::ObjReader reader;
     auto fail = [&](const std::string& what) -> SceneError {
         return SceneError(path.string() + ": error: " + what);
     };
     check_obj_text(text, path); // what tinyobjloader would let through silently (obj_check.h)
-    if (!reader.ParseFromString(std::string(text), "", config)) {
-        std::string err = reader.Error();
+    tinyobj::attrib_t attrib;
+    std::vector<tinyobj::shape_t> shapes;
+    std::vector<tinyobj::material_t> materials;
+    std::string warn, err;
+    ViewBuf buf(text);
+    std::istream in(&buf);
+    // materials are ignored: `mtllib` reads from an empty stream, never from a file
+    std::istringstream no_mtl;
+    tinyobj::MaterialStreamReader mtl(no_mtl);
+    if (!tinyobj::LoadObj(&attrib, &shapes, &materials, &warn, &err, &in, &mtl, /*triangulate=*/true,
+                          /*default_vcols_fallback=*/false)) {
         while (!err.empty() && (err.back() == '\n' || err.back() == '\r')) err.pop_back();
         throw fail(err.empty() ? "cannot read OBJ file" : err);
     }
-    const tinyobj::attrib_t& attrib = reader.GetAttrib();
     // check_obj_text read every number lobe uses; this is the net under it, should tinyobjloader
     // read a number otherwise
     for (const auto* values : {&attrib.vertices, &attrib.texcoords, &attrib.normals})
@@ -47,8 +94,8 @@ Mesh parse_obj(std::string_view text, const std::filesystem::path& path) {
 
     Mesh mesh;
     bool all_normals = true, all_uvs = true;
-    std::map<std::tuple<int, int, int>, uint32_t> vertex_of; // (position, uv, normal) -> vertex
-    for (const tinyobj::shape_t& shape : reader.GetShapes()) {
+    VertexNumbering vertex_of(npos);
+    for (const tinyobj::shape_t& shape : shapes) {
         const auto& face_sizes = shape.mesh.num_face_vertices;
         size_t offset = 0;
         for (size_t f = 0; f < face_sizes.size(); ++f) {
@@ -60,8 +107,8 @@ Mesh parse_obj(std::string_view text, const std::filesystem::path& path) {
                     (ix.normal_index >= 0 && size_t(ix.normal_index) >= nnorm) ||
                     (ix.texcoord_index >= 0 && size_t(ix.texcoord_index) >= nuv))
                     throw fail("shape '" + shape.name + "': face index out of range");
-                auto key = std::make_tuple(ix.vertex_index, ix.texcoord_index, ix.normal_index);
-                auto [it, inserted] = vertex_of.emplace(key, uint32_t(mesh.positions.size()));
+                const auto [vertex, inserted] =
+                    vertex_of.find_or_add(ix.vertex_index, ix.texcoord_index, ix.normal_index);
                 if (inserted) {
                     const float* p = &attrib.vertices[3 * size_t(ix.vertex_index)];
                     mesh.positions.emplace_back(p[0], p[1], p[2]);
@@ -82,7 +129,7 @@ Mesh parse_obj(std::string_view text, const std::filesystem::path& path) {
                     }
                     mesh.uvs.push_back(uv);
                 }
-                mesh.indices.push_back(it->second);
+                mesh.indices.push_back(vertex);
             }
             offset += 3;
         }

@@ -54,6 +54,28 @@ TEST(Obj, CubeWithNormalsAndUvs) {
     EXPECT_NEAR(test::signed_volume(m), 1.0, 1e-6);
 }
 
+// The vertices are the distinct (v, vt, vn) triples in the order the faces first use them, and a
+// triple used again is the same vertex: position 1 is used with three uvs, twice each, interleaved.
+TEST(Obj, VerticesAreTheDistinctTriplesInOrderOfFirstUse) {
+    const fs::path p = write_temp("triples.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\n"
+                                                 "vt 0 0\nvt 1 0\nvt 0 1\nvn 0 0 1\n"
+                                                 "f 1/1/1 2/2/1 3/3/1\n"  // 1/1 2/2 3/3
+                                                 "f 1/2/1 2/2/1 4/3/1\n"  // 1/2 is new; 2/2 again
+                                                 "f 1/3/1 1/1/1 2/2/1\n"  // 1/3 new; 1/1 and 2/2 again
+                                                 "f 3/3/1 1/2/1 4/3/1\n"); // all seen before
+    Mesh m = load_obj(p);
+    ASSERT_EQ(m.vertex_count(), 6u);
+    const std::vector<uint32_t> want = {0, 1, 2, 3, 1, 4, 5, 0, 1, 2, 3, 4};
+    EXPECT_EQ(m.indices, want);
+    const glm::vec3 pos[] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 0}, {1, 1, 0}, {0, 0, 0}};
+    const glm::vec2 uv[] = {{0, 0}, {1, 0}, {0, 1}, {1, 0}, {0, 1}, {0, 1}};
+    ASSERT_EQ(m.uvs.size(), 6u);
+    for (size_t i = 0; i < 6; ++i) {
+        EXPECT_EQ(m.positions[i], pos[i]) << i;
+        EXPECT_EQ(m.uvs[i], uv[i]) << i;
+    }
+}
+
 TEST(Obj, BlobIsClosedAndSmooth) {
     Mesh m = load_obj(kMeshes / "blob.obj");
     EXPECT_EQ(m.vertex_count(), 162u);
