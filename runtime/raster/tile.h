@@ -13,7 +13,8 @@ namespace lobe::raster::detail {
 // The triangles set up by one chunk of the input, and for each tile the ones whose bounding box touches it.
 struct Chunk {
     std::vector<SetupTri> tris;
-    std::vector<double> planes;              // SetupTri::planes point into it
+    std::vector<double, UninitializedAllocator<double>> planes; // SetupTri::planes point into it; every
+                                                                // value is written by attribute_planes
     std::vector<std::vector<uint32_t>> bins; // per tile: indices into tris, in submission order
     uint64_t rejected = 0, clipped = 0, culled = 0, degenerate = 0;
 };
