@@ -45,6 +45,7 @@ find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
 find_package(PNG REQUIRED)                     # .png written in-process (runtime/image/png_write.h)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo cairo-svg)  # lobe plot's drawing, in its module only
 pkg_check_modules(SLEEF REQUIRED IMPORTED_TARGET sleef)  # the fast policy's elementary functions  # the CMake config hard-codes /usr/include/opencv4
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)

@@ -21,5 +21,6 @@ void add_render_command(CLI::App& app, const CommonOptions& common, int& exit_co
 void add_compile_command(CLI::App& app, const CommonOptions& common, int& exit_code);
 void add_tradeoff_command(CLI::App& app, const CommonOptions& common, int& exit_code);
 void add_testgen_command(CLI::App& app, const CommonOptions& common, int& exit_code);
+void add_plot_command(CLI::App& app, const CommonOptions& common, int& exit_code);
 
 } // namespace lobe

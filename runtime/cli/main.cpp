@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
     lobe::add_compile_command(app, common, exit_code);
     lobe::add_tradeoff_command(app, common, exit_code);
     lobe::add_testgen_command(app, common, exit_code);
+    lobe::add_plot_command(app, common, exit_code);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

@@ -109,6 +109,45 @@ std::vector<Constant> scene_params_for(const Scene& scene, const std::string& sc
     return out;
 }
 
+std::string bind_named_param(const std::string& material, const std::vector<IrParam>& params,
+                             const std::string& name, const nlohmann::json& value,
+                             std::vector<Constant>& out) {
+    auto it = std::find_if(params.begin(), params.end(), [&](const IrParam& p) { return p.name == name; });
+    if (it == params.end()) {
+        std::vector<std::string> names;
+        for (const auto& p : params) names.push_back(p.name);
+        std::string best = closest_match(name, names);
+        std::string list;
+        for (const auto& nm : names) list += (list.empty() ? "" : ", ") + nm;
+        return "material '" + material + "' has no parameter '" + name + "'" +
+               (best.empty() ? "" : "; did you mean '" + best + "'?") +
+               " (parameters: " + (list.empty() ? "none" : list) + ")";
+    }
+    Constant c;
+    std::string err = bind_param(*it, value, c);
+    if (!err.empty())
+        return err + " (parameter '" + name + "' of material '" + material + "' is " +
+               std::string(type_name(it->type)) + ")";
+    out.at(static_cast<size_t>(it - params.begin())) = c;
+    return {};
+}
+
+CompiledMaterial compile_bound_material(const std::string& key, Module m, std::vector<Constant> params,
+                                        const Scene& scene, const MaterialOptions& opts) {
+    CompiledMaterial out;
+    out.name = key;
+    out.shader = m.material;
+    out.params = std::move(params);
+    PreparedModule prep = prepare_for_scene(std::move(m), scene, out.params, opts);
+    out.ops_before = prep.ops_before;
+    out.ops_after = prep.ops_after;
+    out.explain = std::move(prep.explain);
+    out.program = interp::compile(prep.module, out.params);
+    out.math = opts.math;
+    out.module = std::move(prep.module);
+    return out;
+}
+
 CompiledMaterial compile_material(const Scene& scene, const std::string& key, const MaterialRef& ref,
                                   const MaterialOptions& opts, std::ostream& diag) {
     const std::string where = "/materials/" + key;
@@ -142,46 +181,17 @@ CompiledMaterial compile_material(const Scene& scene, const std::string& key, co
             throw SceneError("error: " + where + "/shader: '" + ref.file.string() + "' declares no material");
         decl = mats.front();
     }
-    CompiledMaterial out;
-    out.name = key;
-    out.shader = decl->name;
     Module m = comp.lower(*decl, opts.math); // literals at the precision the policy computes in
 
     // scene parameter values, checked against the declarations
-    out.params.reserve(m.params.size());
-    for (const auto& p : m.params) out.params.push_back(p.def);
+    std::vector<Constant> params;
+    params.reserve(m.params.size());
+    for (const auto& p : m.params) params.push_back(p.def);
     for (const auto& [pname, value] : ref.params.items()) {
-        const std::string& name = pname; // (clang 14 cannot capture a structured binding)
-        auto it =
-            std::find_if(m.params.begin(), m.params.end(), [&](const IrParam& p) { return p.name == name; });
-        if (it == m.params.end()) {
-            std::vector<std::string> names;
-            for (const auto& p : m.params) names.push_back(p.name);
-            std::string best = closest_match(pname, names);
-            std::string list;
-            for (const auto& nm : names) list += (list.empty() ? "" : ", ") + nm;
-            throw SceneError("error: " + where + "/params/" + pname + ": material '" + decl->name +
-                             "' has no parameter '" + pname + "'" +
-                             (best.empty() ? "" : "; did you mean '" + best + "'?") +
-                             " (parameters: " + (list.empty() ? "none" : list) + ")");
-        }
-        Constant c;
-        std::string err = bind_param(*it, value, c);
-        if (!err.empty())
-            throw SceneError("error: " + where + "/params/" + pname + ": " + err + " (parameter '" + pname +
-                             "' of material '" + decl->name + "' is " + std::string(type_name(it->type)) +
-                             ")");
-        out.params[static_cast<size_t>(it - m.params.begin())] = c;
+        std::string err = bind_named_param(decl->name, m.params, pname, value, params);
+        if (!err.empty()) throw SceneError("error: " + where + "/params/" + pname + ": " + err);
     }
-
-    PreparedModule prep = prepare_for_scene(std::move(m), scene, out.params, opts);
-    m = std::move(prep.module);
-    out.ops_before = prep.ops_before;
-    out.ops_after = prep.ops_after;
-    out.explain = std::move(prep.explain);
-    out.program = interp::compile(m, out.params);
-    out.math = opts.math;
-    out.module = std::move(m);
+    CompiledMaterial out = compile_bound_material(key, std::move(m), std::move(params), scene, opts);
     if (opts.keep_sources) out.sources = std::make_shared<const SourceManager>(comp.sources());
     return out;
 }

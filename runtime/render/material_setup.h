@@ -59,6 +59,17 @@ std::map<std::string, CompiledMaterial> compile_scene_materials(const Scene& sce
                                                                 const MaterialOptions& opts,
                                                                 std::ostream& diag);
 
+// The rest of compile_material for a material already lowered, with its parameter values bound
+// (`lobe plot` loads its material through the CLI's loader and binds --set values itself).
+CompiledMaterial compile_bound_material(const std::string& key, Module m, std::vector<Constant> params,
+                                        const Scene& scene, const MaterialOptions& opts);
+
+// Binds `value` to the parameter `name` of `material` (declared as `params`) in out[index]: an empty
+// string, else why not (no such parameter, with a "did you mean" and the list; a bad value or range).
+std::string bind_named_param(const std::string& material, const std::vector<IrParam>& params,
+                             const std::string& name, const nlohmann::json& value,
+                             std::vector<Constant>& out);
+
 // Converts a scene JSON value to a constant of the parameter's type, checking the range.
 // Returns an error message (empty when fine).
 std::string bind_param(const IrParam& p, const nlohmann::json& value, Constant& out);
