@@ -1,4 +1,4 @@
-foreach(dir IN ITEMS lang golden interp render render_gl runtime gl tradeoff hard_cases difftest testgen modules)
+foreach(dir IN ITEMS lang golden interp render render_gl runtime gl tradeoff hard_cases difftest testgen modules plot)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt AND NOT "tests/${dir}" IN_LIST LOBE_SKIP_DIRS)
     add_subdirectory(${dir})
   endif()

@@ -89,11 +89,14 @@ AlbedoData directional_albedo(const BrdfSetup& b, int directions, EnvScheme sche
     opts.env_scheme = scheme;
     opts.env_samples = directions;
     d.rho = shade_views(b, scene, opts, views);
-    opts.env_samples = directions / 4;
-    const std::vector<glm::dvec3> coarse = shade_views(b, scene, opts, views);
-    for (size_t k = 0; k < views.size(); ++k) {
-        const glm::dvec3 diff = glm::abs(d.rho[k] - coarse[k]);
-        d.error.push_back(std::max({diff.x, diff.y, diff.z}));
+    d.error.assign(views.size(), 0.0);
+    for (int divisor : {2, 4}) {
+        opts.env_samples = directions / divisor;
+        const std::vector<glm::dvec3> coarse = shade_views(b, scene, opts, views);
+        for (size_t k = 0; k < views.size(); ++k) {
+            const glm::dvec3 diff = glm::abs(d.rho[k] - coarse[k]);
+            d.error[k] = std::max(d.error[k], 2 * std::max({diff.x, diff.y, diff.z}));
+        }
     }
     return d;
 }

@@ -41,9 +41,11 @@ PolarData polar_lobe(const BrdfSetup& b, double theta_i_deg, bool times_cos);
 
 // ρ(V) = ∫ f(L, V) cos θ_L dω_L per channel, for V at every angle of theta_v (in the plane of
 // incidence), computed as the reflection equation's environment integral under a uniform white sky
-// (lang/passes/reflection.h: `directions` points of `scheme`). `error` estimates the quadrature's
-// error per angle: max over channels of |ρ(K) − ρ(K/4)|, which bounds ρ(K)'s error wherever the rule
-// converges at least as K^-1/2 (docs/accuracy.md measures N^-0.9 to N^-1.2 for every scheme).
+// (lang/passes/reflection.h: `directions` points of `scheme`). The error estimate per angle is twice
+// the largest change, over the channels, from K/2 or K/4 directions to K; the stated error of the
+// curve is its maximum over the angles (max_error). The point sets of different K are not nested and
+// their errors do not fall monotonically (tests/plot measures it against K = 16384: a per-angle
+// estimate alone can be 3x low; the curve's maximum holds).
 struct AlbedoData {
     int directions = 0;
     EnvScheme scheme = kDefaultEnvScheme; // the one used (`lobe` falls back to `cosine`)

@@ -1,5 +1,5 @@
 # check, ir, params, passes, compile (with validation and SPIR-V), testgen -o and render to .png (written
-# in-process by libpng) work without the modules and never load OpenImageIO or EGL/GL (LD_DEBUG=libs
+# in-process by libpng) work without the modules and never load OpenImageIO, EGL/GL or cairo (LD_DEBUG=libs
 # lists every library the loader opens).
 . "$(dirname "$0")/common.sh"
 mkdir "$TMP/empty"
@@ -13,7 +13,7 @@ while read -r args; do
     status=$?
     expect_status 0 $status "lobe $args"
     [ $status = 0 ] || cat "$TMP/err"
-    if grep -h 'calling init:' "$TMP"/ld.$n.* | grep -E 'OpenImageIO|libEGL|libGL|libOpenGL|lobe_image_io|lobe_gl_backend'; then
+    if grep -h 'calling init:' "$TMP"/ld.$n.* | grep -E 'OpenImageIO|libEGL|libGL|libOpenGL|libcairo|lobe_image_io|lobe_gl_backend|lobe_plot'; then
         fail "lobe $args loaded the libraries above"
     fi
     grep -q 'calling init:.*libstdc' "$TMP"/ld.$n.* || fail "lobe $args: LD_DEBUG=libs showed no library (check the test)"

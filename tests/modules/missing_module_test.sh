@@ -35,6 +35,12 @@ expect_error "render --backend gl" "$TMP/image_only" liblobe_gl_backend.so "$TMP
 expect_error "testgen --check" "$TMP/empty" liblobe_gl_backend.so "$TMP/none" -- testgen --check "$TMP/bundle"
 expect_error "tradeoff" "$TMP/empty" liblobe_image_io.so "$TMP/t/tradeoff.png" -- \
     tradeoff "$SCENE" -o "$TMP/t" --knob spp=1 --runs 1
+# lobe plot draws with the plot module (cairo), checked before the material is even loaded; the lit
+# sphere to .png needs neither module
+expect_error "plot --albedo" "$TMP/empty" liblobe_plot.so "$TMP/p.svg" -- plot "$SRC/stdlib/lambert.lobe" --albedo -o "$TMP/p.svg"
+expect_error "plot --polar" "$TMP/empty" liblobe_plot.so "$TMP/p.png" -- plot "$SRC/stdlib/lambert.lobe" --polar 10 -o "$TMP/p.png"
+LOBE_MODULE_DIR="$TMP/empty" "$LOBE" plot "$SRC/stdlib/lambert.lobe" --sphere --size 32 -o "$TMP/sphere.png" ||
+    fail "plot --sphere to .png without the modules"
 # a module file that is not a shared library: the loader's reason, after the render, and no image
 # (a .png does not touch it)
 mkdir "$TMP/junk"
