@@ -4,7 +4,7 @@
 PACKAGES := cmake make g++ pkg-config libglm-dev glslang-dev glslang-tools spirv-tools \
             libopenimageio-dev openimageio-tools libegl-dev libopengl-dev libgl-dev libegl-mesa0 \
             libgl1-mesa-dri libtinyobjloader-dev nlohmann-json3-dev libcli11-dev libgtest-dev \
-            libgmock-dev libbenchmark-dev libsleef-dev libpng-dev fonts-dejavu-core
+            libgmock-dev libbenchmark-dev libsleef-dev libpng-dev fonts-dejavu-core libcairo2-dev
 
 # What `make sanitize` and `make fuzz` add (.ci/run runs both): clang with libFuzzer and the sanitizers' runtime.
 SAN_PACKAGES := clang libclang-rt-14-dev
@@ -17,7 +17,7 @@ DEMO       ?= examples/materials/plastic.lobe
 DEMO_SCENE ?= examples/scenes/materials.json
 
 .PHONY: all deps deps-san configure build demo test sanitize sanitize-build fuzz fuzz-smoke bench accuracy \
-        hard-cases difftest format clean
+        hard-cases difftest plots format clean
 
 all: build
 
@@ -92,6 +92,10 @@ bench: build
 # docs/accuracy.md from a real run of `lobe tradeoff` over the example scenes (a few minutes).
 accuracy: build
 	@bench/accuracy.sh $(BUILD)
+
+# docs/plots/*.svg, the plots in docs/stdlib.md, from `lobe plot` (docs/plots/make_plots.sh; seconds).
+plots: build
+	@docs/plots/make_plots.sh $(LOBE)
 
 # docs/hard_cases.md from a run of every hard case (tests/hard_cases) on every back end (seconds).
 hard-cases: configure

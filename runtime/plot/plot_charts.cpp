@@ -116,6 +116,7 @@ Chart polar_chart(const BrdfSetup& b, const PolarData& d, const PolarStyle& styl
     c.x_min = -1.2, c.x_max = 1.2, c.y_min = -0.1, c.y_max = 1.2;
     c.equal_aspect = true;
     c.frame = false;
+    c.height = 480; // the half-disc is twice as wide as high: less paper below it
     c.title = b.module.material + ": the lobe in the plane of incidence, θi = " + number(d.theta_i) + "°";
     c.subtitle = params_summary(b) + "; φ = " + number(b.phi_deg) + "°";
     c.x_label = std::string("radius: ") + what + " (1/sr), " +

@@ -36,7 +36,7 @@ png_size "$TMP/a.png" 720 540
 awk -F, 'NR > 1 && ($2 < 0.499999 || $2 > 0.500001) { bad = 1 } END { exit bad }' "$TMP/a.csv" ||
     fail "Lambert's default albedo is not 0.5 everywhere"
 run "$SRC/stdlib/ggx.lobe" --polar 45 --log --cos -o "$TMP/g.png"
-png_size "$TMP/g.png" 720 540
+png_size "$TMP/g.png" 720 480 # polar charts are lower
 run "$SRC/stdlib/phong.lobe" --sphere -o "$TMP/s.png" --size 64 --light 0 0 1
 png_size "$TMP/s.png" 64 64
 run "$SRC/stdlib/phong.lobe" --sphere -o "$TMP/s.svg" --size 64

@@ -173,7 +173,7 @@ TEST(PlotDraw, PngIsReadableAtTheChartsSize) {
     write_chart(path, polar_chart(b, polar_lobe(b, 10, false), {}));
     const ImageData img = read_image(path);
     EXPECT_EQ(img.width, 720);
-    EXPECT_EQ(img.height, 540);
+    EXPECT_EQ(img.height, 480); // polar charts are lower than the default 540
     // white paper with dark ink: the curve (black, grey Lambert) crosses the centre column
     double min = 1, max = 0;
     for (float v : img.rgb) min = std::min<double>(min, v), max = std::max<double>(max, v);
