@@ -97,7 +97,11 @@ void write_csv(const std::string& path, const std::string& text) {
 
 int run_plot(const PlotArgs& a, const CommonOptions& common) {
     const int modes = !std::isnan(a.polar) + a.albedo + a.sphere;
-    if (modes != 1) throw std::runtime_error("give exactly one of --polar THETA_I, --albedo, --sphere");
+    if (modes != 1) { // a usage error, as CLI11's own
+        std::cerr << "lobe: error: plot needs exactly one of --polar THETA_I, --albedo, --sphere\n";
+        return kExitUsage;
+    }
+    if (a.sphere && !a.csv.empty()) throw std::runtime_error("--csv: --sphere writes an image, no numbers");
     if (!std::isnan(a.polar) && !(a.polar >= 0 && a.polar < 90))
         throw std::runtime_error("--polar " + format_number(a.polar, false) +
                                  ": θ_i must be in [0, 90) degrees");

@@ -1,5 +1,5 @@
-# check, ir, params, passes, compile (with validation and SPIR-V), testgen -o and render to .png (written
-# in-process by libpng) work without the modules and never load OpenImageIO, EGL/GL or cairo (LD_DEBUG=libs
+# check, ir, params, passes, compile (with validation and SPIR-V), testgen -o, render and plot --sphere to .png
+# (written in-process by libpng) work without the modules and never load OpenImageIO, EGL/GL or cairo (LD_DEBUG=libs
 # lists every library the loader opens).
 . "$(dirname "$0")/common.sh"
 mkdir "$TMP/empty"
@@ -27,9 +27,10 @@ compile $MAT --target glsl450 --emit program --scene $SCENE -o $TMP/prog --spirv
 testgen --seed 3 --count 2 -o $TMP/bundle
 render $SRC/tests/golden/specialize/one_directional.json -o $TMP/render.png -q --threads 1
 render $SRC/tests/golden/specialize/one_directional.json -o $TMP/aov.png -q --aov nonfinite=$TMP/aov_nonfinite.png
+plot $SRC/stdlib/lambert.lobe --sphere --size 32 -o $TMP/sphere.png
 LIST
 for f in lib.glsl prog.vert prog.frag prog.vert.spv prog.frag.spv bundle/manifest.json render.png aov.png \
-    aov_nonfinite.png; do
+    aov_nonfinite.png sphere.png; do
     [ -s "$TMP/$f" ] || fail "lobe wrote no $f"
 done
 finish

@@ -70,9 +70,12 @@ $LAMBERT|--albedo -m nope|no material named 'nope'
 $LAMBERT|--albedo --set nope=1|has no parameter 'nope'
 $LAMBERT|--albedo --set kd=2,0,0|outside the range
 $LAMBERT|--albedo --set kd=red|must be a number
-$LAMBERT|--albedo --polar 10|exactly one of
 $TMP/two.lobe|-m second --sphere|draws the first material
+$LAMBERT|--sphere|--sphere writes an image, no numbers
 LIST
+"$LOBE" plot "$LAMBERT" --albedo --polar 10 -o "$TMP/e.svg" 2>"$TMP/err"
+[ $? = 2 ] && grep -q "exactly one of" "$TMP/err" || fail "two modes: $(cat "$TMP/err")"
+[ -e "$TMP/e.svg" ] && fail "two modes: wrote a file"
 "$LOBE" plot "$LAMBERT" --albedo -o "$TMP/e.pdf" 2>"$TMP/err"
 [ $? = 1 ] && grep -q "unknown extension '.pdf'" "$TMP/err" || fail ".pdf: $(cat "$TMP/err")"
 [ -e "$TMP/e.pdf" ] && fail ".pdf was written"
