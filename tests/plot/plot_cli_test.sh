@@ -70,9 +70,11 @@ $LAMBERT|--albedo -m nope|no material named 'nope'
 $LAMBERT|--albedo --set nope=1|has no parameter 'nope'
 $LAMBERT|--albedo --set kd=2,0,0|outside the range
 $LAMBERT|--albedo --set kd=red|must be a number
-$TMP/two.lobe|-m second --sphere|draws the first material
 $LAMBERT|--sphere|--sphere writes an image, no numbers
 LIST
+"$LOBE" plot "$TMP/two.lobe" -m second --sphere -o "$TMP/e.png" 2>"$TMP/err"
+[ $? = 1 ] && grep -q "lobe: error: --sphere draws the first material" "$TMP/err" || fail "-m second --sphere: $(cat "$TMP/err")"
+[ -e "$TMP/e.png" ] && fail "-m second --sphere: wrote a file"
 "$LOBE" plot "$LAMBERT" --albedo --polar 10 -o "$TMP/e.svg" 2>"$TMP/err"
 [ $? = 2 ] && grep -q "exactly one of" "$TMP/err" || fail "two modes: $(cat "$TMP/err")"
 [ -e "$TMP/e.svg" ] && fail "two modes: wrote a file"
