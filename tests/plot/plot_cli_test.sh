@@ -39,6 +39,11 @@ run "$SRC/stdlib/ggx.lobe" --polar 45 --log --cos -o "$TMP/g.png"
 png_size "$TMP/g.png" 720 480 # polar charts are lower
 run "$SRC/stdlib/phong.lobe" --sphere -o "$TMP/s.png" --size 64 --light 0 0 1
 png_size "$TMP/s.png" 64 64
+# the lit sphere's oracle: Lambert ρ = 0.5 under radiance π from the camera is 0.5 at the centre
+# (sRGB 188), the background 0.18 (sRGB 118)
+run "$LAMBERT" --sphere -o "$TMP/c.png" --size 65 --light 0 0 1
+oiiotool --dumpdata "$TMP/c.png" | grep -q "Pixel (32, 32): 188 188 188 " || fail "Lambert sphere centre: $(oiiotool --dumpdata "$TMP/c.png" | grep 'Pixel (32, 32)')"
+oiiotool --dumpdata "$TMP/c.png" | grep -q "Pixel (0, 0): 118 118 118 " || fail "sphere background: $(oiiotool --dumpdata "$TMP/c.png" | grep 'Pixel (0, 0)')"
 run "$SRC/stdlib/phong.lobe" --sphere -o "$TMP/s.svg" --size 64
 svg_ok "$TMP/s.svg"
 # the plane of incidence turns with --phi for an anisotropic lobe (and not for an isotropic one)
