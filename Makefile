@@ -88,6 +88,7 @@ bench: build
 	@$(BUILD)/bench/bench_startup --lobe $(LOBE) --runs 21 --source . \
 	  $(if $(STARTUP_BASELINE),--baseline $(STARTUP_BASELINE))
 	@bench/specialize_whole_process.sh $(LOBE) 7
+	@bench/big_mesh.sh $(LOBE) 3
 
 # docs/accuracy.md from a real run of `lobe tradeoff` over the example scenes (a few minutes).
 accuracy: build
