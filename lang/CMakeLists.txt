@@ -2,6 +2,7 @@
 file(GLOB LOBE_LANG_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/ir/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/preprocess/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/passes/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/analysis/*.cpp)
 add_library(lobe_lang STATIC ${LOBE_LANG_SOURCES})

@@ -49,19 +49,21 @@ void Diagnostics::render_one(std::ostream& out, const Diagnostic& d, bool color)
         out << sev_color << severity_name(d.severity) << ": " << reset << d.message << "\n";
         return;
     }
-    const SourceFile& f = sm_.file(d.span.file);
-    LineCol lc = sm_.line_col(d.span.file, d.span.begin);
-    out << bold << f.name << ":" << lc.line << ":" << lc.col << ": " << reset << sev_color
+    const Span span = sm_.resolve(d.span); // a macro expansion's token: its use in the user's file
+    const SourceFile& f = sm_.file(span.file);
+    LineCol lc = sm_.line_col(span.file, span.begin);
+    const int64_t shown = sm_.presumed_line(span.file, lc.line); // after `#line`
+    out << bold << f.name << ":" << shown << ":" << lc.col << ": " << reset << sev_color
         << severity_name(d.severity) << ": " << reset << bold << d.message << reset << "\n";
-    std::string_view line = sm_.line_text(d.span.file, lc.line);
-    std::string num = std::to_string(lc.line);
+    std::string_view line = sm_.line_text(span.file, lc.line);
+    std::string num = std::to_string(shown);
     std::string gutter(num.size(), ' ');
     out << " " << num << " | " << line << "\n";
     // The caret line reproduces tabs so it lines up in any terminal.
     std::string marks;
     uint32_t col0 = lc.col - 1;
     for (uint32_t i = 0; i < col0 && i < line.size(); ++i) marks += line[i] == '\t' ? '\t' : ' ';
-    uint32_t len = d.span.end > d.span.begin ? d.span.end - d.span.begin : 1;
+    uint32_t len = span.end > span.begin ? span.end - span.begin : 1;
     uint32_t room = line.size() > col0 ? static_cast<uint32_t>(line.size()) - col0 : 1;
     len = std::max<uint32_t>(1, std::min(len, room));
     marks += '^';
@@ -73,8 +75,23 @@ void Diagnostics::render(std::ostream& out, bool color) const {
     for (const auto& d : diags_) {
         render_one(out, d, color);
         for (const auto& n : d.notes) render_one(out, n, color);
+        if (d.span.valid() && sm_.file(d.span.file).origin.use.valid())
+            render_one(out, expansion_note(d.span), color);
     }
     if (errors_ >= kMaxErrors) out << "lobe: too many errors; stopping after " << kMaxErrors << "\n";
+}
+
+Diagnostic Diagnostics::expansion_note(Span s) const {
+    const ExpansionOrigin& o = sm_.file(s.file).origin;
+    if (!o.definition.valid())
+        return {Severity::Note, {}, "in expansion of the predefined macro '" + o.macro + "'", {}};
+    const Span def = sm_.resolve(o.definition);
+    const LineCol lc = sm_.line_col(def.file, def.begin);
+    return {Severity::Note,
+            def,
+            "in expansion of macro '" + o.macro + "' defined at " + sm_.file(def.file).name + ":" +
+                std::to_string(sm_.presumed_line(def.file, lc.line)) + ":" + std::to_string(lc.col),
+            {}};
 }
 
 std::string Diagnostics::render_to_string() const {

@@ -42,6 +42,9 @@ class Diagnostics {
 
   private:
     void render_one(std::ostream& out, const Diagnostic& d, bool color) const;
+    // "in expansion of macro 'X' defined at file:line:col", at the use: after a diagnostic whose
+    // location is a token from a macro expansion
+    Diagnostic expansion_note(Span s) const;
     const SourceManager& sm_;
     std::vector<Diagnostic> diags_;
     Diagnostic sink_; // receives diagnostics past the cap

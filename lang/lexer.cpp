@@ -1,5 +1,6 @@
 #include "lang/lexer.h"
 
+#include <algorithm>
 #include <array>
 #include <cctype>
 #include <cstdio>
@@ -39,6 +40,11 @@ static const std::unordered_map<std::string_view, Tok>& keywords() {
     return map;
 }
 
+Tok keyword_or_ident(std::string_view word) {
+    auto it = keywords().find(word);
+    return it == keywords().end() ? Tok::Ident : it->second;
+}
+
 namespace {
 struct Lexer {
     const std::string& src;
@@ -46,19 +52,25 @@ struct Lexer {
     Diagnostics& diags;
     LexResult out;
     uint32_t i = 0;
+    uint32_t n = static_cast<uint32_t>(src.size()); // lex [i, n)
+    bool line_start = true;                         // only white space and comments so far on this line
 
-    char peek(uint32_t k = 0) const { return i + k < src.size() ? src[i + k] : '\0'; }
-    void push(Tok t, uint32_t b) { out.tokens.push_back({t, {file, b, i}}); }
+    char peek(uint32_t k = 0) const { return i + k < n ? src[i + k] : '\0'; }
+    void push(Tok t, uint32_t b) {
+        out.tokens.push_back({t, {file, b, i}});
+        line_start = false;
+    }
 
     void skip_space_and_comments() {
         for (;;) {
             char c = peek();
             if (c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v') {
+                if (c == '\n' || c == '\r') line_start = true;
                 ++i;
             } else if (c == '/' && peek(1) == '/') {
                 uint32_t b = i;
                 i += 2;
-                while (i < src.size() && src[i] != '\n' && src[i] != '\r') ++i; // CR-only files too
+                while (i < n && src[i] != '\n' && src[i] != '\r') ++i; // CR-only files too
                 std::string text = src.substr(b + 2, i - b - 2);
                 size_t s = text.find_first_not_of(" \t/");
                 size_t e = text.find_last_not_of(" \t\r");
@@ -66,8 +78,11 @@ struct Lexer {
             } else if (c == '/' && peek(1) == '*') {
                 uint32_t b = i;
                 i += 2;
-                while (i < src.size() && !(src[i] == '*' && peek(1) == '/')) ++i;
-                if (i >= src.size()) {
+                while (i < n && !(src[i] == '*' && peek(1) == '/')) {
+                    if (src[i] == '\n' || src[i] == '\r') line_start = true;
+                    ++i;
+                }
+                if (i >= n) {
                     diags.error({file, b, b + 2}, "unterminated block comment");
                     return;
                 }
@@ -119,8 +134,8 @@ struct Lexer {
 
     void string_lit() {
         uint32_t b = i++;
-        while (i < src.size() && src[i] != '"' && src[i] != '\n' && src[i] != '\r') {
-            if (src[i] == '\\' && i + 1 < src.size()) ++i;
+        while (i < n && src[i] != '"' && src[i] != '\n' && src[i] != '\r') {
+            if (src[i] == '\\' && i + 1 < n) ++i;
             ++i;
         }
         if (peek() != '"') {
@@ -138,19 +153,31 @@ struct Lexer {
             Tok t;
         };
         static constexpr P table[] = {
-            {"&&", Tok::AmpAmp},   {"||", Tok::PipePipe},   {"^^", Tok::CaretCaret}, {"==", Tok::EqEq},
-            {"!=", Tok::BangEq},   {"<=", Tok::LessEq},     {">=", Tok::GreaterEq},  {"+=", Tok::PlusEq},
-            {"-=", Tok::MinusEq},  {"*=", Tok::StarEq},     {"/=", Tok::SlashEq},    {"%=", Tok::PercentEq},
-            {"++", Tok::PlusPlus}, {"--", Tok::MinusMinus}, {"(", Tok::LParen},      {")", Tok::RParen},
-            {"{", Tok::LBrace},    {"}", Tok::RBrace},      {"[", Tok::LBracket},    {"]", Tok::RBracket},
-            {",", Tok::Comma},     {";", Tok::Semi},        {".", Tok::Dot},         {"?", Tok::Question},
-            {":", Tok::Colon},     {"+", Tok::Plus},        {"-", Tok::Minus},       {"*", Tok::Star},
-            {"/", Tok::Slash},     {"%", Tok::Percent},     {"!", Tok::Bang},        {"=", Tok::Eq},
-            {"<", Tok::Less},      {">", Tok::Greater},
+            {"&&", Tok::AmpAmp},     {"||", Tok::PipePipe},
+            {"^^", Tok::CaretCaret}, {"==", Tok::EqEq},
+            {"!=", Tok::BangEq},     {"<=", Tok::LessEq},
+            {">=", Tok::GreaterEq},  {"+=", Tok::PlusEq},
+            {"-=", Tok::MinusEq},    {"*=", Tok::StarEq},
+            {"/=", Tok::SlashEq},    {"%=", Tok::PercentEq},
+            {"++", Tok::PlusPlus},   {"--", Tok::MinusMinus},
+            {"<<", Tok::LessLess},   {">>", Tok::GreaterGreater},
+            {"(", Tok::LParen},      {")", Tok::RParen},
+            {"{", Tok::LBrace},      {"}", Tok::RBrace},
+            {"[", Tok::LBracket},    {"]", Tok::RBracket},
+            {",", Tok::Comma},       {";", Tok::Semi},
+            {".", Tok::Dot},         {"?", Tok::Question},
+            {":", Tok::Colon},       {"+", Tok::Plus},
+            {"-", Tok::Minus},       {"*", Tok::Star},
+            {"/", Tok::Slash},       {"%", Tok::Percent},
+            {"!", Tok::Bang},        {"=", Tok::Eq},
+            {"<", Tok::Less},        {">", Tok::Greater},
+            {"##", Tok::HashHash},   {"#", Tok::Hash},
+            {"&", Tok::Amp},         {"|", Tok::Pipe},
+            {"^", Tok::Caret},       {"~", Tok::Tilde},
         };
         for (const auto& p : table) {
             std::string_view s(p.s);
-            if (std::string_view(src).substr(i, s.size()) == s) {
+            if (std::string_view(src).substr(i, std::min<size_t>(s.size(), n - i)) == s) {
                 uint32_t b = i;
                 i += static_cast<uint32_t>(s.size());
                 push(p.t, b);
@@ -163,28 +190,27 @@ struct Lexer {
     void run() {
         for (;;) {
             skip_space_and_comments();
-            if (i >= src.size()) break;
+            if (i >= n) break;
             char c = peek();
             uint32_t b = i;
             if (std::isalpha(static_cast<unsigned char>(c)) || c == '_') {
                 while (std::isalnum(static_cast<unsigned char>(peek())) || peek() == '_') ++i;
-                auto it = keywords().find(std::string_view(src).substr(b, i - b));
-                push(it == keywords().end() ? Tok::Ident : it->second, b);
+                push(keyword_or_ident(std::string_view(src).substr(b, i - b)), b);
             } else if (std::isdigit(static_cast<unsigned char>(c)) ||
                        (c == '.' && std::isdigit(static_cast<unsigned char>(peek(1))))) {
                 number();
             } else if (c == '"') {
                 string_lit();
-            } else if (c == '#') {
-                while (i < src.size() && src[i] != '\n' && src[i] != '\r') ++i; // CR-only files too
-                diags.error({file, b, i}, "preprocessor directives are not supported in lobe");
+            } else if (c == '#' && line_start) {
+                // the whole line, up to a line comment (kept for param docs) or a line break
+                while (i < n && src[i] != '\n' && src[i] != '\r' && !(src[i] == '/' && peek(1) == '/')) ++i;
+                push(Tok::Directive, b);
             } else if (!punct()) {
                 ++i;
                 unsigned char u = static_cast<unsigned char>(c);
                 std::string what;
                 if (u >= 0xc2 && u <= 0xf4) { // a UTF-8 sequence (`N·L`, `π`) is one character
-                    while (i < src.size() && (static_cast<unsigned char>(src[i]) & 0xc0) == 0x80 && i - b < 4)
-                        ++i;
+                    while (i < n && (static_cast<unsigned char>(src[i]) & 0xc0) == 0x80 && i - b < 4) ++i;
                     what =
                         "'" + src.substr(b, i - b) + "' (lobe source is ASCII outside comments and strings)";
                 } else if (std::isprint(u)) {
@@ -205,6 +231,16 @@ struct Lexer {
 
 LexResult lex(const SourceManager& sm, uint32_t file, Diagnostics& diags) {
     Lexer lx{sm.file(file).text, file, diags, {}};
+    lx.run();
+    return std::move(lx.out);
+}
+
+LexResult lex_range(const SourceManager& sm, uint32_t file, uint32_t begin, uint32_t end,
+                    Diagnostics& diags) {
+    Lexer lx{sm.file(file).text, file, diags, {}};
+    lx.i = begin;
+    lx.n = end;
+    lx.line_start = false;
     lx.run();
     return std::move(lx.out);
 }

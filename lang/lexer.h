@@ -33,6 +33,13 @@ struct LexResult {
     std::vector<LineComment> comments;
 };
 
+// A '#' that begins a line (after white space and comments) makes one Directive token spanning the
+// rest of that line (the preprocessor reads it, lang/preprocessor.h); elsewhere '#' and '##' are
+// ordinary tokens (only a macro body gives them a meaning).
 LexResult lex(const SourceManager& sm, uint32_t file, Diagnostics& diags);
+// The tokens of the bytes [begin, end) of a file (a directive's text), ending with Eof at `end`.
+LexResult lex_range(const SourceManager& sm, uint32_t file, uint32_t begin, uint32_t end, Diagnostics& diags);
+// The keyword spelled `word`, or Tok::Ident.
+Tok keyword_or_ident(std::string_view word);
 
 } // namespace lobe

@@ -22,7 +22,25 @@ bool is_assign_op(Tok t) {
 
 } // namespace
 
+bool Parser::at_interface_qualifier() const {
+    const std::string_view s = text(cur());
+    return (at(Tok::Ident) || at(Tok::KwIn) || cur().kind > Tok::KwMaterial) &&
+           (s == "uniform" || s == "in" || s == "out" || s == "varying" || s == "attribute") &&
+           !(at(Tok::KwIn) && peek().kind == Tok::LBracket);
+}
+
+void Parser::fail_interface_qualifier() {
+    const std::string q(text(cur()));
+    if (q == "uniform")
+        fail(cur().span, "lobe has no 'uniform' variables: declare 'param TYPE NAME = DEFAULT;' inside the "
+                         "material; the scene sets it, and the GLSL back end makes it a uniform");
+    fail(cur().span, "'" + q +
+                         "' declarations mean nothing for a material: its inputs are the shading globals "
+                         "(N, P, uv, ...) and its params, its output is what 'brdf' or 'surface' returns");
+}
+
 void Parser::top_level() {
+    if (at_interface_qualifier()) fail_interface_qualifier();
     if (at(Tok::KwMaterial)) {
         material();
     } else if (at(Tok::KwConst)) {
@@ -50,7 +68,9 @@ void Parser::material() {
     unit_.materials.push_back(std::move(m));
     while (!at(Tok::RBrace) && !at(Tok::Eof) && !at(Tok::KwMaterial) && !diags_.too_many()) {
         try {
-            if (at(Tok::KwParam))
+            if (at_interface_qualifier())
+                fail_interface_qualifier();
+            else if (at(Tok::KwParam))
                 mp->params.push_back(param());
             else if (at(Tok::KwConst))
                 mp->consts.push_back(const_decl());
@@ -448,7 +468,7 @@ StmtPtr Parser::do_while_stmt() {
 
 } // namespace parser_detail
 
-Unit parse(const SourceManager& sm, uint32_t file, Diagnostics& diags, bool is_stdlib) {
+Unit parse(SourceManager& sm, uint32_t file, Diagnostics& diags, bool is_stdlib) {
     parser_detail::Parser p(sm, file, diags, is_stdlib);
     return p.run();
 }

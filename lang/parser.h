@@ -5,6 +5,8 @@
 
 namespace lobe {
 
-Unit parse(const SourceManager& sm, uint32_t file, Diagnostics& diags, bool is_stdlib = false);
+// The file goes through the preprocessor first (lang/preprocessor.h), which may add the texts of
+// macro expansions to `sm`.
+Unit parse(SourceManager& sm, uint32_t file, Diagnostics& diags, bool is_stdlib = false);
 
 } // namespace lobe

@@ -8,6 +8,8 @@
 
 #include "lang/lexer.h"
 #include "lang/parser.h"
+#include "lang/precision.h"
+#include "lang/preprocessor.h"
 
 namespace lobe::parser_detail {
 
@@ -19,8 +21,9 @@ inline constexpr int kMaxNesting = 1024;
 
 class Parser {
   public:
-    Parser(const SourceManager& sm, uint32_t file, Diagnostics& diags, bool is_stdlib)
-        : sm_(sm), diags_(diags), lexed_(lex(sm, file, diags)), toks_(lexed_.tokens) {
+    Parser(SourceManager& sm, uint32_t file, Diagnostics& diags, bool is_stdlib)
+        : sm_(sm), diags_(diags), lexed_(preprocess(sm, file, diags)), toks_(lexed_.tokens) {
+        drop_precision_qualifiers(toks_, sm);
         unit_.file = file;
         unit_.is_stdlib = is_stdlib;
     }
@@ -62,7 +65,7 @@ class Parser {
         if (!at(Tok::Error)) diags_.error(s, std::move(msg));
         throw ParseError{};
     }
-    uint32_t line_of(uint32_t offset) const { return sm_.line_col(cur().span.file, offset).line; }
+    uint32_t line_of(Span s, uint32_t offset) const { return sm_.line_col(s.file, offset).line; }
     // A placeholder for a subexpression that failed to parse: sema reads it as already diagnosed.
     ExprPtr error_expr(Span s) {
         auto e = make_expr(ExprKind::Convert, s);
@@ -90,7 +93,7 @@ class Parser {
         // `x = 1` <newline> `y = 2;`: the ';' was forgotten at the end of the line. Report it and go
         // on as if it were there, so the next line is not swallowed by recovery.
         if (t == Tok::Semi && pos_ > 0 && !at(Tok::Eof) && !at(Tok::Error) &&
-            line_of(cur().span.begin) > line_of(toks_[pos_ - 1].span.end)) {
+            line_of(cur().span, cur().span.begin) > line_of(toks_[pos_ - 1].span, toks_[pos_ - 1].span.end)) {
             diags_.error(after_prev(), msg);
             return toks_[pos_ - 1];
         }
@@ -184,6 +187,10 @@ class Parser {
 
     // ---- top level ----
     void top_level();
+    // `uniform`, `in`, `out`, `varying`, `attribute` (GLSL's interface qualifiers): an error that says
+    // what a material uses instead
+    [[noreturn]] void fail_interface_qualifier();
+    bool at_interface_qualifier() const;
     void material();
     std::unique_ptr<ParamDecl> param();
     // The `// ...` comment on the same line after `offset`, if any.

@@ -9,7 +9,7 @@ SourceManager::SourceManager() {
 }
 
 uint32_t SourceManager::add(std::string name, std::string text) {
-    SourceFile f{std::move(name), std::move(text), {0}};
+    SourceFile f{std::move(name), std::move(text), {0}, {}, {}};
     // lines end with \n, \r\n or a lone \r (classic Mac files): each of the three is one break
     for (uint32_t i = 0; i < f.text.size(); ++i)
         if (f.text[i] == '\n' || (f.text[i] == '\r' && (i + 1 == f.text.size() || f.text[i + 1] != '\n')))
@@ -18,7 +18,35 @@ uint32_t SourceManager::add(std::string name, std::string text) {
     return static_cast<uint32_t>(files_.size() - 1);
 }
 
+uint32_t SourceManager::add_expansion(std::string text, ExpansionOrigin origin) {
+    const std::string name = files_[origin.use.file].name;
+    uint32_t id = add(name, std::move(text));
+    files_[id].origin = std::move(origin);
+    return id;
+}
+
+void SourceManager::set_line(uint32_t file, uint32_t physical_line, uint32_t n) {
+    auto& shifts = files_[file].line_shifts;
+    shifts.push_back({physical_line + 1, static_cast<int64_t>(n) - static_cast<int64_t>(physical_line + 1)});
+}
+
+int64_t SourceManager::presumed_line(uint32_t file, uint32_t line) const {
+    int64_t delta = 0;
+    for (const auto& s : files_[file].line_shifts)
+        if (s.from <= line) delta = s.delta;
+    return static_cast<int64_t>(line) + delta;
+}
+
+Span SourceManager::resolve(Span s) const {
+    while (s.valid() && files_[s.file].origin.use.valid()) s = files_[s.file].origin.use;
+    return s;
+}
+
 LineCol SourceManager::line_col(uint32_t file, uint32_t offset) const {
+    if (files_[file].origin.use.valid()) {
+        Span u = resolve({file, offset, offset});
+        return line_col(u.file, u.begin);
+    }
     const auto& starts = files_[file].line_starts;
     auto it = std::upper_bound(starts.begin(), starts.end(), offset);
     uint32_t line = static_cast<uint32_t>(it - starts.begin());
@@ -26,6 +54,7 @@ LineCol SourceManager::line_col(uint32_t file, uint32_t offset) const {
 }
 
 std::string_view SourceManager::line_text(uint32_t file, uint32_t line) const {
+    if (files_[file].origin.use.valid()) return line_text(resolve({file, 0, 0}).file, line);
     const auto& f = files_[file];
     if (line == 0 || line > f.line_starts.size()) return {};
     uint32_t b = f.line_starts[line - 1];

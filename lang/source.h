@@ -2,6 +2,7 @@
 // computed on demand from a per-file line table, so tokens and AST nodes stay small.
 #pragma once
 #include <cstdint>
+#include <deque>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -14,6 +15,7 @@ struct Span {
     uint32_t end = 0;
     bool valid() const { return file != 0; }
     static Span join(Span a, Span b) {
+        if (a.valid() && b.file != a.file) return a; // a macro expansion's tokens live in their own file
         return a.valid() ? Span{a.file, a.begin, b.end > a.end ? b.end : a.end} : b;
     }
 };
@@ -23,24 +25,48 @@ struct LineCol {
     uint32_t col = 0;  // 1-based, in bytes
 };
 
+// Where the tokens of a macro expansion come from (lang/preprocessor.h): they are spelled in a file
+// of their own, which diagnostics show at `use` in the user's file.
+struct ExpansionOrigin {
+    Span use;          // the macro's name through its closing ')' in the file that uses it
+    std::string macro; // the macro expanded there
+    Span definition;   // its name in its #define
+};
+
 struct SourceFile {
     std::string name; // as shown in diagnostics
     std::string text;
     std::vector<uint32_t> line_starts;
+    ExpansionOrigin origin; // origin.use is valid for a macro expansion's text
+    // `#line N`: from physical line `from` on, line numbers shown are shifted by `delta`
+    struct LineShift {
+        uint32_t from;
+        int64_t delta;
+    };
+    std::vector<LineShift> line_shifts; // in increasing `from`
 };
 
 class SourceManager {
   public:
     SourceManager();
     uint32_t add(std::string name, std::string text); // returns the file id (>= 1)
+    // The text of a macro expansion (named like the file that uses it).
+    uint32_t add_expansion(std::string text, ExpansionOrigin origin);
+    // `#line N`: the physical line after `physical_line` is shown as N.
+    void set_line(uint32_t file, uint32_t physical_line, uint32_t n);
     const SourceFile& file(uint32_t id) const { return files_[id]; }
     size_t count() const { return files_.size() - 1; }
+    // A location in an expansion's text stands for its use in the user's file: line_col and
+    // line_text of an expansion file answer for that use; resolve maps the span itself.
     LineCol line_col(uint32_t file, uint32_t offset) const;
     std::string_view line_text(uint32_t file, uint32_t line) const; // without the newline
+    Span resolve(Span s) const;
+    // The line number diagnostics show for a physical line (after `#line`).
+    int64_t presumed_line(uint32_t file, uint32_t line) const;
     std::string_view text(Span s) const;
 
   private:
-    std::vector<SourceFile> files_; // [0] is a placeholder for "no file"
+    std::deque<SourceFile> files_; // [0] is a placeholder for "no file"; a deque keeps texts in place
 };
 
 } // namespace lobe
