@@ -284,15 +284,25 @@ class Lowerer {
             inst.imm = static_cast<int32_t>(s.trip_count);
             ++loop_depth_;
             in_region(inst, 0, [&] {
-                ValueId c = expr(*s.value);
-                ValueId stop = emit(Op::Not, Type::Bool, {c});
-                Inst exit = make_control(Op::If, 2, s.value->span);
-                exit.args = {stop};
-                in_region(exit, 0, [&] { emit(Op::Break, Type::Void, {}); });
-                push(std::move(exit));
+                exit_unless(*s.value);
                 block(*s.loop_body);
             });
             in_region(inst, 1, [&] { stmt(*s.step); });
+            --loop_depth_;
+            push(std::move(inst));
+            break;
+        }
+        case StmtKind::While: { // the IR loop of `for`; a do-while tests in the latch, where `continue` goes
+            Inst inst = make_control(Op::Loop, 2, s.span);
+            inst.imm = static_cast<int32_t>(s.trip_count);
+            ++loop_depth_;
+            in_region(inst, 0, [&] {
+                if (!s.is_do_while) exit_unless(*s.value);
+                block(*s.loop_body);
+            });
+            in_region(inst, 1, [&] {
+                if (s.is_do_while) exit_unless(*s.value);
+            });
             --loop_depth_;
             push(std::move(inst));
             break;
@@ -305,11 +315,20 @@ class Lowerer {
             push(std::move(inst));
             break;
         }
-        case StmtKind::While:
         case StmtKind::Break:
         case StmtKind::Continue:
         case StmtKind::Return: assert(false && "handled by stmt_list / rejected by sema"); break;
         }
+    }
+
+    // `if (!cond) break;`: a loop's exit test
+    void exit_unless(const Expr& cond) {
+        ValueId c = expr(cond);
+        ValueId stop = emit(Op::Not, Type::Bool, {c});
+        Inst exit = make_control(Op::If, 2, cond.span);
+        exit.args = {stop};
+        in_region(exit, 0, [&] { emit(Op::Break, Type::Void, {}); });
+        push(std::move(exit));
     }
 
     // target op= value (value null: ++/--)

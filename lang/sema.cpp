@@ -372,6 +372,7 @@ bool Sema::always_returns(const Stmt& s) {
 void Sema::check_block_list(std::vector<StmtPtr>& list) {
     bool warned = false;
     for (size_t i = 0; i < list.size(); ++i) {
+        cur_list_ = &list, cur_index_ = i; // a while loop reads the statements before it
         check_stmt(list[i]);
         const Stmt& s = *list[i];
         // a break/continue outside a loop is an error already, not an exit
@@ -388,6 +389,14 @@ void Sema::check_block_list(std::vector<StmtPtr>& list) {
 
 void Sema::check_stmt(StmtPtr& sp) {
     Stmt& s = *sp;
+    if (&s == exempt_step_) { // a while loop's update of its counter: the one assignment it allows
+        exempt_step_ = nullptr;
+        auto saved = loop_counters_;
+        std::erase(loop_counters_, exempt_counter_);
+        check_stmt(sp);
+        loop_counters_ = std::move(saved);
+        return;
+    }
     switch (s.kind) {
     case StmtKind::Empty: break;
     case StmtKind::Block:
@@ -509,19 +518,7 @@ void Sema::check_stmt(StmtPtr& sp) {
         light_vars_.pop_back();
         break;
     }
-    case StmtKind::While: {
-        Diagnostic& d = diags_.error(s.span, std::string("unbounded loop: lobe has no '") +
-                                                 (s.is_do_while ? "do-while" : "while") + "' loops");
-        Diagnostics::note(d, s.span,
-                          "shaders must terminate: write 'for (int i = 0; i < N; i++)' with a constant N");
-        if (s.value) check_expr(s.value);
-        ++loop_depth_;
-        scopes_.emplace_back();
-        check_stmt(s.loop_body);
-        scopes_.pop_back();
-        --loop_depth_;
-        break;
-    }
+    case StmtKind::While: check_while(s); break;
     case StmtKind::Break:
     case StmtKind::Continue:
         if (loop_depth_ == 0)

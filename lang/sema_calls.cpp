@@ -85,8 +85,10 @@ struct LoopCount {
         if (!s) return;
         add_to(work, times);
         Size trips = 0;
-        const bool loop = s->kind == StmtKind::For || s->kind == StmtKind::ForLights;
-        if (s->kind == StmtKind::For) trips = Size(std::max<long long>(s->trip_count, 0));
+        const bool loop =
+            s->kind == StmtKind::For || s->kind == StmtKind::ForLights || s->kind == StmtKind::While;
+        if (s->kind == StmtKind::For || s->kind == StmtKind::While)
+            trips = Size(std::max<long long>(s->trip_count, 0));
         if (s->kind == StmtKind::ForLights) trips = 16;
         if (loop) add(mul(times, trips + 1));
         const Size inner = loop ? mul(times, trips) : times;

@@ -143,7 +143,6 @@ std::optional<Constant> Sema::eval_const(const Expr& e, bool report) {
 // with constant c0, c1, c2, OP one of < <= > >= !=, and i not assigned in the body (checked by
 // check_lvalue). The trip count is found by running the counter with lobe's own arithmetic.
 void Sema::check_for_bounds(Stmt& s) {
-    static constexpr long long kMaxTrips = 1 << 16;
     auto unbounded = [&](Span at, const std::string& why) {
         Diagnostic& d = diags_.error(at, "cannot prove this loop is bounded: " + why);
         Diagnostics::note(d, s.span,
@@ -190,14 +189,25 @@ void Sema::check_for_bounds(Stmt& s) {
     } else {
         return unbounded(st.span, "the step must be i++, i--, i += C or i -= C");
     }
+    count_trips(s, {counter.type, *start, cmp, *bound, counter_left, step, negate, st.span, cond.span});
+}
+
+// Runs the counter from its start with the loop's own arithmetic (the shared op semantics) until the
+// condition fails: the trip count, or an error when it never fails or exceeds kMaxTrips.
+bool Sema::count_trips(Stmt& s, const CounterLoop& c) {
+    static constexpr long long kMaxTrips = kMaxLoopTrips;
     // simulate with the counter's own type and the shared semantics
-    Constant i = counter.type == Type::Float && start->type == Type::Int
-                     ? eval_pure_op(Op::Convert, 0, Type::Float, std::span<const Constant>(&*start, 1))
+    const Constant* start = &c.start;
+    Constant step = c.step;
+    const Op cmp = c.cmp;
+    const bool counter_left = c.counter_left;
+    Constant i = c.type == Type::Float && start->type == Type::Int
+                     ? eval_pure_op(Op::Convert, 0, Type::Float, std::span<const Constant>(start, 1))
                      : *start;
     if (step.type != i.type) step = eval_pure_op(Op::Convert, 0, i.type, std::span<const Constant>(&step, 1));
-    Constant b = *bound;
+    Constant b = c.bound;
     if (b.type != i.type) b = eval_pure_op(Op::Convert, 0, i.type, std::span<const Constant>(&b, 1));
-    Op advance = negate ? Op::Sub : Op::Add;
+    Op advance = c.negate ? Op::Sub : Op::Add;
     long long trips = 0;
     for (;;) {
         Constant pair[2] = {counter_left ? i : b, counter_left ? b : i};
@@ -206,29 +216,30 @@ void Sema::check_for_bounds(Stmt& s) {
             // tell a step in the wrong direction (or one that jumps over a '!=' bound) from a large count
             Constant s0 = start->type == i.type
                               ? *start
-                              : eval_pure_op(Op::Convert, 0, i.type, std::span<const Constant>(&*start, 1));
+                              : eval_pure_op(Op::Convert, 0, i.type, std::span<const Constant>(start, 1));
             Constant first[2] = {s0, step};
             double d0 = std::abs(b.v[0] - s0.v[0]);
             double d1 = std::abs(b.v[0] - eval_pure_op(advance, 0, i.type, first).v[0]);
             if (d1 >= d0 || cmp == Op::Ne) {
                 Diagnostic& d =
                     diags_.error(s.span, "this loop never ends: the counter never reaches its bound");
-                Diagnostics::note(d, s.step->span,
+                Diagnostics::note(d, c.step_span,
                                   cmp == Op::Ne && d1 < d0
                                       ? "the step jumps over the value that '!=' waits for"
                                       : "the step moves the counter away from the bound");
             } else {
                 Diagnostic& d =
                     diags_.error(s.span, "loop runs more than " + std::to_string(kMaxTrips) + " iterations");
-                Diagnostics::note(d, cond.span,
+                Diagnostics::note(d, c.cond_span,
                                   "a loop may run at most " + std::to_string(kMaxTrips) + " times");
             }
-            return;
+            return false;
         }
         Constant ops[2] = {i, step};
         i = eval_pure_op(advance, 0, i.type, ops);
     }
     s.trip_count = trips;
+    return true;
 }
 
 } // namespace lobe

@@ -10,6 +10,19 @@
 
 namespace lobe {
 
+// A loop whose trips are counted by simulating one counter (check_for_bounds, check_while_bounds).
+struct CounterLoop {
+    Type type;      // the counter's
+    Constant start; // its value at the first test
+    Op cmp;         // counter cmp bound (or bound cmp counter)
+    Constant bound;
+    bool counter_left;
+    Constant step; // added each trip (subtracted when negate)
+    bool negate;
+    Span step_span, cond_span;
+};
+inline constexpr long long kMaxLoopTrips = 1 << 16;
+
 struct FuncLevel { // one level of function lookup (material, user file scope, stdlib)
     std::map<std::string, std::vector<FuncDecl*>, std::less<>> funcs;
 };
@@ -30,6 +43,9 @@ class Sema {
     std::optional<Constant> eval_const(const Expr& e, bool report = true);
     Constant const_value(ConstDecl& c);
     void check_for_bounds(Stmt& s);
+    bool count_trips(Stmt& s, const CounterLoop& c);
+    // while / do-while (sema_while.cpp): the bounded shape, then the body
+    void check_while(Stmt& s);
 
   private:
     friend struct ExprChecker;
@@ -78,6 +94,12 @@ class Sema {
     std::vector<std::string> light_vars_; // innermost light-loop variable last
     int loop_depth_ = 0;
     std::vector<const VarDecl*> loop_counters_; // counters of the enclosing bounded loops
+    // the statement list and index check_block_list is at (a while loop's counter is set before it)
+    const std::vector<StmtPtr>* cur_list_ = nullptr;
+    size_t cur_index_ = 0;
+    // a while loop's update of its counter: the one assignment its counter allows
+    const Stmt* exempt_step_ = nullptr;
+    const VarDecl* exempt_counter_ = nullptr;
 };
 
 } // namespace lobe

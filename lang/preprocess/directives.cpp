@@ -37,8 +37,11 @@ LexResult Preprocessor::run() {
         }
         seen_token_ = true;
         if (skipping()) continue;
-        if (failed_) break; // a limit was hit (reported): the rest would only repeat errors
         PPTok p{t.kind, t.span};
+        if (failed_) { // a limit was hit (reported): a later macro use stops its statement silently
+            out_.push_back(find_macro(p) ? Token{Tok::Error, t.span} : t);
+            continue;
+        }
         if (!expand_at_top(p)) out_.push_back(t);
     }
     for (const CondGroup& g : conds_)

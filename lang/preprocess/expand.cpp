@@ -23,6 +23,14 @@ void Preprocessor::fail_expansion(Span at, const std::string& why) {
     stack_.clear();
 }
 
+bool Preprocessor::over_budget(long long tokens) {
+    produced_ += tokens;
+    if (produced_ <= kMaxMacroTokens) return false;
+    fail_expansion(use_, "macro expansion produces more than " + std::to_string(kMaxMacroTokens) +
+                             " tokens in this file (docs/limits.md)");
+    return true;
+}
+
 bool Preprocessor::expand_at_top(const PPTok& name) {
     Macro* m = find_macro(name);
     if (!m) return false;
@@ -36,6 +44,7 @@ bool Preprocessor::expand_at_top(const PPTok& name) {
     std::vector<PPTok> out;
     if (try_expand(t)) drain(out, 0);
     raw_ok_ = false;
+    if (failed_) out_.push_back({Tok::Error, use_}); // the parser stops the statement without an error
     if (failed_ || out.empty()) return true;
     // the expansion's text, one token per space, in a file of its own that stands for the use
     std::string text;
@@ -138,12 +147,7 @@ bool Preprocessor::try_expand(PPTok& t) {
         body = substitute(*m, t, {});
     }
     if (failed_) return true;
-    produced_ += static_cast<long long>(body.size());
-    if (produced_ > kMaxMacroTokens) {
-        fail_expansion(use_, "macro expansion produces more than " + std::to_string(kMaxMacroTokens) +
-                                 " tokens in this file (docs/limits.md)");
-        return true;
-    }
+    if (over_budget(static_cast<long long>(body.size()))) return true;
     if (stack_.size() >= static_cast<size_t>(kMaxMacroDepth)) {
         fail_expansion(use_, "macro expansion nested more than " + std::to_string(kMaxMacroDepth) +
                                  " levels deep (docs/limits.md)");
@@ -176,6 +180,7 @@ bool Preprocessor::collect_args(const Macro& m, const PPTok& name, size_t base,
             continue;
         }
         cur.push_back(t);
+        if (over_budget(1)) return false; // arguments are copied too: counted, so work stays linear
     }
     args.push_back(std::move(cur));
     if (m.params.empty() && args.size() == 1 && args[0].empty()) args.clear();

@@ -73,6 +73,7 @@ class Preprocessor {
     bool paste(std::vector<PPTok>& out, const PPTok& right, const PPTok& at);
     PPTok generated(Tok kind, std::string text, Span at);
     void fail_expansion(Span at, const std::string& why);
+    bool over_budget(long long tokens); // counts tokens into produced_; true (reported) past the limit
     Macro* find_macro(const PPTok& t);
     std::string_view spelling(const PPTok& t) const {
         return t.gen ? std::string_view(generated_[t.gen]) : sm_.text(t.span);

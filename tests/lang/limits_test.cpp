@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "lang/pipeline.h"
+#include "lang/preprocessor.h"
 #include "tests/lang/test_util.h"
 
 namespace lobe {
@@ -113,6 +114,40 @@ TEST(Limits, FunctionsPerCompilation) {
                      ":7: error: more than 4096 functions in one compilation, the most lobe takes"),
               std::string::npos)
         << d.substr(0, 400);
+}
+
+// Untrusted input to the preprocessor: `#define A{k} A{k-1} A{k-1}` doubles at each level; the
+// tokens expansion produces per file are bounded (kMaxMacroTokens), quickly, with one error.
+TEST(Limits, MacroExpansionSize) {
+    std::string src = "#define A0 1.0\n";
+    for (int k = 1; k <= 40; ++k)
+        src += "#define A" + std::to_string(k) + " A" + std::to_string(k - 1) + " + A" +
+               std::to_string(k - 1) + "\n";
+    src += "float f() { return A40; }\n";
+    const std::string d = test::diagnostics_of(src);
+    EXPECT_NE(d.find("error: macro expansion produces more than " + std::to_string(kMaxMacroTokens) +
+                     " tokens in this file (docs/limits.md)"),
+              std::string::npos)
+        << d.substr(0, 300);
+    EXPECT_EQ(d.find("error", d.find("error") + 1), std::string::npos) << d.substr(0, 600); // one error
+}
+
+// Nesting: a chain of macros (each frame stays on the expander's stack while its body is rescanned)
+// and arguments that call macros (expanded by recursion) are bounded by kMaxMacroDepth, no crash.
+TEST(Limits, MacroExpansionDepth) {
+    std::string chain = "#define M0 1.0\n";
+    for (int k = 1; k <= 300; ++k)
+        chain += "#define M" + std::to_string(k) + " M" + std::to_string(k - 1) + "\n";
+    EXPECT_EQ(test::diagnostics_of(chain + "float f() { return M150; }\n"), "");
+    const std::string depth_error = "macro expansion nested more than " + std::to_string(kMaxMacroDepth) +
+                                    " levels deep (docs/limits.md)";
+    std::string d = test::diagnostics_of(chain + "float f() { return M300; }\n");
+    EXPECT_NE(d.find(depth_error), std::string::npos) << d.substr(0, 300);
+    std::string args = "#define F(x) x\nfloat f() { return ";
+    for (int k = 0; k < 1000; ++k) args += "F(";
+    args += "1.0" + std::string(1000, ')') + "; }\n";
+    d = test::diagnostics_of(args);
+    EXPECT_NE(d.find(depth_error), std::string::npos) << d.substr(0, 300);
 }
 
 } // namespace
