@@ -193,9 +193,8 @@ void Sema::check_for_bounds(Stmt& s) {
 }
 
 // Runs the counter from its start with the loop's own arithmetic (the shared op semantics) until the
-// condition fails: the trip count, or an error when it never fails or exceeds kMaxTrips.
+// condition fails: the trip count, or an error when it never fails or exceeds kMaxLoopTrips.
 bool Sema::count_trips(Stmt& s, const CounterLoop& c) {
-    static constexpr long long kMaxTrips = kMaxLoopTrips;
     // simulate with the counter's own type and the shared semantics
     const Constant* start = &c.start;
     Constant step = c.step;
@@ -212,7 +211,7 @@ bool Sema::count_trips(Stmt& s, const CounterLoop& c) {
     for (;;) {
         Constant pair[2] = {counter_left ? i : b, counter_left ? b : i};
         if (eval_pure_op(cmp, 0, Type::Bool, pair).v[0] == 0) break;
-        if (++trips > kMaxTrips) {
+        if (++trips > kMaxLoopTrips) {
             // tell a step in the wrong direction (or one that jumps over a '!=' bound) from a large count
             Constant s0 = start->type == i.type
                               ? *start
@@ -228,10 +227,10 @@ bool Sema::count_trips(Stmt& s, const CounterLoop& c) {
                                       ? "the step jumps over the value that '!=' waits for"
                                       : "the step moves the counter away from the bound");
             } else {
-                Diagnostic& d =
-                    diags_.error(s.span, "loop runs more than " + std::to_string(kMaxTrips) + " iterations");
+                Diagnostic& d = diags_.error(s.span, "loop runs more than " + std::to_string(kMaxLoopTrips) +
+                                                         " iterations");
                 Diagnostics::note(d, c.cond_span,
-                                  "a loop may run at most " + std::to_string(kMaxTrips) + " times");
+                                  "a loop may run at most " + std::to_string(kMaxLoopTrips) + " times");
             }
             return false;
         }

@@ -139,7 +139,7 @@ class Gen {
                 return if_statement();
             case 7:
                 if (deep || loop_depth_ >= max_loop_depth_) continue;
-                return for_loop();
+                return r_.chance(0.3) ? while_loop() : for_loop();
             case 8:
                 if (!in_entry_ || in_light_ || loop_depth_ > 0 || had_light_loop_ || deep) continue;
                 return light_loop();
@@ -223,6 +223,25 @@ class Gen {
         scopes_.pop_back();
         --loop_depth_;
         return stmt(head + " $0", {body});
+    }
+
+    // `{ int w = A; while (w < B) { w++; BODY } }` or the do-while form: the shape sema bounds
+    // (lang/sema_while.cpp), the update first so that the body's `continue`s cannot skip it.
+    Node while_loop() {
+        ++loop_depth_;
+        const Var counter{fresh("w"), Ty::Int, false}; // read-only for the body's statements
+        const int a = r_.below(3) - 1, trips = r_.below(5);
+        const bool do_while = r_.chance(0.5);
+        scopes_.push_back({counter});
+        Node body = sub_block(3);
+        scopes_.pop_back();
+        --loop_depth_;
+        const std::string& w = counter.name;
+        const std::string cond = "(" + w + " < " + std::to_string(a + trips) + ")";
+        Node loop_body = block({stmt(w + "++;", {}, false), body});
+        Node loop =
+            stmt(do_while ? "do $0 while " + cond + ";" : "while " + cond + " $0", {loop_body}, false);
+        return block({stmt("int " + w + " = " + std::to_string(a) + ";", {}, false), loop});
     }
 
     Node light_loop() {

@@ -1,6 +1,7 @@
 // A seeded generator of random, well-typed surface-form lobe materials (docs/testing.md, "Differential
 // testing"): typed expressions over every builtin of lang/builtins.def and every operator, let-bound
-// locals, if/else, bounded for loops (int and float counters, break, continue), early returns, light
+// locals, if/else, bounded for loops (int and float counters, break, continue), bounded while and
+// do-while loops, early returns, light
 // loops, helper functions, params, and literals among the hard-case values. The same seed gives the
 // same program on every machine (its own PRNG, no std distributions).
 #pragma once

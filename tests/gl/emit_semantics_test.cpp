@@ -1,5 +1,6 @@
 // What emitted shaders compute, next to the reference evaluator (lang/ir/eval.h):
-//  - control flow (loops with break/continue and their latch, nested loops, if/else), ints, bools,
+//  - control flow (loops with break/continue and their latch, while and do-while, nested loops,
+//    if/else), ints, bools,
 //    vector inserts and run-time indexing, in library form: bit-exact;
 //  - the program form on a quad: shading globals (P, N two-sided, Ng from derivatives, V, uv, T/B from a
 //    mesh tangent and from the orthonormal basis), the three light kinds through lobe_sample_light,
@@ -48,6 +49,27 @@ material loops {
             if (t > 200.0 * P.y) break;
         }
         return color(s, float(n), t);
+    }
+}
+material whiles {
+    color surface() {
+        float s = 0.0;
+        int i = 0;
+        while (i < 12) {
+            i++;
+            if (float(i) > P.x * 4.0) break;
+            if (i % 3 == 1) continue;
+            s += float(i) + P.y; // no multiply-add: llvmpipe may fuse it
+        }
+        float t = 0.0;
+        float x = 4.0;
+        do {
+            x -= 0.5;
+            if (x < P.z) continue;
+            t += x - P.y;
+            if (t > 10.0) break;
+        } while (x > 0.0);
+        return color(s, t, float(i) + x);
     }
 }
 material vectors {
@@ -112,7 +134,7 @@ std::vector<glm::vec3> test_points() {
 TEST(GlEmitSemantics, ControlFlowIntsAndVectorsAreExact) {
     ASSERT_TRUE(gl::test::require_context());
     const std::vector<glm::vec3> pts = test_points();
-    for (const char* name : {"loops", "vectors", "ints", "branches"}) {
+    for (const char* name : {"loops", "whiles", "vectors", "ints", "branches"}) {
         for (Target t : {Target::Glsl450, Target::Glsl330, Target::Essl300}) {
             SCOPED_TRACE(std::string(name) + " for " + std::string(glsl::target_name(t)));
             std::string error;
