@@ -94,6 +94,21 @@ TEST(WhileLoop, BreakAndContinueAfterTheUpdate) {
         }
 }
 
+TEST(WhileLoop, DoWhileRunsItsBodyBeforeTheFirstTest) {
+    const Constant v = run_at(R"(material m { color surface() {
+    int d = 8;
+    float u = 0.0;
+    do { d++; u += P.x; } while (d < 3);
+    int w = 8;
+    while (w < 3) { w++; u += 100.0; }
+    return color(u, float(d), float(w));
+} })",
+                              Constant{Type::Vec3, {0.75, 0, 0, 0}});
+    EXPECT_EQ(v.v[0], 0.75);
+    EXPECT_EQ(v.v[1], 9.0);
+    EXPECT_EQ(v.v[2], 8.0);
+}
+
 TEST(WhileLoop, CountsIntoTheIterationBudget) {
     // 60000 trips of a while nested in a 2-trip for: beyond the per-point iterations (docs/limits.md)
     const std::string d = diagnostics_of(R"(material m { color surface() {
