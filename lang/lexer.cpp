@@ -61,12 +61,21 @@ struct Lexer {
         line_start = false;
     }
 
+    // The length of a `\` and the line break after it (\n, \r\n or \r), or 0.
+    uint32_t continuation() const {
+        if (peek() != '\\') return 0;
+        if (peek(1) == '\r' && peek(2) == '\n') return 3;
+        return peek(1) == '\n' || peek(1) == '\r' ? 2 : 0;
+    }
+
     void skip_space_and_comments() {
         for (;;) {
             char c = peek();
             if (c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v') {
                 if (c == '\n' || c == '\r') line_start = true;
                 ++i;
+            } else if (uint32_t k = continuation()) { // GLSL ES 3.0: `\` before a line break joins the lines
+                i += k;
             } else if (c == '/' && peek(1) == '/') {
                 uint32_t b = i;
                 i += 2;
@@ -202,8 +211,19 @@ struct Lexer {
             } else if (c == '"') {
                 string_lit();
             } else if (c == '#' && line_start) {
-                // the whole line, up to a line comment (kept for param docs) or a line break
-                while (i < n && src[i] != '\n' && src[i] != '\r' && !(src[i] == '/' && peek(1) == '/')) ++i;
+                // the whole line, up to a line comment (kept for param docs) or a line break; a
+                // `\` line continuation and a block comment carry it over to the next line
+                while (i < n && src[i] != '\n' && src[i] != '\r' && !(src[i] == '/' && peek(1) == '/')) {
+                    if (src[i] == '/' && peek(1) == '*') {
+                        i += 2;
+                        while (i < n && !(src[i] == '*' && peek(1) == '/')) ++i;
+                        i = std::min(i + 2, n);
+                    } else if (uint32_t k = continuation()) {
+                        i += k;
+                    } else {
+                        ++i;
+                    }
+                }
                 push(Tok::Directive, b);
             } else if (!punct()) {
                 ++i;

@@ -150,7 +150,8 @@ std::unique_ptr<ParamDecl> Parser::param() {
     }
     const Token& semi = expect(Tok::Semi, "after the parameter declaration");
     p->span = Span::join(kw, semi.span);
-    if (p->doc.empty()) p->doc = trailing_comment(semi.span.end);
+    // (a ';' from a macro expansion is spelled elsewhere: the comments are the file's)
+    if (p->doc.empty() && semi.span.file == unit_.file) p->doc = trailing_comment(semi.span.end);
     return p;
 }
 

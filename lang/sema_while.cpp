@@ -1,6 +1,7 @@
 // `while` and `do ... while` loops, with the termination guarantee of `for` (docs/language.md,
 // "Bounded loops"): a loop is accepted when its trip count follows from one counter:
-//   T i = C0;  (or `i = C0;`: the counter's last write before the loop, in the same block)
+//   T i = C0;  (or `T i;`, which starts at 0, or `i = C0;`: the counter's last write before the
+//              loop, in the same block)
 //   while (i OP C1) { ...; i++; ... }         do { ...; i += C2; ... } while (i OP C1);
 // with constant C0, C1, C2, OP one of < <= > >= !=, exactly one update of the counter (i++, i--,
 // ++i, --i, i += C, i -= C) at the top level of the body, no other assignment to it in the body,
@@ -159,10 +160,11 @@ void Sema::check_while(Stmt& s) {
         if (!init && writes(p, counter))
             return unbounded(p.span, "'" + counter->name +
                                          "' is changed here, so its value at the loop is not known");
-        if (!init && p.kind == StmtKind::Var) {
-            bool declares = false;
-            for (const auto& v : p.vars) declares = declares || v.get() == counter;
-            if (declares) return unbounded(p.span, "'" + counter->name + "' needs a constant initial value");
+        bool declared_here = false; // without an initializer: locals start at zero
+        for (const auto& v : p.vars) declared_here = declared_here || (v.get() == counter && !v->init);
+        if (declared_here) {
+            start = Constant::zero(counter->type);
+            break;
         }
         if (!init) continue;
         start = eval_const(*init, false);

@@ -33,6 +33,9 @@ TEST(Preprocessor, ObjectAndFunctionLikeMacros) {
     EXPECT_EQ(pp("#define F() 7\nF()"), "7");
     EXPECT_EQ(pp("#define E\nE a E"), "a");
     EXPECT_EQ(pp("#define A 1\n#undef A\nA"), "A");
+    // a `\` line continuation and a block comment carry a directive over to the next line
+    EXPECT_EQ(pp("#define TWO(x) \\\n    (x + \\\r\n x)\nTWO(y)"), "( y + y )");
+    EXPECT_EQ(pp("#define C 1 /* one\n */ + 2\nC"), "1 + 2");
 }
 
 TEST(Preprocessor, RescanningFollowsC) {
@@ -97,6 +100,7 @@ highp float lambert(mediump float k) { return k / PI; }
 material m {
     param float rough = 0.5;
     color brdf(vec3 L, vec3 V, highp vec3 N) {
+        precision lowp float;
         return color(lambert(SQR(rough)) * max(dot(N, L), 0.0));
     }
 })");

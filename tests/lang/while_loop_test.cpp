@@ -101,12 +101,14 @@ TEST(WhileLoop, DoWhileRunsItsBodyBeforeTheFirstTest) {
     do { d++; u += P.x; } while (d < 3);
     int w = 8;
     while (w < 3) { w++; u += 100.0; }
-    return color(u, float(d), float(w));
+    int z;                            // locals start at zero: a counter from 0
+    while (z < 4) { ++z; }
+    return color(u, float(d), float(w + z));
 } })",
                               Constant{Type::Vec3, {0.75, 0, 0, 0}});
     EXPECT_EQ(v.v[0], 0.75);
     EXPECT_EQ(v.v[1], 9.0);
-    EXPECT_EQ(v.v[2], 8.0);
+    EXPECT_EQ(v.v[2], 12.0);
 }
 
 TEST(WhileLoop, CountsIntoTheIterationBudget) {
