@@ -25,56 +25,73 @@ std::string pp(const std::string& src, std::string* diag = nullptr) {
     return out;
 }
 
+// Each case: a source and the tokens the parser gets from it.
+struct Case {
+    const char* source;
+    const char* tokens;
+};
+void expect_all(std::initializer_list<Case> cases) {
+    for (const Case& c : cases) EXPECT_EQ(pp(c.source), c.tokens) << c.source;
+}
+
 TEST(Preprocessor, ObjectAndFunctionLikeMacros) {
-    EXPECT_EQ(pp("#define PI 3.14\nx = PI;"), "x = 3.14 ;");
-    EXPECT_EQ(pp("#define SQR(x) ((x) * (x))\nSQR(a + 1)"), "( ( a + 1 ) * ( a + 1 ) )");
-    EXPECT_EQ(pp("#define F(a, b) a - b\nF((1, 2), 3)"), "( 1 , 2 ) - 3");
-    EXPECT_EQ(pp("#define F(x) x\nF"), "F"); // not followed by '(': not a call
-    EXPECT_EQ(pp("#define F() 7\nF()"), "7");
-    EXPECT_EQ(pp("#define E\nE a E"), "a");
-    EXPECT_EQ(pp("#define A 1\n#undef A\nA"), "A");
-    // a `\` line continuation and a block comment carry a directive over to the next line
-    EXPECT_EQ(pp("#define TWO(x) \\\n    (x + \\\r\n x)\nTWO(y)"), "( y + y )");
-    EXPECT_EQ(pp("#define C 1 /* one\n */ + 2\nC"), "1 + 2");
+    expect_all({
+        {"#define PI 3.14\nx = PI;", "x = 3.14 ;"},
+        {"#define SQR(x) ((x) * (x))\nSQR(a + 1)", "( ( a + 1 ) * ( a + 1 ) )"},
+        {"#define F(a, b) a - b\nF((1, 2), 3)", "( 1 , 2 ) - 3"},
+        {"#define F(x) x\nF", "F"}, // not followed by '(': not a call
+        {"#define F() 7\nF()", "7"},
+        {"#define E\nE a E", "a"},
+        {"#define A 1\n#undef A\nA", "A"},
+        // a `\` line continuation and a block comment carry a directive over to the next line
+        {"#define TWO(x) \\\n    (x + \\\r\n x)\nTWO(y)", "( y + y )"},
+        {"#define C 1 /* one\n */ + 2\nC", "1 + 2"},
+    });
 }
 
 TEST(Preprocessor, RescanningFollowsC) {
-    // no re-expansion inside its own expansion, even through another macro
-    EXPECT_EQ(pp("#define a a b\na"), "a b");
-    EXPECT_EQ(pp("#define x y\n#define y x\nx y"), "x y");
-    // arguments are expanded before substitution, and the result is rescanned
-    EXPECT_EQ(pp("#define N 4\n#define ID(x) x\nID(N)"), "4");
-    EXPECT_EQ(pp("#define f(x) x\nf(f(1))"), "1");
-    EXPECT_EQ(pp("#define g f\n#define f(x) [x]\ng(2)"), "[ 2 ]");
-    // next to '##' the operands are not expanded
-    EXPECT_EQ(pp("#define N 4\n#define CAT(a, b) a ## b\nCAT(N, 2) CAT(x, N)"), "N2 xN");
-    EXPECT_EQ(pp("#define CAT(a, b) a ## b\nCAT(1, 5) CAT(<, =)"), "15 <=");
+    expect_all({
+        // no re-expansion inside its own expansion, even through another macro
+        {"#define a a b\na", "a b"},
+        {"#define x y\n#define y x\nx y", "x y"},
+        // arguments are expanded before substitution, and the result is rescanned
+        {"#define N 4\n#define ID(x) x\nID(N)", "4"},
+        {"#define f(x) x\nf(f(1))", "1"},
+        {"#define g f\n#define f(x) [x]\ng(2)", "[ 2 ]"},
+        // next to '##' the operands are not expanded
+        {"#define N 4\n#define CAT(a, b) a ## b\nCAT(N, 2) CAT(x, N)", "N2 xN"},
+        {"#define CAT(a, b) a ## b\nCAT(1, 5) CAT(<, =)", "15 <="},
+    });
 }
 
 TEST(Preprocessor, ConditionalsAndIntegerExpressions) {
-    EXPECT_EQ(pp("#if 1\na\n#else\nb\n#endif"), "a");
-    EXPECT_EQ(pp("#if 0\na\n#elif 2 > 1\nb\n#else\nc\n#endif"), "b");
-    EXPECT_EQ(pp("#define X\n#ifdef X\na\n#endif\n#ifndef X\nb\n#endif"), "a");
-    EXPECT_EQ(pp("#if defined X || defined(Y)\na\n#else\nb\n#endif"), "b");
-    EXPECT_EQ(pp("#if (0x10 | 010) == 24 && (~0 & 7) == 7 && -3 / 2 == -1 && -7 % 3 == -1\na\n#endif"), "a");
-    EXPECT_EQ(
-        pp("#if (1 << 4) >> 2 == 4 && (5 ^ 3) == 6 && !0 && 2 * 3 + 1 == 7 && 1 < 2 && 2 <= 2\na\n#endif"),
-        "a");
-    // a skipped group's directives are not read (only their nesting)
-    EXPECT_EQ(pp("#if 0\n#if garbage (\n#error no\n#endif\n#bogus\n#endif\nz"), "z");
-    // an #elif after a taken branch is not evaluated
-    EXPECT_EQ(pp("#if 1\na\n#elif UNDEFINED_NAME\nb\n#endif"), "a");
+    expect_all({
+        {"#if 1\na\n#else\nb\n#endif", "a"},
+        {"#if 0\na\n#elif 2 > 1\nb\n#else\nc\n#endif", "b"},
+        {"#define X\n#ifdef X\na\n#endif\n#ifndef X\nb\n#endif", "a"},
+        {"#if defined X || defined(Y)\na\n#else\nb\n#endif", "b"},
+        {"#if (0x10 | 010) == 24 && (~0 & 7) == 7 && -3 / 2 == -1 && -7 % 3 == -1\na\n#endif", "a"},
+        {"#if (1 << 4) >> 2 == 4 && (5 ^ 3) == 6 && !0 && 2 * 3 + 1 == 7 && 1 < 2 && 2 <= 2\na\n#endif", "a"},
+        // a skipped group's directives are not read (only their nesting)
+        {"#if 0\n#if garbage (\n#error no\n#endif\n#bogus\n#endif\nz", "z"},
+        // an #elif after a taken branch is not evaluated
+        {"#if 1\na\n#elif UNDEFINED_NAME\nb\n#endif", "a"},
+    });
 }
 
 TEST(Preprocessor, PredefinedMacrosAndLine) {
-    EXPECT_EQ(pp("a\n__LINE__\n__FILE__ __VERSION__"), "a 2 0 450");
-    EXPECT_EQ(pp("#version 300 es\n__VERSION__"), "300");
-    EXPECT_EQ(pp("#line 40 3\n__LINE__ __FILE__\n__LINE__"), "40 3 41");
-    EXPECT_EQ(pp("#define L __LINE__\n\nL"), "3"); // the line of the use
+    expect_all({
+        {"a\n__LINE__\n__FILE__ __VERSION__", "a 2 0 450"},
+        {"#version 300 es\n__VERSION__", "300"},
+        {"#line 40 3\n__LINE__ __FILE__\n__LINE__", "40 3 41"},
+        {"#define L __LINE__\n\nL", "3"}, // the line of the use
+    });
 }
 
 TEST(Preprocessor, PragmaAndExtensionAreIgnored) {
-    EXPECT_EQ(pp("#pragma optimize(on)\n#extension GL_OES_standard_derivatives : enable\n# \na"), "a");
+    expect_all({
+        {"#pragma optimize(on)\n#extension GL_OES_standard_derivatives : enable\n# \na", "a"},
+    });
 }
 
 TEST(Preprocessor, DiagnosticsPointAtTheUse) {

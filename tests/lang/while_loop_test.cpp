@@ -51,14 +51,14 @@ Constant run_at(const std::string& src, Constant P) {
     return r.value;
 }
 
-TEST(WhileLoop, BreakAndContinueAfterTheUpdate) {
+TEST(WhileLoop, BreakBeforeAndContinueAfterTheUpdate) {
     const std::string src = R"(material m { color surface() {
     float s = 0.0;
-    int i = 0;
-    while (i < 12) {
-        i++;
-        if (float(i) > P.x * 4.0) break;
-        if (i % 3 == 1) continue;
+    int i = 12;
+    while (i > 0) {
+        if (float(i) < P.x * 2.0) break;
+        i -= 2;
+        if (i % 4 == 0) continue;
         s += float(i);
     }
     float t = 0.0;
@@ -74,11 +74,11 @@ TEST(WhileLoop, BreakAndContinueAfterTheUpdate) {
     for (float px : {0.3f, 1.1f, 2.6f, 5.0f})
         for (float py : {0.5f, 3.0f}) {
             float s = 0, t = 0;
-            int i = 0, k = 0;
-            while (i < 12) {
-                i++;
-                if (float(i) > px * 4.0f) break;
-                if (i % 3 == 1) continue;
+            int i = 12, k = 0;
+            while (i > 0) {
+                if (float(i) < px * 2.0f) break;
+                i -= 2;
+                if (i % 4 == 0) continue;
                 s += float(i);
             }
             do {
