@@ -22,5 +22,6 @@ void add_compile_command(CLI::App& app, const CommonOptions& common, int& exit_c
 void add_tradeoff_command(CLI::App& app, const CommonOptions& common, int& exit_code);
 void add_testgen_command(CLI::App& app, const CommonOptions& common, int& exit_code);
 void add_brdf_command(CLI::App& app, const CommonOptions& common, int& exit_code);
+void add_plot_command(CLI::App& app, const CommonOptions& common, int& exit_code);
 
 } // namespace lobe

@@ -18,7 +18,7 @@ namespace lobe {
 namespace {
 
 ImageData to_image(const raster::Framebuffer& f) {
-    return {f.width, f.height, f.rgb};
+    return {f.width, f.height, {f.rgb.begin(), f.rgb.end()}};
 }
 
 // `warnings`: the material may warn (a .brdf's ignored isFunc), never fail
