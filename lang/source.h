@@ -31,6 +31,8 @@ struct SourceSegment {
     uint32_t begin = 0, end = 0;
     uint32_t orig = 0;
     bool verbatim = false;
+};
+
 // Where the tokens of a macro expansion come from (lang/preprocessor.h): they are spelled in a file
 // of their own, which diagnostics show at `use` in the user's file.
 struct ExpansionOrigin {
