@@ -19,6 +19,8 @@ void expand(std::string_view name, Op op, std::string_view sigs, std::string_vie
         if (t == "G") return g;
         if (t == "f") return Type::Float;
         if (t == "v3") return Type::Vec3;
+        if (t == "i") return Type::Int;
+        if (t == "b") return Type::Bool;
         throw std::logic_error("bad builtin signature type");
     };
     while (!sigs.empty()) {

@@ -98,6 +98,7 @@ bool measures_local_error(Op op, Type result) {
     case Shape::Lib1:
     case Shape::Lib2:
     case Shape::Vec:
+    case Shape::Ldexp:
     case Shape::Convert: return true;
     default: return false;
     }

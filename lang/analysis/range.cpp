@@ -301,6 +301,27 @@ Itv unary(const Math& m, Op op, const Itv& a) {
         if (op != Op::Acos && a.hi <= 0) r = clip(r, -half_pi, 0);
         return with_nan(r, nan);
     }
+    case Op::Trunc:
+    case Op::Round:
+    case Op::RoundEven: return with_nan(mono(m, op, a.lo, a.hi, true, false), nan);
+    case Op::Sinh:
+    case Op::Asinh: return with_nan(mono(m, op, a.lo, a.hi, true, true), nan);
+    case Op::Tanh: return with_nan(clip(mono(m, op, a.lo, a.hi, true, true), -1, 1), nan);
+    case Op::Cosh: { // decreasing below 0, increasing above; at least 1
+        Itv r = Itv::none();
+        if (a.lo < 0) r = join(r, mono(m, op, a.lo, std::min(a.hi, 0.0), false, true));
+        if (a.hi >= 0) r = join(r, mono(m, op, std::max(a.lo, 0.0), a.hi, true, true));
+        return with_nan(clip(r, 1, kInf), nan);
+    }
+    case Op::Acosh: // the argument raised to 1: increasing, at least 0
+        return with_nan(clip(mono(m, op, std::max(a.lo, 1.0), std::max(a.hi, 1.0), true, true), 0, kInf),
+                        nan);
+    case Op::Atanh: { // the argument clamped to +-(1 - 2^-24): increasing
+        const double below_one = 1 - 0x1p-24;
+        return with_nan(mono(m, op, std::clamp(a.lo, -below_one, below_one),
+                             std::clamp(a.hi, -below_one, below_one), true, true),
+                        nan);
+    }
     default: return type_range(m, Type::Float);
     }
 }
@@ -371,6 +392,7 @@ Itv apply_scalar(const Math& m, Op op, bool is_int, std::span<const Itv> a) {
     case Op::Mix: return mix_itv(m, a[0], a[1], a[2]);
     case Op::Step: return step_itv(a[0], a[1]);
     case Op::Smoothstep: return smoothstep_itv(m, a[0], a[1], a[2]);
+    case Op::Fma: return add(m, mul(m, a[0], a[1]), a[2]); // a * b + c, rounded twice
     case Op::Atan2: return atan2_itv(m, a[0], a[1]);
     default: return a.size() == 1 ? unary(m, op, a[0]) : type_range(m, Type::Float);
     }

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "lang/analysis/range.h"
+#include "lang/ir/eval_op.h"
 #include "lang/ir/semantics.h"
 
 namespace lobe::range {
@@ -342,6 +343,22 @@ AbsVal shuffle(Op op, int imm, Type result, std::span<const AbsVal> a) {
     }
 }
 
+// ldexp(x, e) = x * 2^e: monotone in x for each e, and in e for each sign of x, so the extremes lie at
+// the corners (and at 0 when x may be 0).
+Itv ldexp_itv(const Math& m, const Itv& x, const Itv& e) {
+    if (x.empty() || e.empty()) return x.nan && !e.empty() ? Itv::nan_only() : Itv::none();
+    auto at = [&](double v, double k) {
+        const Constant args[] = {Constant::f(v), Constant::i(static_cast<long long>(k))};
+        return eval_pure_op(Op::Ldexp, 0, Type::Float, args, m.policy).v[0];
+    };
+    Itv r = Itv::none();
+    for (double v : {x.lo, x.hi})
+        for (double k : {e.lo, e.hi}) r = join(r, Itv::point(at(v, k)));
+    if (x.may_zero()) r = join(r, Itv::point(0));
+    r.nan = x.nan;
+    return r;
+}
+
 // The length bound of a componentwise result, where one is known from the operands' bounds.
 double cw_len(const Math& m, Op op, std::span<const AbsVal> a) {
     auto splat_max = [&](const AbsVal& v) { return v.uniform ? maxabs(v.c[0]) : kInf; };
@@ -414,6 +431,18 @@ AbsVal apply_op(const Math& m, Op op, int imm, Type result, std::span<const AbsV
         return join(a[1], a[2]);
     }
     case Op::Convert: return convert(m, result, a[0]);
+    case Op::Ldexp: r.c[0] = ldexp_itv(m, a[0].c[0], a[1].c[0]); return r;
+    case Op::IsNan: {
+        const Itv& x = a[0].c[0];
+        r.c[0] = boolean(x.nan, !x.empty());
+        return r;
+    }
+    case Op::IsInf: {
+        const Itv& x = a[0].c[0];
+        r.c[0] = boolean(x.may_inf(), x.nan || (!x.empty() && !(x.lo == -kInf && x.hi == -kInf) &&
+                                                !(x.lo == kInf && x.hi == kInf)));
+        return r;
+    }
     case Op::Splat:
     case Op::Construct:
     case Op::Swizzle:

@@ -11,6 +11,7 @@ set(LOBE_GLSL_SOURCES
     names.cpp             # NameTable: mangled, unique, non-reserved names for emitted GLSL
     literal.cpp           # float/int/vector constants as GLSL text (exact round trip, inf/NaN by bits)
     helpers.cpp           # the op table and the lobe_* helper functions (hard cases)
+    helpers_hyperbolic_rounding.cpp # the helpers of sinh..atanh, round, fma, ldexp, isnan, isinf
     interface.cpp         # the fixed uniform / attribute names of emitted shaders
     emit_function.cpp     # one IR function -> one GLSL function
     emit.cpp              # emit_library(), emit_program(): whole shaders

@@ -10,6 +10,8 @@
 // `b < a ? b : a` into fmin, which differs for NaN and for +0/-0 (docs/glsl.md, "Helpers").
 #include "lang/glsl/helpers.h"
 
+#include "lang/glsl/helper_def.h"
+
 #include <algorithm>
 #include <cassert>
 #include <functional>
@@ -83,6 +85,20 @@ constexpr OpGlsl kOps[] = {
     {Op::Mix, OpForm::Call, "lobe_mix", ""},
     {Op::Step, OpForm::Call, "lobe_step", ""},
     {Op::Smoothstep, OpForm::Call, "lobe_smoothstep", ""},
+    // helpers_hyperbolic_rounding.cpp; trunc and roundEven are exact built-ins (GLSL 1.30, ES 3.00)
+    {Op::Sinh, OpForm::Call, "lobe_sinh", ""},
+    {Op::Cosh, OpForm::Call, "lobe_cosh", ""},
+    {Op::Tanh, OpForm::Call, "lobe_tanh", ""},
+    {Op::Asinh, OpForm::Call, "lobe_asinh", ""},
+    {Op::Acosh, OpForm::Call, "lobe_acosh", ""},
+    {Op::Atanh, OpForm::Call, "lobe_atanh", ""},
+    {Op::Trunc, OpForm::Call, "trunc", ""},
+    {Op::Round, OpForm::Call, "lobe_round", ""},
+    {Op::RoundEven, OpForm::Call, "roundEven", ""},
+    {Op::Fma, OpForm::Call, "lobe_fma", ""},
+    {Op::Ldexp, OpForm::Call, "lobe_ldexp", ""},
+    {Op::IsNan, OpForm::Call, "lobe_isnan", ""},
+    {Op::IsInf, OpForm::Call, "lobe_isinf", ""},
     {Op::Dot, OpForm::Call, "lobe_dot", ""},
     {Op::Length, OpForm::Call, "lobe_length", ""},
     {Op::Distance, OpForm::Call, "lobe_distance", ""},
@@ -108,25 +124,7 @@ static_assert(sizeof(kOps) / sizeof(kOps[0]) == kOpCount, "every op of ops.def n
 static_assert(ops_in_order(), "kOps must list the ops in the order of ops.def");
 
 // ---- helpers ----
-enum class Shape {
-    Componentwise, // `text` defines the float version; vecN versions apply it per component
-    PerWidth,      // `generate(width)` defines the version for float (1) .. vec4 (4)
-    Fixed,         // `text` is the whole definition (int helpers, lights, tangent frame)
-};
-
-struct Dep {
-    std::string_view name;
-    int width; // 0: the width of the user
-};
-
-struct HelperDef {
-    std::string_view name;
-    Shape shape;
-    int arity;
-    std::string_view text;
-    std::string (*generate)(int width);
-    std::vector<Dep> deps;
-};
+using Shape = HelperShape;
 
 std::string type_of_width(int n) {
     return n == 1 ? "float" : "vec" + std::to_string(n);
@@ -217,8 +215,8 @@ std::string gen_cross(int) {
 )";
 }
 
-const std::vector<HelperDef>& helper_table() {
-    static const std::vector<HelperDef> table = {
+std::vector<HelperDef> base_helpers() {
+    return {
         {"lobe_div",
          Shape::Componentwise,
          2,
@@ -543,6 +541,14 @@ lobe_LightSample lobe_sample_light(int i, vec3 P) {
           {"lobe_smoothstep", 1},
           {"lobe_dot", 3}}},
     };
+}
+
+const std::vector<HelperDef>& helper_table() {
+    static const std::vector<HelperDef> table = [] {
+        std::vector<HelperDef> t = base_helpers();
+        for (HelperDef& h : hyperbolic_rounding_helpers()) t.push_back(std::move(h));
+        return t;
+    }();
     return table;
 }
 

@@ -38,7 +38,8 @@ class Builder {
         Type t = f_.type_of(args.at(0));
         const OpInfo& info = op_info(o);
         if (info.rule == TypeRule::Dot || info.rule == TypeRule::Length) t = Type::Float;
-        if (info.rule == TypeRule::Cmp || info.rule == TypeRule::Eq || info.rule == TypeRule::Logic)
+        if (info.rule == TypeRule::Cmp || info.rule == TypeRule::Eq || info.rule == TypeRule::Logic ||
+            info.rule == TypeRule::Pred)
             t = Type::Bool;
         if (info.rule == TypeRule::Select) t = f_.type_of(args.at(1));
         return push(make(o, t, std::move(args)));

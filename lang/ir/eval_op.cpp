@@ -68,6 +68,10 @@ template <class P> struct Eval {
         } else if constexpr (shape == Shape::Cw3) {
             for (int k = 0; k < w; ++k) r[k] = S::template f<P>(a[k], b[k], c[k]);
             return vec(r, w);
+        } else if constexpr (shape == Shape::Ldexp) {
+            return Constant::f(static_cast<double>(S::template f<P>(a[0], ival(1))));
+        } else if constexpr (shape == Shape::Pred) {
+            return Constant::b(S::f(a[0]));
         } else if constexpr (shape == Shape::Cmp) {
             if (args[0].type == Type::Int) return Constant::b(S::f(ival(0), ival(1)));
             return Constant::b(S::f(a[0], b[0]));

@@ -32,7 +32,9 @@ enum class Shape : uint8_t {
     Convert, // between bool, int and float (sem::to_int, to_bool, ...)
     ExtractDyn,
     InsertDyn,
-    Vec, // geometric ops on n-component vectors: f(x, y, z, out, n)
+    Vec,   // geometric ops on n-component vectors: f(x, y, z, out, n)
+    Ldexp, // (float, int) -> float: f(x, e)
+    Pred,  // float -> bool: f
 };
 
 template <Op> struct OpSem; // no primary definition: every op must have an entry below
@@ -106,6 +108,16 @@ LOBE_CW(Step, Cw2, sem::step)
 LOBE_CW(Clamp, Cw3, sem::clamp)
 LOBE_CW(Mix, Cw3, sem::mix)
 LOBE_CW(Smoothstep, Cw3, sem::smoothstep)
+LOBE_CW(Sinh, Cw1, sem::sinh)
+LOBE_CW(Cosh, Cw1, sem::cosh)
+LOBE_CW(Tanh, Cw1, sem::tanh)
+LOBE_CW(Asinh, Cw1, sem::asinh)
+LOBE_CW(Acosh, Cw1, sem::acosh)
+LOBE_CW(Atanh, Cw1, sem::atanh)
+LOBE_CW(Trunc, Cw1, sem::trunc)
+LOBE_CW(Round, Cw1, sem::round)
+LOBE_CW(RoundEven, Cw1, sem::round_even)
+LOBE_CW(Fma, Cw3, sem::fma)
 #undef LOBE_CW
 
 // ---- elementary functions: sem::FN = post(args, Lib(pre(args))) ----
@@ -139,6 +151,19 @@ LOBE_LIB1(Atan, atan, a)
 LOBE_LIB2(Atan2, atan2, sem::atan2_post)
 LOBE_LIB2(Pow, pow, sem::pow_post)
 #undef LOBE_LIB2
+
+template <> struct OpSem<Op::Ldexp> {
+    static constexpr Shape shape = Shape::Ldexp;
+    template <class P, class T> static T f(T x, int32_t e) { return sem::ldexp(x, e); }
+};
+template <> struct OpSem<Op::IsNan> {
+    static constexpr Shape shape = Shape::Pred;
+    template <class T> static bool f(T x) { return sem::isnan(x); }
+};
+template <> struct OpSem<Op::IsInf> {
+    static constexpr Shape shape = Shape::Pred;
+    template <class T> static bool f(T x) { return sem::isinf(x); }
+};
 
 // ---- comparisons and logic ----
 #define LOBE_CMP(OPN, OPERATOR)                                                                              \

@@ -24,6 +24,8 @@ enum class TypeRule : uint8_t {
     Length,
     Cross,
     Refract,
+    Ldexp,
+    Pred,
     Special
 };
 

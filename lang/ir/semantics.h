@@ -23,6 +23,12 @@
 //                       underflow or overflow (so the result is unit for every finite v != 0);
 //                       0 when v is 0 or has a NaN or infinite component
 //   float -> int        truncation, NaN -> 0, saturating at the int range
+//   acosh(x < 1)        0 (the argument raised to 1)
+//   atanh(|x| >= 1)     the argument clamped to +-(1 - 2^-24), the largest float below 1: +-8.66433976
+//   round(x)            halfway cases away from zero (GLSL: implementation-defined direction)
+//   fma(a, b, c)        a * b + c rounded twice, as written without `precise` (GLSL: either)
+//   ldexp(x, e)         x * 2^e rounded once: +-inf on overflow, 0 or a denormal on underflow
+//   isnan, isinf        the IEEE classification of the value (GLSL: may be false without NaN support)
 #pragma once
 #include <algorithm>
 #include <bit>
@@ -214,6 +220,50 @@ template <class T> inline T smoothstep(T e0, T e1, T x) {
     if (d == T(0)) return step(e0, x);
     T t = clamp((x - e0) / d, T(0), T(1));
     return t * t * (T(3) - T(2) * t);
+}
+// ---- hyperbolic functions: the C library in every policy (SLEEF is not used for them) ----
+template <class T> inline T sinh(T x) {
+    return std::sinh(x);
+}
+template <class T> inline T cosh(T x) {
+    return std::cosh(x);
+}
+template <class T> inline T tanh(T x) {
+    return std::tanh(x);
+}
+template <class T> inline T asinh(T x) {
+    return std::asinh(x);
+}
+template <class T> inline T acosh(T x) { // x < 1: acosh(1) = 0; NaN stays NaN
+    return std::acosh(x < T(1) ? T(1) : x);
+}
+// The largest float below 1, in every policy (the double policy computes the float policies' value).
+template <class T> inline T atanh(T x) {
+    constexpr T m = T(1) - T(5.9604644775390625e-8); // 1 - 2^-24
+    return std::atanh(x < -m ? -m : x > m ? m : x);
+}
+
+// ---- rounding, fma, ldexp, classification ----
+template <class T> inline T trunc(T x) {
+    return std::trunc(x);
+}
+template <class T> inline T round(T x) { // halfway cases away from zero
+    return std::round(x);
+}
+template <class T> inline T round_even(T x) { // halfway cases to the even integer
+    return std::nearbyint(x);
+}
+template <class T> inline T fma(T a, T b, T c) { // two roundings: lobe builds with -ffp-contract=off
+    return a * b + c;
+}
+template <class T> inline T ldexp(T x, int32_t e) {
+    return std::ldexp(x, e);
+}
+template <class T> inline bool isnan(T x) {
+    return x != x;
+}
+template <class T> inline bool isinf(T x) {
+    return std::fabs(x) == std::numeric_limits<T>::infinity();
 }
 
 // ---- conversions, dynamic indexing, equality ----

@@ -152,6 +152,13 @@ class Verifier {
             if (!is_float_based(i.type) || arg(0) != i.type || arg(1) != i.type || arg(2) != Type::Float)
                 bad("(G, G, float) -> G");
             break;
+        case TypeRule::Ldexp:
+            if (i.type != Type::Float || arg(0) != Type::Float || arg(1) != Type::Int)
+                bad("(float, int) -> float");
+            break;
+        case TypeRule::Pred:
+            if (i.type != Type::Bool || arg(0) != Type::Float) bad("(float) -> bool");
+            break;
         case TypeRule::Special: special(i, bad, arg); break;
         }
     }

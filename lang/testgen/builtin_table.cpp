@@ -10,6 +10,8 @@ Ty code_type(const std::string& c, Ty g) {
     if (c == "G") return g;
     if (c == "f") return Ty::Float;
     if (c == "v3") return Ty::Vec3;
+    if (c == "i") return Ty::Int;
+    if (c == "b") return Ty::Bool;
     return Ty::Void;
 }
 

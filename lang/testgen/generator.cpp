@@ -348,7 +348,9 @@ class Gen {
                         {gen(Ty::Bool, d), gen(Ty::Bool, d)});
         }
         case 4: return expr(Ty::Bool, "(!$0)", {gen(Ty::Bool, d)});
-        case 5: return expr(Ty::Bool, "bool($0)", {gen(r_.chance(0.5) ? Ty::Float : Ty::Int, d)});
+        case 5:
+            if (r_.chance(0.3)) return builtin_call(Ty::Bool, d); // isnan, isinf
+            return expr(Ty::Bool, "bool($0)", {gen(r_.chance(0.5) ? Ty::Float : Ty::Int, d)});
         case 6: return ternary(Ty::Bool, d);
         default: return leaf(Ty::Bool);
         }

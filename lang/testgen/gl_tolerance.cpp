@@ -12,14 +12,27 @@ struct OpAllowance {
     int ulps; // the largest documented distance over the hard cases and the ordinary-range sweeps
 };
 constexpr OpAllowance kOpAllowances[] = {
-    {Op::Exp, 9}, {Op::Exp2, 9}, {Op::Log, 960},  {Op::Log2, 960}, {Op::Sin, 2},    {Op::Cos, 2},
-    {Op::Tan, 2}, {Op::Pow, 26}, {Op::Asin, 350}, {Op::Acos, 350}, {Op::Atan, 350}, {Op::Atan2, 400},
+    {Op::Exp, 9},
+    {Op::Exp2, 9},
+    {Op::Log, 960},
+    {Op::Log2, 960},
+    {Op::Sin, 2},
+    {Op::Cos, 2},
+    {Op::Tan, 2},
+    {Op::Pow, 26},
+    {Op::Asin, 350},
+    {Op::Acos, 350},
+    {Op::Atan, 350},
+    {Op::Atan2, 400},
+    // the helpers of helpers_hyperbolic_rounding.cpp, through llvmpipe's exp and log
+    // (tests/gl/emit_builtin_sweep_test.cpp measures them)
+    {Op::Sinh, 64},
+    {Op::Cosh, 64},
+    {Op::Tanh, 8},
+    {Op::Asinh, 8},
+    {Op::Acosh, 8},
+    {Op::Atanh, 8},
 };
-int allowance(Op op) {
-    for (const OpAllowance& a : kOpAllowances)
-        if (a.op == op) return a.ulps;
-    return 0;
-}
 
 bool denormal(double x) {
     const float f = float(x);
@@ -41,6 +54,8 @@ bool is_composite(Op op) {
     case Op::Cross:
     case Op::Faceforward:
     case Op::Atan2:
+    case Op::Fma:
+    case Op::Tanh: // sinh / cosh
     case Op::Pow: return true;
     default: return false;
     }
@@ -51,6 +66,9 @@ bool is_discontinuous(Op op) {
     switch (op) {
     case Op::Floor:
     case Op::Ceil:
+    case Op::Trunc:
+    case Op::Round:
+    case Op::RoundEven:
     case Op::Fract:
     case Op::Mod:
     case Op::Step:
@@ -81,9 +99,15 @@ double jump_distance(const Inst& inst, std::span<const Constant> args, int k) {
         [[fallthrough]];
     case Op::Floor:
     case Op::Ceil:
+    case Op::Trunc:
     case Op::Fract: {
         const double x = comp(0);
         return std::fabs(x - std::nearbyint(x));
+    }
+    case Op::Round: // at the halfway points
+    case Op::RoundEven: {
+        const double x = comp(0);
+        return std::fabs(x - std::floor(x) - 0.5);
     }
     case Op::Sign:
     case Op::InverseSqrt:
@@ -105,6 +129,12 @@ double jump_distance(const Inst& inst, std::span<const Constant> args, int k) {
 
 } // namespace
 
+int gl_op_allowance(Op op) {
+    for (const OpAllowance& a : kOpAllowances)
+        if (a.op == op) return a.ulps;
+    return 0;
+}
+
 void Watch::on_inst(const Function&, const Inst& inst, std::span<const Constant> args,
                     const Constant* result) {
     // after an approximate op, an operand within its error of a jump may land on the other side
@@ -121,7 +151,7 @@ void Watch::on_inst(const Function&, const Inst& inst, std::span<const Constant>
                 exempt = true, why = "near a jump after an approximation";
         }
     }
-    ulps = std::max(ulps, allowance(inst.op));
+    ulps = std::max(ulps, gl_op_allowance(inst.op));
     auto check = [&](const Constant& c) {
         if (!is_float_based(c.type)) return;
         for (int k = 0; k < width(c.type); ++k)

@@ -32,6 +32,9 @@ inline constexpr double kIllConditioned = 1e-5;    // relative: see below
 // and so is one where such an op has an infinite operand (inf - inf inside dot or faceforward: Mesa's
 // simplifications may make that NaN a number).
 
+// The ULP distance llvmpipe's result of one op may have from lobe's (0: bit-exact), docs/glsl.md.
+int gl_op_allowance(Op op);
+
 // What the executed ops of one point imply for the comparison: an EvalObserver on the float (exact
 // policy) evaluation of the library module at the point.
 class Watch : public EvalObserver {

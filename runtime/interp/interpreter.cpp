@@ -293,6 +293,14 @@ template <class P> class LaneEngine final : public Engine {
                 P::Lib::template call_n<S::fn>(a, b, o, n);
                 for (int i = 0; i < n; ++i) o[i] = S::post(a[i], b[i], o[i]);
             }
+        } else if constexpr (shape == Shape::Ldexp) {
+            T* o = dst(0);
+            const T* a = src(0, 0);
+            const I* e = ints(in.src[1][0]);
+            for (int i = 0; i < n; ++i) o[i] = S::template f<P>(a[i], static_cast<int32_t>(e[i]));
+        } else if constexpr (shape == Shape::Pred) {
+            const T* a = src(0, 0);
+            mask_out([&](int i) { return S::f(a[i]); });
         } else if constexpr (shape == Shape::Cmp) {
             if (in.arg_type == Type::Int) {
                 const I *a = ints(in.src[0][0]), *b = ints(in.src[1][0]);

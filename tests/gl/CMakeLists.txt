@@ -35,10 +35,11 @@ set_tests_properties(gl.unavailable PROPERTIES
 add_executable(gl_emit_tests
     emit_validate_test.cpp
     emit_hard_cases_test.cpp
+    emit_builtin_sweep_test.cpp
     emit_semantics_test.cpp
     emit_unit_test.cpp
     emit_precise_test.cpp
 )
-target_link_libraries(gl_emit_tests PRIVATE lobe_glsl lobe_gl lobe_stdlib GTest::gtest_main)
+target_link_libraries(gl_emit_tests PRIVATE lobe_glsl lobe_gl lobe_stdlib lobe_testgen GTest::gtest_main)
 target_compile_definitions(gl_emit_tests PRIVATE LOBE_SPIRV_VAL="${LOBE_SPIRV_VAL_EXE}" LOBE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_test(NAME gl.emit COMMAND gl_emit_tests)

@@ -3,7 +3,8 @@
 // as uniforms (no compiler folds them), and compared with the reference evaluator.
 //  - Exact (same bits, any NaN = any NaN) unless kBounds below allows some ULPs: llvmpipe's exp, log,
 //    pow, sin, atan... are not correctly rounded.
-//  - Exempt, by name: inputs that are denormal as floats (llvmpipe flushes them to zero, docs/gl.md), and
+//  - Exempt, by name: inputs that are denormal as floats, and denormal results llvmpipe gives as 0 (it
+//    flushes them to zero, docs/gl.md), and
 //    sin/cos/tan of |x| >= 2^16 (llvmpipe's argument reduction: finite, but unrelated to the true value).
 //  - Never exempt: a NaN or an infinity where lobe defines a finite result.
 #include "lang/pipeline.h"
@@ -44,6 +45,12 @@ constexpr Allowance kAllowances[] = {
     {"atan($a)", 64, false, false}, // llvmpipe's atan: about 4e-6 absolute error
     {"atan($a, $b)", 400, false,
      false}, // tiny quotients (3 / 1e30): llvmpipe's atan has ~2e-5 relative error
+    // helpers_hyperbolic_rounding.cpp, through llvmpipe's exp and log
+    {"sinh($a)", 1, false, false},
+    {"cosh($a)", 1, false, false},
+    {"tanh($a)", 1, false, false},
+    {"asinh($a)", 2, false, false},
+    {"acosh($a)", 1, false, false},
     {"dot(vec3($a, $b, $c), vec3($c, $a, $b))", 8, true, true}, // a*c + b*a: factored
     {"reflect(vec3($a, $b, $c), vec3(0.0, 1.0, 0.0)).y", 0, true, true},
     {"refract(vec3($a, $b, $c), vec3(0.0, 1.0, 0.0), 1.5).x", 0, true, true},
@@ -108,6 +115,10 @@ void cross_check(Target target) {
             }
             if (std::isfinite(want)) {
                 EXPECT_TRUE(std::isfinite(have)) << where;
+            }
+            if (denormal(want) && have == 0.0f) { // llvmpipe flushes a denormal result to zero too
+                ++s.exempt;
+                continue;
             }
             if (trig(e) && std::fabs(p.x) >= 65536.0f) {
                 ++s.exempt;

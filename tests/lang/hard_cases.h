@@ -54,7 +54,20 @@ inline const std::vector<std::string>& hard_case_expressions() {
                                                    "float($a >= $b)",
                                                    "float(int($a) / int($b))",
                                                    "float(int($a) % int($b))",
-                                                   "float(bool($a))"};
+                                                   "float(bool($a))",
+                                                   "sinh($a)",
+                                                   "cosh($a)",
+                                                   "tanh($a)",
+                                                   "asinh($a)",
+                                                   "acosh($a)",
+                                                   "atanh($a)",
+                                                   "trunc($a)",
+                                                   "round($a)",
+                                                   "roundEven($a)",
+                                                   "fma($a, $b, $c)",
+                                                   "ldexp($a, int($b) * 40)",
+                                                   "float(isnan($a * $b))",
+                                                   "float(isinf($a + $b))"};
     return exprs;
 }
 

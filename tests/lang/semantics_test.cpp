@@ -163,6 +163,83 @@ TYPED_TEST(Semantics, FloatToIntSaturates) {
     EXPECT_EQ(sem::to_int<T>(T(-2.7)), -2);
 }
 
+TYPED_TEST(Semantics, HyperbolicHardCases) {
+    using T = TypeParam;
+    const T inf = std::numeric_limits<T>::infinity(), nan = std::numeric_limits<T>::quiet_NaN();
+    EXPECT_EQ(sem::sinh<T>(0), 0);
+    EXPECT_TRUE(std::signbit(sem::sinh<T>(-T(0))));
+    EXPECT_EQ(sem::cosh<T>(0), 1);
+    EXPECT_EQ(sem::tanh<T>(inf), 1);
+    EXPECT_EQ(sem::tanh<T>(-inf), -1);
+    EXPECT_EQ(sem::tanh<T>(20), 1); // rounds to 1
+    EXPECT_EQ(sem::asinh<T>(0), 0);
+    // acosh(x < 1) = 0, GLSL: undefined
+    EXPECT_EQ(sem::acosh<T>(T(0.5)), 0);
+    EXPECT_EQ(sem::acosh<T>(-inf), 0);
+    EXPECT_EQ(sem::acosh<T>(1), 0);
+    EXPECT_TRUE(std::isnan(sem::acosh<T>(nan)));
+    // atanh(|x| >= 1): the argument clamped to the largest float below 1, in every policy
+    const T top = std::atanh(T(1) - T(0x1p-24));
+    EXPECT_EQ(sem::atanh<T>(1), top);
+    EXPECT_EQ(sem::atanh<T>(5), top);
+    EXPECT_EQ(sem::atanh<T>(-1), -top);
+    EXPECT_EQ(sem::atanh<T>(-inf), -top);
+    EXPECT_NEAR(double(top), 8.6643397569993, 1e-6);
+    EXPECT_TRUE(std::isnan(sem::atanh<T>(nan)));
+    EXPECT_EQ(sem::atanh<T>(T(0.5)), std::atanh(T(0.5)));
+    // overflow is IEEE's, as for exp: +-inf in float beyond +-89.42
+    if constexpr (sizeof(T) == 4) {
+        EXPECT_EQ(sem::sinh<T>(90), inf);
+        EXPECT_EQ(sem::sinh<T>(-90), -inf);
+        EXPECT_EQ(sem::cosh<T>(-90), inf);
+        EXPECT_TRUE(std::isfinite(sem::sinh<T>(89)));
+    }
+}
+
+TYPED_TEST(Semantics, RoundingFmaLdexpAndClassification) {
+    using T = TypeParam;
+    const T inf = std::numeric_limits<T>::infinity(), nan = std::numeric_limits<T>::quiet_NaN();
+    EXPECT_EQ(sem::trunc<T>(T(-2.7)), -2);
+    EXPECT_EQ(sem::round<T>(T(2.5)), 3); // halfway: away from zero (GLSL: implementation-defined)
+    EXPECT_EQ(sem::round<T>(T(-2.5)), -3);
+    EXPECT_EQ(sem::round<T>(T(0.5)), 1);
+    EXPECT_EQ(sem::round<T>(std::nextafter(T(0.5), T(0))), 0); // not (x + 0.5) rounded to 1
+    EXPECT_TRUE(std::signbit(sem::round<T>(T(-0.25))));
+    EXPECT_EQ(sem::round_even<T>(T(2.5)), 2);
+    EXPECT_EQ(sem::round_even<T>(T(3.5)), 4);
+    EXPECT_EQ(sem::round_even<T>(T(-2.5)), -2);
+    EXPECT_EQ(sem::round_even<T>(T(2.6)), 3);
+    // fma rounds the product, then the sum: (1 + 2^-12)^2 = 1 + 2^-11 + 2^-24 is a tie in float
+    const T a = 1 + T(0x1p-12), c = -(1 + T(0x1p-11));
+    EXPECT_EQ(sem::fma<T>(a, a, c), sizeof(T) == 4 ? T(0) : T(0x1p-24)); // fused: 2^-24 in both
+    EXPECT_EQ(sem::fma<T>(2, 3, 4), 10);
+    EXPECT_EQ(sem::ldexp<T>(3, 2), 12);
+    EXPECT_EQ(sem::ldexp<T>(1, std::numeric_limits<int32_t>::min()), 0);
+    EXPECT_EQ(sem::ldexp<T>(-1, std::numeric_limits<int32_t>::max()), -inf);
+    EXPECT_EQ(sem::ldexp<T>(1, -149), T(std::numeric_limits<float>::denorm_min()));
+    EXPECT_EQ(sem::ldexp<T>(1, 128), sizeof(T) == 4 ? inf : T(0x1p128)); // float overflows to inf
+    EXPECT_TRUE(std::isnan(sem::ldexp<T>(nan, 3)));
+    EXPECT_TRUE(sem::isnan<T>(nan));
+    EXPECT_FALSE(sem::isnan<T>(inf));
+    EXPECT_FALSE(sem::isnan<T>(1));
+    EXPECT_TRUE(sem::isinf<T>(inf));
+    EXPECT_TRUE(sem::isinf<T>(-inf));
+    EXPECT_FALSE(sem::isinf<T>(nan));
+    EXPECT_FALSE(sem::isinf<T>(std::numeric_limits<T>::max()));
+}
+
+// ldexp's int operand and isnan's bool result through the folder's entry point, in every policy.
+TEST(EvalOp, LdexpAndClassification) {
+    for (MathPolicy p : {MathPolicy::Exact, MathPolicy::Fast, MathPolicy::Double}) {
+        const Constant args[2] = {Constant::f(1.5), Constant::i(130)};
+        const Constant r = eval_pure_op(Op::Ldexp, 0, Type::Float, args, p);
+        EXPECT_EQ(r.v[0], p == MathPolicy::Double ? 0x1.8p130 : INFINITY) << policy_name(p);
+        const Constant n = Constant::f(NAN);
+        EXPECT_EQ(eval_pure_op(Op::IsNan, 0, Type::Bool, std::span(&n, 1), p).v[0], 1);
+        EXPECT_EQ(eval_pure_op(Op::IsInf, 0, Type::Bool, std::span(&n, 1), p).v[0], 0);
+    }
+}
+
 // The folder's entry point rounds to the working precision and applies the same functions.
 TEST(EvalOp, FloatPrecisionRoundsEveryResult) {
     Constant a = Constant::f(1.0), b = Constant::f(3.0);
