@@ -60,9 +60,7 @@ void sweep(Target target) {
             if (s.op == Op::Round || s.op == Op::RoundEven) a = std::round(a * 4) / 4; // halfway cases too
             points.push_back({float(a), float(bc(rng)), float(bc(rng))});
         }
-        const std::string source = "material sw {\n    color surface() {\n        float a = P.x;\n"
-                                   "        float b = P.y;\n        float c = P.z;\n        return color(" +
-                                   std::string(s.expression) + ", 0.0, 0.0);\n    }\n}\n";
+        const std::string source = abc_material("sw", s.expression);
         std::string error;
         Module m = library_module(lower_material(source, "sw", &error), &error);
         ASSERT_TRUE(error.empty()) << error;

@@ -92,9 +92,7 @@ void cross_check(Target target) {
     std::map<std::string, Stats> all;
     for (const std::string& e : hard_case_expressions()) {
         SCOPED_TRACE(e + " on " + std::string(glsl::target_name(target)));
-        const std::string source = "material hc {\n    color surface() {\n        float a = P.x;\n"
-                                   "        float b = P.y;\n        float c = P.z;\n        return color(" +
-                                   substitute(e, "a", "b", "c") + ", 0.0, 0.0);\n    }\n}\n";
+        const std::string source = abc_material("hc", substitute(e, "a", "b", "c"));
         std::string error;
         Module m = library_module(lower_material(source, "hc", &error), &error);
         ASSERT_TRUE(error.empty()) << error;

@@ -40,6 +40,13 @@ inline Module lower_material(const std::string& source, const std::string& name,
     return comp.lower(*m);
 }
 
+// A material `name` whose surface colour is (expr, 0, 0), expr over the floats a, b, c = P.x, P.y, P.z.
+inline std::string abc_material(const std::string& name, const std::string& expr) {
+    return "material " + name + " {\n    color surface() {\n        float a = P.x;\n" +
+           "        float b = P.y;\n        float c = P.z;\n        return color(" + expr +
+           ", 0.0, 0.0);\n    }\n}\n";
+}
+
 // Runs `entry(P)` (a library-form function of P only) on llvmpipe for each point; the points reach the
 // shader as uniforms, so no compiler folds them. Returns the rgb of each point, or sets *error.
 inline std::vector<glm::vec3> run_on_llvmpipe(const glsl::LibraryShader& lib,

@@ -222,6 +222,37 @@ TEST_P(TransferFunctions, GeometricOpsContainTheirSemantics) {
         }
 }
 
+// ldexp (a float and an int operand) and isnan / isinf (bool results) go through apply_op.
+TEST_P(TransferFunctions, LdexpAndClassificationContainTheirSemantics) {
+    const MathPolicy policy = GetParam();
+    const Math m(policy);
+    std::mt19937 rng(3);
+    const double xs[] = {-INFINITY, -3e38, -2.5, -1e-30, -0.0, 0.0, 1e-40, 0.75, 3.0, 1e30, INFINITY};
+    const double es[] = {INT32_MIN, -300, -149, -2, 0, 3, 127, 200, INT32_MAX};
+    auto pick = [&](auto& v) { return v[std::uniform_int_distribution<size_t>(0, std::size(v) - 1)(rng)]; };
+    for (int trial = 0; trial < 800; ++trial) {
+        const double x0 = pick(xs), x1 = pick(xs), e0 = pick(es), e1 = pick(es);
+        AbsVal x = range::bottom(Type::Float), e = range::bottom(Type::Int);
+        x.c[0] = Itv::of(std::min(x0, x1), std::max(x0, x1), trial % 3 == 0);
+        e.c[0] = Itv::of(std::min(e0, e1), std::max(e0, e1));
+        const Itv r = range::apply_op(m, Op::Ldexp, 0, Type::Float, std::array{x, e}).c[0];
+        const Itv n = range::apply_op(m, Op::IsNan, 0, Type::Bool, std::array{x}).c[0];
+        const Itv i = range::apply_op(m, Op::IsInf, 0, Type::Bool, std::array{x}).c[0];
+        for (double xv : {x.c[0].lo, x.c[0].hi, 0.5 * (x.c[0].lo + x.c[0].hi), x.c[0].nan ? kNaN : x.c[0].lo})
+            for (double ev : {e.c[0].lo, e.c[0].hi, std::floor(0.5 * (e.c[0].lo + e.c[0].hi))}) {
+                if (std::isnan(xv) ? !x.c[0].nan : !(xv >= x.c[0].lo && xv <= x.c[0].hi)) continue;
+                const Constant args[] = {Constant::f(xv), Constant::i(static_cast<long long>(ev))};
+                const double v = eval_pure_op(Op::Ldexp, 0, Type::Float, args, policy).v[0];
+                EXPECT_TRUE(inside(r, v))
+                    << "ldexp(" << xv << ", " << ev << ") = " << v << " outside " << range::to_string(r);
+                const double isn = eval_pure_op(Op::IsNan, 0, Type::Bool, std::span(args, 1), policy).v[0];
+                const double isi = eval_pure_op(Op::IsInf, 0, Type::Bool, std::span(args, 1), policy).v[0];
+                EXPECT_TRUE(inside(n, isn)) << "isnan(" << xv << ") outside " << range::to_string(n);
+                EXPECT_TRUE(inside(i, isi)) << "isinf(" << xv << ") outside " << range::to_string(i);
+            }
+    }
+}
+
 INSTANTIATE_TEST_SUITE_P(Policies, TransferFunctions,
                          ::testing::Values(MathPolicy::Exact, MathPolicy::Fast, MathPolicy::Double),
                          [](const auto& info) { return std::string(policy_name(info.param)); });
