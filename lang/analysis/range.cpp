@@ -231,6 +231,13 @@ Itv clip(Itv r, double lo, double hi) {
 namespace {
 using namespace detail;
 
+// mono() of a library function, widened by 3 ulps more: the hyperbolic functions.
+Itv hyperbolic(const Math& m, Op op, double lo, double hi, bool increasing) {
+    Itv r = mono(m, op, lo, hi, increasing, true);
+    if (!r.empty()) r.lo = m.next_down(r.lo, 3), r.hi = m.next_up(r.hi, 3);
+    return r;
+}
+
 Itv unary(const Math& m, Op op, const Itv& a) {
     const bool nan = a.nan;
     auto with_nan = [](Itv r, bool n) {
@@ -304,22 +311,23 @@ Itv unary(const Math& m, Op op, const Itv& a) {
     case Op::Trunc:
     case Op::Round:
     case Op::RoundEven: return with_nan(mono(m, op, a.lo, a.hi, true, false), nan);
+    // glibc's float sinh..atanh are within 2.2 ulp (docs/accuracy.md), not 1: widened by 3 ulps more
     case Op::Sinh:
-    case Op::Asinh: return with_nan(mono(m, op, a.lo, a.hi, true, true), nan);
-    case Op::Tanh: return with_nan(clip(mono(m, op, a.lo, a.hi, true, true), -1, 1), nan);
+    case Op::Asinh: return with_nan(hyperbolic(m, op, a.lo, a.hi, true), nan);
+    case Op::Tanh: return with_nan(clip(hyperbolic(m, op, a.lo, a.hi, true), -1, 1), nan);
     case Op::Cosh: { // decreasing below 0, increasing above; at least 1
         Itv r = Itv::none();
-        if (a.lo < 0) r = join(r, mono(m, op, a.lo, std::min(a.hi, 0.0), false, true));
-        if (a.hi >= 0) r = join(r, mono(m, op, std::max(a.lo, 0.0), a.hi, true, true));
+        if (a.lo < 0) r = join(r, hyperbolic(m, op, a.lo, std::min(a.hi, 0.0), false));
+        if (a.hi >= 0) r = join(r, hyperbolic(m, op, std::max(a.lo, 0.0), a.hi, true));
         return with_nan(clip(r, 1, kInf), nan);
     }
     case Op::Acosh: // the argument raised to 1: increasing, at least 0
-        return with_nan(clip(mono(m, op, std::max(a.lo, 1.0), std::max(a.hi, 1.0), true, true), 0, kInf),
+        return with_nan(clip(hyperbolic(m, op, std::max(a.lo, 1.0), std::max(a.hi, 1.0), true), 0, kInf),
                         nan);
     case Op::Atanh: { // the argument clamped to +-(1 - 2^-24): increasing
         const double below_one = 1 - 0x1p-24;
-        return with_nan(mono(m, op, std::clamp(a.lo, -below_one, below_one),
-                             std::clamp(a.hi, -below_one, below_one), true, true),
+        return with_nan(hyperbolic(m, op, std::clamp(a.lo, -below_one, below_one),
+                                   std::clamp(a.hi, -below_one, below_one), true),
                         nan);
     }
     default: return type_range(m, Type::Float);
