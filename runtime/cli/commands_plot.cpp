@@ -29,10 +29,17 @@ struct PlotArgs {
     std::string file, material, out, csv, env_scheme = std::string(env_scheme_name(kDefaultEnvScheme));
     double polar = NAN, phi = 0;
     bool albedo = false, sphere = false, times_cos = false, log_radius = false;
-    int decades = 3, directions = 4096, size = 400;
+    int decades = 3, directions = 0, size = 400; // directions 0: chosen by the error (kAlbedo*)
     std::vector<std::string> sets;
     std::vector<double> light{-1, 1, 1};
 };
+
+// --albedo without --directions starts at kAlbedoDirections and doubles them, up to the environment
+// integral's limit (docs/limits.md), until the stated error is at most kAlbedoTolerance: a narrow
+// lobe under the cosine rule (a .brdf file has no sampling function of its own) needs many more
+// directions than Lambert does.
+constexpr int kAlbedoDirections = 4096, kAlbedoMaxDirections = 32768;
+constexpr double kAlbedoTolerance = 0.005;
 
 // --set NAME=VALUE: VALUE is a number, true/false, or R,G,B (a JSON array also reads).
 nlohmann::json set_value(const std::string& item, std::string& name) {
@@ -147,9 +154,18 @@ int run_plot(const PlotArgs& a, const CommonOptions& common) {
         return kExitOk;
     }
     if (a.albedo) {
-        const plot::AlbedoData d =
-            plot::directional_albedo(b, a.directions, *env_scheme_from_name(a.env_scheme));
+        const EnvScheme scheme = *env_scheme_from_name(a.env_scheme);
+        plot::AlbedoData d =
+            plot::directional_albedo(b, a.directions > 0 ? a.directions : kAlbedoDirections, scheme);
+        if (a.directions == 0)
+            while (d.max_error() > kAlbedoTolerance && d.directions < kAlbedoMaxDirections)
+                d = plot::directional_albedo(b, d.directions * 2, scheme);
         warn_nonfinite(d.rho);
+        if (d.max_error() > kAlbedoTolerance)
+            std::cerr << "lobe: warning: " << a.file << ": the albedo's quadrature error may reach "
+                      << d.max_error() << " with " << d.directions << " directions of the "
+                      << env_scheme_name(d.scheme)
+                      << " rule (the lobe is narrow for it); the plot states the bound\n";
         const std::string bytes = plot::render_chart(plot::albedo_chart(b, d), plot::check_chart_path(a.out));
         write_csv(a.csv, plot::albedo_csv(d));
         std::string err;
@@ -187,7 +203,10 @@ void add_plot_command(CLI::App& app, const CommonOptions& common, int& exit_code
     cmd->add_flag("--cos", a.times_cos, "--polar: plot f · cos θo instead of f");
     cmd->add_flag("--log", a.log_radius, "--polar: log10 radius");
     cmd->add_option("--decades", a.decades, "--log: decades shown (default 3)")->check(CLI::Range(1, 12));
-    cmd->add_option("--directions", a.directions, "--albedo: quadrature directions (default 4096)")
+    cmd->add_option(
+           "--directions", a.directions,
+           "--albedo: quadrature directions (default: from 4096, doubled up to 32768 until the stated "
+           "error is <= 0.005)")
         ->check(CLI::Range(16, 32768));
     cmd->add_option("--env-scheme", a.env_scheme,
                     "--albedo: the quadrature, an environment scheme: " + env_scheme_names() + " (default " +

@@ -44,13 +44,19 @@ void set_colour(cairo_t* cr, const Rgb& c) {
 }
 
 // Text with its anchor at (x, y): ax, ay in {0, 0.5, 1} (left/centre/right, top/middle/baseline).
+// Text at (x, y) anchored at (ax, ay) of its extents; a line wider than max_width (when > 0) is set
+// in a smaller size so that it fits (a subtitle listing many parameters).
 void text(cairo_t* cr, double x, double y, const std::string& s, double size, double ax, double ay,
-          bool bold = false) {
+          bool bold = false, double max_width = 0) {
     cairo_select_font_face(cr, kFont, CAIRO_FONT_SLANT_NORMAL,
                            bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
     cairo_set_font_size(cr, size);
     cairo_text_extents_t e;
     cairo_text_extents(cr, s.c_str(), &e);
+    if (max_width > 0 && e.x_advance > max_width) {
+        cairo_set_font_size(cr, size * max_width / e.x_advance);
+        cairo_text_extents(cr, s.c_str(), &e);
+    }
     const double dy = ay == 0 ? -e.y_bearing : ay == 0.5 ? -e.y_bearing / 2 : 0;
     cairo_move_to(cr, x - ax * e.x_advance, y + dy);
     cairo_show_text(cr, s.c_str());
@@ -130,9 +136,9 @@ void draw_frame(cairo_t* cr, const Mapping& m, const Chart& c) {
 
 void draw_labels(cairo_t* cr, const Mapping& m, const Chart& c) {
     set_colour(cr, {0, 0, 0});
-    text(cr, c.width / 2.0, 10, c.title, 16, 0.5, 0, true);
+    text(cr, c.width / 2.0, 10, c.title, 16, 0.5, 0, true, c.width - 20.0);
     set_colour(cr, {0.3, 0.3, 0.3});
-    text(cr, c.width / 2.0, 34, c.subtitle, 11, 0.5, 0);
+    text(cr, c.width / 2.0, 34, c.subtitle, 11, 0.5, 0, false, c.width - 20.0);
     set_colour(cr, {0, 0, 0});
     text(cr, m.x0 + m.w / 2, c.height - 14, c.x_label, 12, 0.5, 1);
     cairo_save(cr);

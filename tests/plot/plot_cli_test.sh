@@ -35,6 +35,14 @@ png_size "$TMP/a.png" 720 540
 [ "$(wc -l <"$TMP/a.csv")" = 91 ] || fail "albedo CSV: $(wc -l <"$TMP/a.csv") lines, expected 91"
 awk -F, 'NR > 1 && ($2 < 0.499999 || $2 > 0.500001) { bad = 1 } END { exit bad }' "$TMP/a.csv" ||
     fail "Lambert's default albedo is not 0.5 everywhere"
+grep -q 'warning' "$TMP/err" && fail "Lambert's albedo warned: $(cat "$TMP/err")"
+# Without --directions, a narrow lobe under the cosine rule gets more directions, and a warning
+# when even 32768 leave the stated error above 0.005 (the plot states it)
+run "$SRC/examples/brdf/ward_duer.brdf" --albedo -o "$TMP/w.svg"
+grep -q 'warning: .*quadrature error may reach .* with 32768 directions of the cosine rule' "$TMP/err" ||
+    fail "no quadrature warning for ward_duer.brdf's albedo: $(cat "$TMP/err")"
+run "$SRC/tests/brdf/lambert.brdf" --albedo -o "$TMP/l.svg"
+grep -q 'warning' "$TMP/err" && fail "lambert.brdf's albedo warned: $(cat "$TMP/err")"
 run "$SRC/stdlib/ggx.lobe" --polar 45 --log --cos -o "$TMP/g.png"
 png_size "$TMP/g.png" 720 480 # polar charts are lower
 run "$SRC/stdlib/phong.lobe" --sphere -o "$TMP/s.png" --size 64 --light 0 0 1
