@@ -6,7 +6,6 @@
 
 #include <cctype>
 #include <cstdlib>
-#include <regex>
 
 #include "lang/ast.h"
 
@@ -52,10 +51,30 @@ std::vector<Word> words(const Line& l) {
     return out;
 }
 
-// A decimal number that is also a lobe literal (with an optional sign), so it is copied verbatim.
+// A decimal number that is also a lobe literal (with an optional sign), so it is copied verbatim:
+// [+-]? (digits [. digits?] | . digits) ([eE] [+-]? digits)?. A scan, not std::regex: libstdc++'s
+// matcher recurses once per character, and a long enough number overflowed the stack.
 bool is_number(std::string_view s) {
-    static const std::regex re(R"([+-]?([0-9]+\.?[0-9]*|\.[0-9]+)([eE][+-]?[0-9]+)?)");
-    return std::regex_match(s.begin(), s.end(), re);
+    size_t i = 0;
+    auto digits = [&] {
+        const size_t from = i;
+        while (i < s.size() && std::isdigit(static_cast<unsigned char>(s[i]))) ++i;
+        return i > from;
+    };
+    if (i < s.size() && (s[i] == '+' || s[i] == '-')) ++i;
+    const bool whole = digits();
+    bool fraction = false;
+    if (i < s.size() && s[i] == '.') {
+        ++i;
+        fraction = digits();
+    }
+    if (!whole && !fraction) return false;
+    if (i < s.size() && (s[i] == 'e' || s[i] == 'E')) {
+        ++i;
+        if (i < s.size() && (s[i] == '+' || s[i] == '-')) ++i;
+        if (!digits()) return false;
+    }
+    return i == s.size();
 }
 
 bool is_keyword(std::string_view s) {

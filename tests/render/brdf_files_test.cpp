@@ -51,5 +51,29 @@ TEST(BrdfFiles, TheImportedMaterialRendersBitIdentically) {
     std::filesystem::remove_all(dir);
 }
 
+// Parameter numbers are checked by a scan: std::regex (the first version) recursed once per
+// character and a 2-million-digit default overflowed the stack (a crash, found reading the code).
+TEST(BrdfFiles, ParameterNumbersOfAnyLengthAreCheckedWithoutRecursion) {
+    auto import = [](const std::string& param_line, std::string* error) {
+        const std::string text = "analytic\n::begin parameters\n" + param_line +
+                                 "\n::end parameters\n::begin shader\n"
+                                 "vec3 BRDF(vec3 L, vec3 V, vec3 N, vec3 X, vec3 Y) { return vec3(a); }\n"
+                                 "::end shader\n";
+        SourceManager sm;
+        Diagnostics diags(sm);
+        const bool ok = import_brdf(sm, sm.add("t.brdf", text), diags).has_value();
+        *error = diags.render_to_string();
+        return ok;
+    };
+    std::string error;
+    EXPECT_TRUE(import("float a 0 1 0." + std::string(2000000, '5'), &error)) << error;
+    for (const char* good :
+         {"float a 0 1 .5", "float a 0 9 5.", "float a -1 +1 2.5e-1", "float a 0 1E1 1e+0"})
+        EXPECT_TRUE(import(good, &error)) << good << ": " << error;
+    for (const char* bad : {"float a 0 1 1.2.3", "float a 0 1 .", "float a 0 1 1e", "float a 0 1 0x1p-1",
+                            "float a 0 1 e5", "float a 0 1 +-1"})
+        EXPECT_FALSE(import(bad, &error)) << bad;
+}
+
 } // namespace
 } // namespace lobe
