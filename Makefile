@@ -89,6 +89,7 @@ bench: build
 	  $(if $(STARTUP_BASELINE),--baseline $(STARTUP_BASELINE))
 	@bench/specialize_whole_process.sh $(LOBE) 7
 	@bench/big_mesh.sh $(LOBE) 3
+	@$(BUILD)/bench/bench_scaling --runs 5
 
 # docs/accuracy.md from a real run of `lobe tradeoff` over the example scenes (a few minutes).
 accuracy: build

@@ -19,3 +19,9 @@ target_compile_definitions(bench_cpu_vs_gl PRIVATE LOBE_SOURCE_DIR="${PROJECT_SO
 # Whole-process start-up of lobe against a baseline lobe and glslangValidator (docs/performance.md,
 # "Start-up"); runs the lobe executable, links nothing of lobe's.
 add_executable(bench_startup startup.cpp)
+
+# Frame time against samples x lights and against triangles, with least-squares fits (issue 13, item 6).
+add_executable(bench_scaling scaling.cpp)
+target_link_libraries(bench_scaling PRIVATE lobe_render)
+target_compile_options(bench_scaling PRIVATE -O3)
+target_compile_definitions(bench_scaling PRIVATE LOBE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
