@@ -35,6 +35,13 @@ static const char* severity_name(Severity s) {
     return "?";
 }
 
+namespace {
+// Source excerpts: lines longer than kMaxExcerpt columns are cut to that many, starting
+// kExcerptLead columns before the caret.
+constexpr size_t kMaxExcerpt = 160;
+constexpr uint32_t kExcerptLead = 60;
+} // namespace
+
 void Diagnostics::render_one(std::ostream& out, const Diagnostic& d, bool color) const {
     const char* bold = color ? "\033[1m" : "";
     const char* reset = color ? "\033[0m" : "";
@@ -58,13 +65,27 @@ void Diagnostics::render_one(std::ostream& out, const Diagnostic& d, bool color)
     std::string_view line = sm_.line_text(span.file, lc.line);
     std::string num = std::to_string(shown);
     std::string gutter(num.size(), ' ');
-    out << " " << num << " | " << line << "\n";
-    // The caret line reproduces tabs so it lines up in any terminal.
-    std::string marks;
     uint32_t col0 = lc.col - 1;
-    for (uint32_t i = 0; i < col0 && i < line.size(); ++i) marks += line[i] == '\t' ? '\t' : ' ';
     uint32_t len = span.end > span.begin ? span.end - span.begin : 1;
-    uint32_t room = line.size() > col0 ? static_cast<uint32_t>(line.size()) - col0 : 1;
+    // A very long line (generated or minified code, a hostile input) is shown as a window around
+    // the caret, with "..." where it was cut, and the marks stop at the window's end.
+    std::string_view before_cut, after_cut;
+    if (line.size() > kMaxExcerpt) {
+        const uint32_t from = col0 > kExcerptLead ? col0 - kExcerptLead : 0;
+        const std::string_view window = line.substr(std::min<size_t>(from, line.size()), kMaxExcerpt);
+        if (from > 0) before_cut = "...";
+        if (from + window.size() < line.size()) after_cut = "...";
+        col0 = col0 - from + static_cast<uint32_t>(before_cut.size());
+        line = window;
+    }
+    out << " " << num << " | " << before_cut << line << after_cut << "\n";
+    // The caret line reproduces tabs so it lines up in any terminal.
+    std::string marks(before_cut.size(), ' ');
+    for (uint32_t i = static_cast<uint32_t>(before_cut.size());
+         i < col0 && i - before_cut.size() < line.size(); ++i)
+        marks += line[i - before_cut.size()] == '\t' ? '\t' : ' ';
+    const uint32_t shown_end = static_cast<uint32_t>(before_cut.size() + line.size());
+    uint32_t room = shown_end > col0 ? shown_end - col0 : 1;
     len = std::max<uint32_t>(1, std::min(len, room));
     marks += '^';
     marks += std::string(len - 1, '~');
