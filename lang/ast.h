@@ -122,6 +122,8 @@ struct FuncArg {
     Type type = Type::Error;
     std::string name;
     Span span;
+    bool is_const = false; // declared `const` (GLSL: the function may not assign it)
+    Span const_span;
     bool assigned = false; // sema: the body assigns to it (lowering gives it a variable)
 };
 

@@ -216,18 +216,27 @@ std::unique_ptr<FuncDecl> Parser::function(MaterialDecl* m) {
     if (at(Tok::KwVoid) && peek().kind == Tok::RParen) advance();
     if (!at(Tok::RParen)) {
         do {
-            if (at(Tok::KwIn) || (at(Tok::Ident) && (text(cur()) == "out" || text(cur()) == "inout"))) {
-                if (at(Tok::KwIn))
-                    advance();
-                else
+            // GLSL's qualifiers: `const` and `in` in either order (in is the default)
+            Span const_span;
+            bool is_const = false, is_in = false;
+            while (at(Tok::KwConst) || at(Tok::KwIn) ||
+                   (at(Tok::Ident) && (text(cur()) == "out" || text(cur()) == "inout"))) {
+                if (at(Tok::Ident))
                     fail(cur().span, "'" + std::string(text(cur())) +
                                          "' parameters are not supported; return a value instead");
+                bool& seen = at(Tok::KwConst) ? is_const : is_in;
+                if (seen) diags_.error(cur().span, "'" + std::string(text(cur())) + "' is repeated");
+                seen = true;
+                if (at(Tok::KwConst)) const_span = cur().span;
+                advance();
             }
             if (!at_type()) {
                 if (at_unknown_type_decl()) fail_unknown_type();
                 fail(cur().span, "expected a parameter type, found " + describe(cur()));
             }
             FuncArg a;
+            a.is_const = is_const;
+            a.const_span = const_span;
             Span ts;
             a.type = parse_type(&ts);
             if (a.type == Type::Void) fail(ts, "a function parameter cannot have type 'void'");

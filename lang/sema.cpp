@@ -617,7 +617,17 @@ bool Sema::check_lvalue(Expr& e, const char* what) {
                 return false;
             }
         return true;
-    case RefKind::Arg: func_->args[base->index].assigned = true; return true;
+    case RefKind::Arg: {
+        FuncArg& arg = func_->args[base->index];
+        if (arg.is_const) {
+            Diagnostic& d =
+                diags_.error(e.span, "cannot " + std::string(what) + " const parameter '" + n + "'");
+            Diagnostics::note(d, arg.const_span, "declared const here");
+            return false;
+        }
+        arg.assigned = true;
+        return true;
+    }
     case RefKind::GlobalVar:
         if (func_) func_->writes_globals = true;
         return true;
