@@ -48,9 +48,10 @@ class VertexNumbering {
             if (e.uv == uv && e.normal == normal) return {*link, false};
             link = &entries_[*link].next;
         }
-        *link = uint32_t(entries_.size());
+        const uint32_t vertex = uint32_t(entries_.size());
+        *link = vertex; // before the push_back: `link` may point into entries_
         entries_.push_back({uv, normal, kNone});
-        return {*link, true};
+        return {vertex, true};
     }
 
   private:
