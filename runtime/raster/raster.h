@@ -64,7 +64,6 @@ struct RasterOptions {
     std::function<void(int tiles_done, int tiles_total)> progress;
 };
 
-// Linear float RGB image, rows top to bottom, 3 floats per pixel.
 // An allocator whose resize() leaves new floats uninitialized (default-initialized) instead of zeroing
 // them: the rasterizer writes every pixel of a frame, and zero-filling a 1600x1200 frame first cost
 // about a tenth of a whole-process render (the memset and its page faults).
@@ -79,6 +78,7 @@ template <class T> struct UninitializedAllocator : std::allocator<T> {
 };
 using PixelBuffer = std::vector<float, UninitializedAllocator<float>>;
 
+// Linear float RGB image, rows top to bottom, 3 floats per pixel.
 struct Framebuffer {
     int width = 0;
     int height = 0;
