@@ -1,6 +1,7 @@
 // What the fuzz targets over lobe source share (docs/testing.md, "Fuzzing"): the input as one user
 // file analyzed with the embedded stdlib, and a hard failure that libFuzzer reports as a crash.
 #pragma once
+#include <algorithm>
 #include <cctype>
 #include <cstdint>
 #include <cstdio>
@@ -17,29 +18,8 @@
 
 namespace lobe::fuzz {
 
-// The names the stdlib declares (functions, constants, materials).
-inline const std::set<std::string, std::less<>>& stdlib_names() {
-    static const std::set<std::string, std::less<>> names = [] {
-        std::vector<SourceInput> stdlib;
-        for (const auto& e : stdlib_sources()) stdlib.push_back({e.name, e.text});
-        Compilation c;
-        c.load({}, stdlib);
-        std::set<std::string, std::less<>> out;
-        for (const Unit& u : c.program().units) {
-            for (const auto& f : u.funcs) out.insert(f->name);
-            for (const auto& k : u.consts) out.insert(k->var.name);
-            for (const auto& m : u.materials) out.insert(m->name);
-        }
-        return out;
-    }();
-    return names;
-}
-
-// Whether the text has an identifier-like word (comments and strings included) that the stdlib
-// declares. Without one, the stdlib cannot change whether or how the text compiles (only the
-// "did you mean" suggestions of its diagnostics), so it is left out: under ASan parsing and
-// analyzing the stdlib costs about 5 ms per input, 20 times the rest of a small one.
-inline bool mentions_stdlib(std::string_view text) {
+// Calls `f` on every identifier-like word of `text` (comments and strings included).
+template <class F> void for_each_word(std::string_view text, F&& f) {
     auto word_char = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
     for (size_t i = 0; i < text.size();) {
         if (!word_char(text[i])) {
@@ -48,24 +28,82 @@ inline bool mentions_stdlib(std::string_view text) {
         }
         size_t j = i;
         while (j < text.size() && word_char(text[j])) ++j;
-        if (stdlib_names().count(text.substr(i, j - i))) return true;
+        f(text.substr(i, j - i));
         i = j;
     }
-    return false;
+}
+
+// One stdlib file, the names it declares (functions, constants, materials) and the other stdlib
+// files its text names something of (the files it needs, directly).
+struct StdlibFile {
+    SourceInput input;
+    std::set<std::string, std::less<>> names;
+    std::vector<size_t> needs;
+};
+
+inline const std::vector<StdlibFile>& stdlib_files() {
+    static const std::vector<StdlibFile> files = [] {
+        std::vector<StdlibFile> out;
+        std::vector<SourceInput> all;
+        for (const auto& e : stdlib_sources()) {
+            out.push_back({{e.name, e.text}, {}, {}});
+            all.push_back({e.name, e.text});
+        }
+        Compilation c;
+        if (!c.load({}, all)) std::abort(); // the embedded stdlib compiles
+        for (const Unit& u : c.program().units) {
+            const std::string& name = c.sources().file(u.file).name;
+            for (StdlibFile& f : out) {
+                if (f.input.name != name) continue;
+                for (const auto& fn : u.funcs) f.names.insert(fn->name);
+                for (const auto& k : u.consts) f.names.insert(k->var.name);
+                for (const auto& m : u.materials) f.names.insert(m->name);
+            }
+        }
+        for (size_t i = 0; i < out.size(); ++i)
+            for_each_word(out[i].input.text, [&](std::string_view w) {
+                for (size_t j = 0; j < out.size(); ++j)
+                    if (j != i && out[j].names.count(w) &&
+                        std::find(out[i].needs.begin(), out[i].needs.end(), j) == out[i].needs.end())
+                        out[i].needs.push_back(j);
+            });
+        return out;
+    }();
+    return files;
+}
+
+// The stdlib files that can change whether or how `text` compiles: those declaring a word of the
+// text, and the files they need, in the stdlib's order. A file that declares nothing the text or
+// those files name cannot change it (only the "did you mean" suggestions of its diagnostics), so
+// it is left out: under ASan parsing and analyzing the whole stdlib (42 KB) costs about 5 ms per
+// input, 20 times the rest of a small one.
+inline std::vector<SourceInput> stdlib_for(std::string_view text) {
+    const std::vector<StdlibFile>& files = stdlib_files();
+    std::vector<bool> take(files.size(), false);
+    std::vector<size_t> todo;
+    for_each_word(text, [&](std::string_view w) {
+        for (size_t j = 0; j < files.size(); ++j)
+            if (!take[j] && files[j].names.count(w)) take[j] = true, todo.push_back(j);
+    });
+    while (!todo.empty()) {
+        const size_t j = todo.back();
+        todo.pop_back();
+        for (size_t n : files[j].needs)
+            if (!take[n]) take[n] = true, todo.push_back(n);
+    }
+    std::vector<SourceInput> out;
+    for (size_t j = 0; j < files.size(); ++j)
+        if (take[j]) out.push_back(files[j].input);
+    return out;
 }
 
 // The front end on `data` as the file `name` (a .brdf name reads it as BRDF Explorer's format); null
 // when it reports errors (a correct refusal, not a finding).
 inline std::unique_ptr<Compilation> compile(const uint8_t* data, size_t size,
                                             const char* name = "fuzz.lobe") {
-    static const std::vector<SourceInput> stdlib = [] {
-        std::vector<SourceInput> s;
-        for (const auto& e : stdlib_sources()) s.push_back({e.name, e.text});
-        return s;
-    }();
     const std::string text(reinterpret_cast<const char*>(data), size);
     auto comp = std::make_unique<Compilation>();
-    const bool ok = comp->load({{name, text}}, mentions_stdlib(text) ? stdlib : std::vector<SourceInput>{});
+    const bool ok = comp->load({{name, text}}, stdlib_for(text));
     std::ostringstream rendered; // the diagnostics as `lobe check` prints them: carets under any bytes
     comp->diagnostics().render(rendered);
     return ok ? std::move(comp) : nullptr;
