@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "runtime/cli/commands.h"
+#include "runtime/cli/report_errors.h"
 #include "runtime/cli/compile_helpers.h"
 #include "runtime/cli/file_io.h"
 #include "runtime/image/backend.h"
@@ -217,20 +218,7 @@ void add_plot_command(CLI::App& app, const CommonOptions& common, int& exit_code
     cmd->add_option("--size", a.size, "--sphere: image width and height in pixels (default 400)")
         ->check(CLI::Range(16, 4096));
     cmd->add_option("--csv", a.csv, "also write the plotted numbers as CSV");
-    cmd->callback([&] {
-        try {
-            exit_code = run_plot(a, common);
-        } catch (const SceneError& e) { // as lobe render reports it: "FILE: error: ..."
-            std::cerr << e.what() << "\n";
-            exit_code = kExitErrors;
-        } catch (const ImageError& e) {
-            std::cerr << "lobe: error: " << e.what() << "\n";
-            exit_code = kExitErrors;
-        } catch (const std::runtime_error& e) {
-            std::cerr << "lobe: error: " << e.what() << "\n";
-            exit_code = kExitErrors;
-        }
-    });
+    cmd->callback([&] { exit_code = run_reporting_errors([&] { return run_plot(a, common); }); });
 }
 
 } // namespace lobe

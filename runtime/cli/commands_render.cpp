@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include "runtime/cli/commands.h"
+#include "runtime/cli/report_errors.h"
 #include "runtime/image/backend.h"
 #include "runtime/image/image_io.h"
 #include "runtime/image/image_path.h"
@@ -126,7 +127,7 @@ void add_render_command(CLI::App& app, const CommonOptions& common, int& exit_co
                   "render with the generic shaders (same pixels; for tests and benchmarks)");
     cmd->callback([&] {
         const Clock::time_point t_command = Clock::now();
-        try {
+        exit_code = run_reporting_errors([&] {
             check_output_path(out_path); // refuse before rendering, not after
             std::string aov_path;
             if (!aov.empty()) {
@@ -200,8 +201,7 @@ void add_render_command(CLI::App& app, const CommonOptions& common, int& exit_co
                                  "draw %.1f ms (first, with JIT)\n",
                                  out_path.c_str(), g.image.width, g.image.height, g.gl.renderer.c_str(),
                                  g.stats.triangles, g.gl.context_ms, g.gl.compile_ms, g.gl.first_draw_ms);
-                exit_code = kExitOk;
-                return;
+                return kExitOk;
             }
             RenderResult r = render_scene(scene, scene_path, opts, std::cerr);
             const Clock::time_point t_write = Clock::now();
@@ -229,20 +229,8 @@ void add_render_command(CLI::App& app, const CommonOptions& common, int& exit_co
                     s.compile_ms, s.mesh_ms, s.frame.setup_ms, s.frame.raster_ms, s.frame.shade_ms,
                     s.material_ms, s.frame.resolve_ms, write_ms, s.total_ms, ms_since(t_command));
             }
-            exit_code = kExitOk;
-        } catch (const SceneError& e) {
-            std::cerr << e.what() << "\n";
-            exit_code = kExitErrors;
-        } catch (const ImageError& e) {
-            std::cerr << "lobe: error: " << e.what() << "\n";
-            exit_code = kExitErrors;
-        } catch (const std::runtime_error& e) {
-            std::cerr << "lobe: error: " << e.what() << "\n";
-            exit_code = kExitErrors;
-        } catch (const std::invalid_argument& e) {
-            std::cerr << "lobe: error: " << e.what() << "\n";
-            exit_code = kExitErrors;
-        }
+            return kExitOk;
+        });
     });
     (void)common;
 }

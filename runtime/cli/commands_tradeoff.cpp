@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include "runtime/cli/commands.h"
+#include "runtime/cli/report_errors.h"
 #include "runtime/image/backend.h"
 #include "runtime/tradeoff/sweep.h"
 
@@ -85,32 +86,25 @@ void add_tradeoff_command(CLI::App& app, const CommonOptions& common, int& exit_
                              "==============================", 30 - bar, "", done, total, what.c_str());
                 if (done == total) std::fprintf(stderr, "\r%*s\r", 80, "");
             };
-        try {
-            std::ifstream in(scene_path, std::ios::binary);
-            std::ostringstream text;
-            text << in.rdbuf();
-            Scene scene = load_scene(scene_path);
-            check_image_backend(); // a missing image module is reported before the sweep renders
-            auto r = tradeoff::run_tradeoff(scene, scene_path, text.str(), out_dir, opts, std::cerr);
-            if (!quiet) {
-                std::fprintf(stderr, "lobe: %s: %zu configurations; wrote", out_dir.c_str(),
-                             r.table.rows.size());
-                for (const auto& f : {"tradeoff.csv", "tradeoff.md", "tradeoff.svg", "tradeoff.png"})
-                    std::fprintf(stderr, " %s", f);
-                std::fprintf(stderr, " and %zu error images\n", r.table.rows.size() - 1);
-                for (const auto& line : r.readings) std::fprintf(stderr, "  %s\n", line.c_str());
-            }
-            exit_code = kExitOk;
-        } catch (const SceneError& e) {
-            std::cerr << e.what() << "\n";
-            exit_code = kExitErrors;
-        } catch (const std::invalid_argument& e) {
-            std::cerr << "lobe: error: " << e.what() << "\n";
-            exit_code = kExitUsage;
-        } catch (const std::runtime_error& e) {
-            std::cerr << "lobe: error: " << e.what() << "\n";
-            exit_code = kExitErrors;
-        }
+        exit_code = run_reporting_errors(
+            [&] {
+                std::ifstream in(scene_path, std::ios::binary);
+                std::ostringstream text;
+                text << in.rdbuf();
+                Scene scene = load_scene(scene_path);
+                check_image_backend(); // a missing image module is reported before the sweep renders
+                auto r = tradeoff::run_tradeoff(scene, scene_path, text.str(), out_dir, opts, std::cerr);
+                if (!quiet) {
+                    std::fprintf(stderr, "lobe: %s: %zu configurations; wrote", out_dir.c_str(),
+                                 r.table.rows.size());
+                    for (const auto& f : {"tradeoff.csv", "tradeoff.md", "tradeoff.svg", "tradeoff.png"})
+                        std::fprintf(stderr, " %s", f);
+                    std::fprintf(stderr, " and %zu error images\n", r.table.rows.size() - 1);
+                    for (const auto& line : r.readings) std::fprintf(stderr, "  %s\n", line.c_str());
+                }
+                return kExitOk;
+            },
+            kExitUsage); // a bad --sweep or --set value
     });
     (void)common;
 }
