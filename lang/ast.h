@@ -45,7 +45,8 @@ enum class RefKind {
     Builtin,
     UserFunc,
     Constructor,
-    Swizzle
+    Swizzle,
+    MatrixBuiltin // index: a MatBuiltin (lang/matrix_builtins.def)
 };
 
 struct Expr {

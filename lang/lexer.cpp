@@ -27,7 +27,10 @@ bool is_type_keyword(Tok t) {
     case Tok::KwVec2:
     case Tok::KwVec3:
     case Tok::KwVec4:
-    case Tok::KwColor: return true;
+    case Tok::KwColor:
+    case Tok::KwMat2:
+    case Tok::KwMat3:
+    case Tok::KwMat4: return true;
     default: return false;
     }
 }

@@ -7,6 +7,7 @@
 #include "lang/builtins.h"
 #include "lang/flow.h"
 #include "lang/ir/eval_op.h"
+#include "lang/lower_matrix.h"
 #include "lang/sema.h"
 
 namespace lobe {
@@ -67,9 +68,9 @@ class Lowerer {
   private:
     void drain() {
         while (!pending_.empty()) {
-            const FuncDecl* f = pending_.back();
+            auto [f, col] = pending_.back();
             pending_.pop_back();
-            lower_function(*f, index_[f]);
+            lower_function(*f, index_[{f, col}], col);
         }
     }
 
@@ -100,17 +101,18 @@ class Lowerer {
         cur_ = nullptr;
     }
 
-    int func_index(const FuncDecl* f) {
-        auto it = index_.find(f);
+    // A function returning a matrix is lowered once per column `col`, each copy returning that column.
+    int func_index(const FuncDecl* f, int col = 0) {
+        auto it = index_.find({f, col});
         if (it != index_.end()) return it->second;
         int idx = static_cast<int>(funcs_.size());
-        std::string name = f->name;
+        std::string name = is_matrix(f->ret) ? f->name + ".col" + std::to_string(col) : f->name;
         for (const auto& g : funcs_)
             if (g.name == name) name = f->name + "#" + std::to_string(idx);
         funcs_.emplace_back(); // a deque: fn_ stays valid while calls add functions
         funcs_[idx].name = name;
-        index_[f] = idx;
-        pending_.push_back(f);
+        index_[{f, col}] = idx;
+        pending_.push_back({f, col});
         return idx;
     }
 
@@ -138,6 +140,10 @@ class Lowerer {
         return cur_->insts.back().result;
     }
     int new_var(const std::string& name, Type t) {
+        if (is_matrix(t)) { // its columns, in consecutive variables
+            for (int c = 0; c < mat_dim(t); ++c) fn_->vars.push_back({name, vec_type(mat_dim(t))});
+            return static_cast<int>(fn_->vars.size()) - mat_dim(t);
+        }
         fn_->vars.push_back({name, t});
         return static_cast<int>(fn_->vars.size() - 1);
     }
@@ -164,23 +170,30 @@ class Lowerer {
     }
 
     // ---- functions ----
-    void lower_function(const FuncDecl& f, int idx) {
+    void lower_function(const FuncDecl& f, int idx, int col) {
         Function& fn = funcs_[idx];
         fn_ = &fn;
-        fn.ret = f.ret;
+        fn.ret = is_matrix(f.ret) ? vec_type(mat_dim(f.ret)) : f.ret;
+        ret_col_ = is_matrix(f.ret) ? col : -1;
         fn.loc = f.name_span;
         fn.values.assign(1, Type::Void);
         arg_vars_.assign(f.args.size(), -1);
-        for (const auto& a : f.args) {
-            fn.arg_names.push_back(a.name);
-            fn.new_value(a.type);
+        arg_value_.clear();
+        for (const auto& a : f.args) { // a matrix argument is its columns
+            const int cols = is_matrix(a.type) ? mat_dim(a.type) : 1;
+            for (int c = 0; c < cols; ++c) {
+                fn.arg_names.push_back(cols == 1 ? a.name : a.name + "." + std::to_string(c));
+                ValueId v = fn.new_value(cols == 1 ? a.type : vec_type(cols));
+                if (c == 0) arg_value_.push_back(v);
+            }
         }
         vars_.clear();
         cur_ = &fn.body;
         for (size_t k = 0; k < f.args.size(); ++k)
-            if (f.args[k].assigned) {
+            if (f.args[k].assigned || is_matrix(f.args[k].type)) {
                 arg_vars_[k] = new_var(f.args[k].name, f.args[k].type);
-                store(arg_vars_[k], static_cast<ValueId>(k + 1));
+                const int cols = is_matrix(f.args[k].type) ? mat_dim(f.args[k].type) : 1;
+                for (int c = 0; c < cols; ++c) store(arg_vars_[k] + c, arg_value_[k] + c);
             }
         simple_ = returns_only_at_top(*f.body);
         ret_var_ = flag_var_ = -1;
@@ -188,8 +201,8 @@ class Lowerer {
             flag_var_ = new_var("returned", Type::Bool);
             store(flag_var_, konst(Constant::b(false)));
             if (f.ret != Type::Void) {
-                ret_var_ = new_var("result", f.ret);
-                store(ret_var_, konst(Constant::zero(f.ret)));
+                ret_var_ = new_var("result", fn.ret);
+                store(ret_var_, konst(Constant::zero(fn.ret)));
             }
         }
         loop_depth_ = 0;
@@ -260,7 +273,7 @@ class Lowerer {
     }
 
     void ret_stmt(const Stmt& s) {
-        ValueId v = s.value ? expr(*s.value) : 0;
+        ValueId v = !s.value ? 0 : ret_col_ >= 0 ? mexpr(*s.value).v[ret_col_] : expr(*s.value);
         if (simple_ && loop_depth_ == 0 && cur_ == &fn_->body) {
             emit(Op::Ret, Type::Void, v ? std::vector<ValueId>{v} : std::vector<ValueId>{}, 0, s.span);
             return;
@@ -290,6 +303,11 @@ class Lowerer {
             for (const auto& v : s.vars) {
                 int var = new_var(v->name, v->type);
                 vars_[v.get()] = var;
+                if (is_matrix(v->type)) {
+                    store_matrix(var, v->init ? mexpr(*v->init) : mx(v->name_span).zero(v->type),
+                                 v->name_span);
+                    continue;
+                }
                 store(var, v->init ? expr(*v->init) : konst(Constant::zero(v->type)), v->name_span);
             }
             break;
@@ -366,6 +384,10 @@ class Lowerer {
 
     // target op= value (value null: ++/--)
     void assign(const Expr& target, Tok op, const Expr* value, Span loc) {
+        if (const Expr* root = matrix_root(target); root || (value && is_matrix(value->type))) {
+            assign_matrix(target, root, op, value, loc);
+            return;
+        }
         const Expr& base = target.kind == ExprKind::Name ? target : *target.args[0];
         int var = var_of(base);
         ValueId v;
@@ -379,6 +401,11 @@ class Lowerer {
             rhs = splat_to(rhs, t, loc);
             v = emit(binary_op(op), t, {cur, rhs}, 0, loc);
         }
+        write_back(target, var, v, loc);
+    }
+    // Stores v into target, a variable `var` or a part of it (a swizzle, a component).
+    void write_back(const Expr& target, int var, ValueId v, Span loc) {
+        const Expr& base = target.kind == ExprKind::Name ? target : *target.args[0];
         if (target.kind == ExprKind::Name) {
             store_to(var, v, loc);
             return;
@@ -413,8 +440,136 @@ class Lowerer {
         return arg_vars_[name.index];
     }
 
+    // ---- matrices: N column variables; the operations are MatrixEmitter's (lang/lower_matrix.h) ----
+    MatrixEmitter mx(Span loc) {
+        return MatrixEmitter([this, loc](Op op, Type t, std::vector<ValueId> a,
+                                         int imm) { return emit(op, t, std::move(a), imm, loc); },
+                             [this, loc](Constant c) { return konst(c, loc); });
+    }
+    // The first column variable of a matrix local or argument.
+    int matrix_var(const Expr& name) {
+        return name.ref == RefKind::Local ? vars_.at(name.local) : arg_vars_[name.index];
+    }
+    MatValue load_matrix(int var, Type t, Span loc) {
+        MatValue m{t, {}};
+        for (int c = 0; c < mat_dim(t); ++c) m.v.push_back(load(var + c, loc));
+        return m;
+    }
+    void store_matrix(int var, const MatValue& m, Span loc) {
+        for (size_t c = 0; c < m.v.size(); ++c) store(var + static_cast<int>(c), m.v[c], loc);
+    }
+    // A matrix index: constant when written as a literal (sema checked its range), else clamped.
+    std::pair<ValueId, std::optional<int>> matrix_index(const Expr& idx) {
+        if (idx.kind == ExprKind::IntLit) return {0, static_cast<int>(idx.ival)};
+        return {expr(idx), std::nullopt};
+    }
+    MatValue operand(const Expr& e) { return is_matrix(e.type) ? mexpr(e) : MatValue{e.type, {expr(e)}}; }
+    std::vector<MatValue> operands(const Expr& e) {
+        std::vector<MatValue> out;
+        for (const auto& a : e.args) out.push_back(operand(*a));
+        return out;
+    }
+    // A matrix-valued expression: its columns.
+    MatValue mexpr(const Expr& e) {
+        switch (e.kind) {
+        case ExprKind::Name: return load_matrix(matrix_var(e), e.type, e.span);
+        case ExprKind::Unary:
+            return e.op == Tok::Minus ? mx(e.span).negate(mexpr(*e.args[0])) : mexpr(*e.args[0]);
+        case ExprKind::Binary:
+            return mx(e.name_span).binary(binary_op(e.op), operand(*e.args[0]), operand(*e.args[1]));
+        case ExprKind::Ternary: {
+            ValueId c = expr(*e.args[0]);
+            MatValue a = mexpr(*e.args[1]);
+            return mx(e.span).select(c, a, mexpr(*e.args[2]));
+        }
+        case ExprKind::Call: return matrix_call(e);
+        default: assert(false && "sema gives no other expression a matrix type"); return {};
+        }
+    }
+    MatValue matrix_call(const Expr& e) {
+        if (e.ref == RefKind::Constructor) return mx(e.span).construct(e.type, operands(e));
+        if (e.ref == RefKind::MatrixBuiltin)
+            return mx(e.span).call(static_cast<MatBuiltin>(e.index), operands(e));
+        std::vector<ValueId> args; // a user function returning a matrix: one call per column
+        for (const auto& a : operands(e)) args.insert(args.end(), a.v.begin(), a.v.end());
+        MatValue m{e.type, {}};
+        for (int c = 0; c < mat_dim(e.type); ++c)
+            m.v.push_back(emit(Op::Call, vec_type(mat_dim(e.type)), args, func_index(e.func, c), e.span));
+        return m;
+    }
+    // A non-matrix value computed from matrices (m * v, v * m, m == n, m[i], determinant), else 0.
+    ValueId matrix_operation(const Expr& e) {
+        if (e.kind == ExprKind::Binary && (is_matrix(e.args[0]->type) || is_matrix(e.args[1]->type)))
+            return mexpr_binary_value(e);
+        if (e.kind == ExprKind::Index && is_matrix(e.args[0]->type)) {
+            MatValue m = mexpr(*e.args[0]);
+            auto [i, constant] = matrix_index(*e.args[1]);
+            return mx(e.span).column(m, i, constant);
+        }
+        if (e.kind == ExprKind::Call && e.ref == RefKind::MatrixBuiltin) return matrix_call(e).v[0];
+        return 0;
+    }
+    ValueId mexpr_binary_value(const Expr& e) {
+        MatValue a = operand(*e.args[0]);
+        return mx(e.name_span).binary(binary_op(e.op), a, operand(*e.args[1])).v[0];
+    }
+    // The matrix variable an assignment target is part of (m, m[i], m[i][j], m[i].xy), or null.
+    static const Expr* matrix_root(const Expr& t) {
+        const Expr* e = &t;
+        if ((e->kind == ExprKind::Index || e->kind == ExprKind::Member) &&
+            e->args[0]->kind == ExprKind::Index && is_matrix(e->args[0]->args[0]->type))
+            e = e->args[0].get();
+        if (e->kind == ExprKind::Index && is_matrix(e->args[0]->type)) e = e->args[0].get();
+        return e->kind == ExprKind::Name && is_matrix(e->type) ? e : nullptr;
+    }
+    // target op= value where a matrix is assigned, or combined into a vector (v *= m)
+    void assign_matrix(const Expr& target, const Expr* root, Tok op, const Expr* value, Span loc) {
+        MatValue v;
+        if (op == Tok::Eq) {
+            v = operand(*value);
+        } else if (!is_matrix(target.type) && !(value && is_matrix(value->type))) { // m[i] += x, m[i][j]++
+            ValueId cur = expr(target);
+            ValueId rhs = value ? expr(*value) : konst(Constant::f(1), loc);
+            v = {target.type,
+                 {emit(binary_op(op), target.type, {cur, splat_to(rhs, target.type, loc)}, 0, loc)}};
+        } else {
+            MatValue cur = operand(target);
+            v = mx(loc).binary(binary_op(op), cur, operand(*value));
+        }
+        if (!root) { // v *= m
+            const Expr& base = target.kind == ExprKind::Name ? target : *target.args[0];
+            write_back(target, var_of(base), v.v[0], loc);
+            return;
+        }
+        const int var = matrix_var(*root);
+        if (&target == root) {
+            store_matrix(var, v, loc);
+            return;
+        }
+        MatValue m = load_matrix(var, root->type, loc);
+        const Expr& col_expr = target.args[0].get() == root ? target : *target.args[0]; // m[i]
+        auto [i, constant] = matrix_index(*col_expr.args[1]);
+        ValueId col = v.v[0];
+        if (&col_expr != &target) { // m[i][j] or m[i].xy: replace a part of the column
+            const Type col_t = vec_type(mat_dim(root->type));
+            ValueId whole = mx(loc).column(m, i, constant);
+            const Expr& idx = *target.args[1];
+            if (target.kind == ExprKind::Member) {
+                col = emit(Op::Insert, col_t, {whole, col}, target.index, loc);
+            } else if (idx.kind == ExprKind::IntLit) {
+                int comp = static_cast<int>(idx.ival);
+                col = emit(Op::Insert, col_t, {whole, col}, make_swizzle(&comp, 1), loc);
+            } else {
+                col = emit(Op::InsertDyn, col_t, {whole, expr(idx), col}, 0, loc);
+            }
+        }
+        store_matrix(var, mx(loc).with_column(m, i, constant, col), loc);
+    }
+
     // ---- expressions ----
     ValueId expr(const Expr& e) {
+        assert(!is_matrix(e.type)); // mexpr's
+        if (ValueId v = matrix_operation(e)) return v;
         switch (e.kind) {
         case ExprKind::IntLit: return konst(Constant::i(e.ival), e.span);
         case ExprKind::FloatLit: return konst(Constant::f(e.fval), e.span);
@@ -463,7 +618,7 @@ class Lowerer {
         case RefKind::Local: return load(vars_.at(e.local), e.span);
         case RefKind::Arg:
             if (arg_vars_[e.index] >= 0) return load(arg_vars_[e.index], e.span);
-            return static_cast<ValueId>(e.index + 1);
+            return arg_value_[e.index];
         case RefKind::MaterialParam: {
             int idx = 0;
             for (size_t i = 0; i < mat_.params.size(); ++i)
@@ -480,7 +635,13 @@ class Lowerer {
 
     ValueId call(const Expr& e) {
         std::vector<ValueId> args;
-        for (const auto& a : e.args) args.push_back(expr(*a));
+        for (const auto& a : e.args) {
+            if (!is_matrix(a->type)) {
+                args.push_back(expr(*a));
+                continue;
+            }
+            for (ValueId col : mexpr(*a).v) args.push_back(col); // a matrix argument is its columns
+        }
         if (e.ref == RefKind::Constructor) {
             if (is_scalar(e.type)) {
                 if (fn_->type_of(args[0]) == e.type) return args[0];
@@ -511,14 +672,16 @@ class Lowerer {
     const MaterialDecl& mat_;
     Module mod_;
     std::deque<Function> funcs_;
-    std::map<const FuncDecl*, int> index_;
-    std::vector<const FuncDecl*> pending_;
+    std::map<std::pair<const FuncDecl*, int>, int> index_; // (function, column it returns if a matrix)
+    std::vector<std::pair<const FuncDecl*, int>> pending_;
     std::map<const ConstDecl*, int> global_index_;
     std::vector<const ConstDecl*> global_decls_; // Module::global_vars, in order
     Function* fn_ = nullptr;
     Region* cur_ = nullptr;
     std::map<const VarDecl*, int> vars_;
     std::vector<int> arg_vars_;
+    std::vector<ValueId> arg_value_; // each source argument's value (a matrix: its first column's)
+    int ret_col_ = -1;               // a function returning a matrix: the column this copy returns
     bool simple_ = true;
     MathPolicy literals_; // how float literals and builtin constants are rounded
     int ret_var_ = -1, flag_var_ = -1;

@@ -148,6 +148,7 @@ void Sema::run() {
     }
     check_call_graph();
     check_global_writes();
+    check_matrix_functions();
     if (!diags_.has_errors()) check_inline_budget(); // needs a sound, recursion-free call graph
 }
 
@@ -188,6 +189,14 @@ void Sema::check_material(MaterialDecl& m) {
     for (auto& f : m.funcs) add_func(material_funcs_, f.get(), diags_, sm_);
 
     for (auto& p : m.params) {
+        if (is_matrix(p->type)) { // a parameter is one uniform vector (lang/glsl/interface.cpp)
+            Diagnostic& d = diags_.error(p->type_span,
+                                         "a parameter cannot be a '" + std::string(type_name(p->type)) + "'");
+            Diagnostics::note(d, p->type_span,
+                              "declare its columns as vec parameters and build the matrix "
+                              "in the function: mat3(c0, c1, c2)");
+            continue;
+        }
         if (is_global_name(p->name)) {
             Diagnostic& d = diags_.error(
                 p->name_span, "parameter '" + p->name + "' would hide the shading global '" + p->name + "'");
@@ -419,7 +428,9 @@ void Sema::check_stmt(StmtPtr& sp) {
                                       "write " + want + "(" + std::string(sm_.text(v->init->span)) +
                                           ") to give every component that value");
             }
-            if (v->is_const && v->init && v->init->type != Type::Error && !eval_const(*v->init, false))
+            // (a const matrix is accepted with any initializer: matrices are no constant expressions yet)
+            if (v->is_const && !is_matrix(v->type) && v->init && v->init->type != Type::Error &&
+                !eval_const(*v->init, false))
                 diags_.error(v->init->span,
                              "the initializer of const '" + v->name + "' is not a constant expression");
             auto& scope = scopes_.back();
@@ -574,6 +585,7 @@ void Sema::check_assign(Stmt& s) {
                      "'" + std::string(tok_spelling(s.op)) + "' needs a numeric target, found 'bool'");
         return;
     }
+    if (is_matrix(lt) || is_matrix(rt)) return check_matrix_compound(s, lt, rt);
     bool ok = coerce(s.value, lt) ||
               (is_vector(lt) && (rt == Type::Float || rt == Type::Int) && coerce(s.value, Type::Float));
     if (!ok)
@@ -585,6 +597,8 @@ void Sema::check_assign(Stmt& s) {
 bool Sema::check_lvalue(Expr& e, const char* what) {
     Expr* base = &e;
     if (e.kind == ExprKind::Member || e.kind == ExprKind::Index) base = e.args[0].get();
+    // m[i], m[i][j], m[i].xy: the matrix m is assigned
+    if (base->kind == ExprKind::Index && is_matrix(base->args[0]->type)) base = base->args[0].get();
     if (e.kind == ExprKind::Member && e.ref == RefKind::Swizzle) {
         int code = e.index;
         std::set<int> comps;

@@ -1,5 +1,6 @@
 // Constant expressions (const initializers, parameter defaults and ranges, loop bounds), evaluated
 // through the same op semantics as the IR folder (ir/eval_op.h), and the bounded-loop check.
+#include <algorithm>
 #include <cmath>
 
 #include "lang/ir/eval_op.h"
@@ -31,7 +32,10 @@ Constant Sema::const_value(ConstDecl& c) {
     scopes_.clear();
     light_vars_.clear();
     c.value = Constant::zero(c.var.type);
-    if (c.var.init && check_expr(c.var.init) != Type::Error) {
+    if (is_matrix(c.var.type)) {
+        diags_.error(c.var.name_span, "a file- or material-scope '" + std::string(type_name(c.var.type)) +
+                                          "' is not supported (yet); declare it inside the function");
+    } else if (c.var.init && check_expr(c.var.init) != Type::Error) {
         if (!coerce(c.var.init, c.var.type)) {
             diags_.error(c.var.init->span,
                          "cannot initialize '" + std::string(c.var.is_const ? "const " : "") +
@@ -65,6 +69,9 @@ std::optional<Constant> Sema::eval_const(const Expr& e, bool report) {
         return true;
     };
     auto op_on = [&](Op op, int imm = 0) { return eval_pure_op(op, imm, e.type, args); };
+    if (is_matrix(e.type) ||
+        std::any_of(e.args.begin(), e.args.end(), [](auto& a) { return is_matrix(a->type); }))
+        return fail(e, "a matrix expression is not a constant expression (yet)");
     switch (e.kind) {
     case ExprKind::IntLit: return Constant::i(e.ival);
     case ExprKind::FloatLit: return round_to(Constant::f(e.fval), MathPolicy::Exact);

@@ -1,6 +1,7 @@
 // Type checking of expressions: names, operators, calls (overloads), constructors, swizzles.
 #include <algorithm>
 
+#include "lang/matrix_builtins.h"
 #include "lang/sema_impl.h"
 
 namespace lobe {
@@ -147,6 +148,7 @@ std::vector<std::string> Sema::visible_function_names() const {
     for (const FuncLevel* level : {&material_funcs_, &user_funcs_, &stdlib_funcs_})
         for (const auto& [n, f] : level->funcs) names.push_back(n);
     for (const char* t : {"float", "int", "bool", "vec2", "vec3", "vec4", "color"}) names.push_back(t);
+    for (const auto& b : kMatBuiltins) names.emplace_back(b.name);
     return names;
 }
 
@@ -233,7 +235,7 @@ Type Sema::check_unary(ExprPtr& ep) {
         }
         return Type::Bool;
     }
-    if (!is_numeric(t)) {
+    if (!is_numeric(t) && !is_matrix(t)) {
         diags_.error(e.span, "unary '" + std::string(tok_spelling(e.op)) +
                                  "' needs a numeric operand, found '" + tname(t) + "'");
         return Type::Error;
@@ -283,6 +285,7 @@ Type Sema::check_binary(ExprPtr& ep) {
     default: break;
     }
     // + - * /
+    if (is_matrix(a) || is_matrix(b)) return check_matrix_binary(ep, a, b);
     if (!is_numeric(a) || !is_numeric(b)) return mismatch("");
     if (a == Type::Int && b == Type::Int) return Type::Int;
     if (is_vector(a) && is_vector(b) && a != b) return mismatch("vector operands must have the same size");
@@ -323,6 +326,8 @@ Type Sema::check_constructor(Expr& e, Type t) {
         diags_.error(e.span, "constructor '" + tn + "' needs at least one argument");
         return Type::Error;
     }
+    if (is_matrix(t) || std::any_of(e.args.begin(), e.args.end(), [](auto& a) { return is_matrix(a->type); }))
+        return check_matrix_constructor(e, t);
     if (is_scalar(t)) {
         if (e.args.size() != 1 || (!is_scalar(e.args[0]->type) && !is_vector(e.args[0]->type))) {
             diags_.error(e.span, "constructor '" + tn + "' takes exactly one scalar argument");
@@ -357,6 +362,7 @@ Type Sema::check_constructor(Expr& e, Type t) {
 Type Sema::check_call(ExprPtr& ep) {
     Expr& e = *ep;
     if (auto t = parse_type_name(e.name)) return check_constructor(e, *t);
+    if (!find_user_funcs(e.name) && find_matrix_builtin(e.name)) return check_matrix_builtin(e);
     for (auto& a : e.args)
         if (check_expr(a) == Type::Error) return Type::Error;
     std::vector<Type> got;
@@ -533,7 +539,7 @@ Type Sema::check_index(Expr& e) {
     Type t = check_expr(e.args[0]);
     Type it = check_expr(e.args[1]);
     if (t == Type::Error || it == Type::Error) return Type::Error;
-    if (!is_vector(t)) {
+    if (!is_vector(t) && !is_matrix(t)) {
         diags_.error(e.args[0]->span, "cannot index a value of type '" + tname(t) + "'");
         return Type::Error;
     }
@@ -543,13 +549,14 @@ Type Sema::check_index(Expr& e) {
     }
     if (auto c = eval_const(*e.args[1], false)) {
         long long i = static_cast<long long>(c->v[0]);
-        if (i < 0 || i >= width(t)) {
+        const int n = is_matrix(t) ? mat_dim(t) : width(t);
+        if (i < 0 || i >= n) {
             diags_.error(e.args[1]->span, "index " + std::to_string(i) + " is out of range for '" + tname(t) +
-                                              "' (0.." + std::to_string(width(t) - 1) + ")");
+                                              "' (0.." + std::to_string(n - 1) + ")");
             return Type::Error;
         }
     }
-    return Type::Float;
+    return is_matrix(t) ? vec_type(mat_dim(t)) : Type::Float; // a matrix's column
 }
 
 } // namespace lobe

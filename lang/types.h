@@ -7,7 +7,9 @@
 
 namespace lobe {
 
-enum class Type : uint8_t { Void, Bool, Int, Float, Vec2, Vec3, Vec4, Error };
+// Mat2..Mat4 (square, column-major) exist in sema only: lowering turns a matrix into its column
+// vectors (lang/lower_matrix.h), so the IR and every back end see vec2..vec4 values.
+enum class Type : uint8_t { Void, Bool, Int, Float, Vec2, Vec3, Vec4, Error, Mat2, Mat3, Mat4 };
 
 inline int width(Type t) {
     switch (t) {
@@ -32,6 +34,16 @@ inline bool is_scalar(Type t) {
 inline bool is_numeric(Type t) {
     return t == Type::Int || is_float_based(t);
 }
+inline bool is_matrix(Type t) {
+    return t == Type::Mat2 || t == Type::Mat3 || t == Type::Mat4;
+}
+// A matN's N (its columns, and each column's components); 0 for other types.
+inline int mat_dim(Type t) {
+    return t == Type::Mat2 ? 2 : t == Type::Mat3 ? 3 : t == Type::Mat4 ? 4 : 0;
+}
+inline Type mat_type(int n) {
+    return n == 2 ? Type::Mat2 : n == 3 ? Type::Mat3 : n == 4 ? Type::Mat4 : Type::Error;
+}
 inline Type vec_type(int n) {
     switch (n) {
     case 1: return Type::Float;
@@ -51,6 +63,9 @@ inline std::string_view type_name(Type t) {
     case Type::Vec3: return "vec3";
     case Type::Vec4: return "vec4";
     case Type::Error: return "<error>";
+    case Type::Mat2: return "mat2";
+    case Type::Mat3: return "mat3";
+    case Type::Mat4: return "mat4";
     }
     return "?";
 }
@@ -63,6 +78,9 @@ inline std::optional<Type> parse_type_name(std::string_view s) {
     if (s == "vec2") return Type::Vec2;
     if (s == "vec3" || s == "color") return Type::Vec3;
     if (s == "vec4") return Type::Vec4;
+    if (s == "mat2") return Type::Mat2;
+    if (s == "mat3") return Type::Mat3;
+    if (s == "mat4") return Type::Mat4;
     return std::nullopt;
 }
 

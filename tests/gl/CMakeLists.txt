@@ -39,6 +39,7 @@ add_executable(gl_emit_tests
     emit_semantics_test.cpp
     emit_unit_test.cpp
     emit_precise_test.cpp
+    emit_matrix_test.cpp
 )
 target_link_libraries(gl_emit_tests PRIVATE lobe_glsl lobe_gl lobe_stdlib lobe_testgen GTest::gtest_main)
 target_compile_definitions(gl_emit_tests PRIVATE LOBE_SPIRV_VAL="${LOBE_SPIRV_VAL_EXE}" LOBE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -307,5 +307,26 @@ TEST(Interpreter, SlotsAreReused) {
     EXPECT_LT(static_cast<size_t>(p.slot_count), values * 3);
 }
 
+// Matrices (lowered to column vectors): the interpreter = the evaluator, before and after folding, in
+// every policy, on a tangent frame, its inverse and determinant, products both ways and a clamped
+// dynamic column index.
+TEST(Interpreter, MatricesMatchTheReferenceEvaluatorInEveryPolicy) {
+    auto c = test::compile_ok(R"(
+mat3 frame(vec3 t, vec3 b, vec3 n) { return mat3(t, b, n); }
+material matrices {
+    color brdf(vec3 L, vec3 V, vec3 N) {
+        mat3 TBN = frame(T, B, N);
+        mat3 K = mat3(2.0, 0.5, 0.0, 0.25, 3.0, 1.0, 0.0, 0.5, 4.0);   // folded
+        mat3 W = TBN * inverse(K) + outerProduct(L, V);
+        W[int(uv.x * 5.0) - 1] *= 0.5;
+        vec3 l = transpose(W) * L + V * W;
+        mat4 big = mat4(W);
+        big[3][0] = determinant(W);
+        return abs(l) * 0.1 + vec3(determinant(inverse(big)), determinant(mat2(W)), 0.0);
+    }
+})");
+    check_material(*c, *c->user_materials()[0], {MathPolicy::Exact, MathPolicy::Fast, MathPolicy::Double});
+}
+
 } // namespace
 } // namespace lobe
