@@ -5,6 +5,10 @@
 // essl300 have no `precise`: llvmpipe may contract a·b + c into an fma or regroup a·b + a·c, which
 // changes a sum of products by a few of its largest term's ulps; a matrix of entries ≤ 3, whose
 // inverse (≤ 1.5 here: diagonally dominant) multiplies a few such sums, stays within 2e-6 absolute.
+// Measured on Mesa 22.3.6 llvmpipe (1024 points): glsl450 bit-exact everywhere; glsl330 and essl300
+// bit-exact except the componentwise m / n, 5.96e-8 (1 ulp of a quotient below 1: a / b computed as
+// a · (1 / b), which GLSL allows without `precise`). The singular inverse is the zero matrix on all three:
+// its determinant's terms cancel exactly (x - x) even where the driver may contract.
 #include "lang/pipeline.h"
 #include "tests/gl/emit_util.h"
 #include "tests/gl/gl_test_util.h"
