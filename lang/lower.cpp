@@ -76,10 +76,12 @@ class Lowerer {
 
     // A non-const global the module uses: its index in Module::global_vars.
     int global_index(const ConstDecl* g) {
-        auto [it, fresh] = global_index_.emplace(g, static_cast<int>(global_decls_.size()));
+        auto [it, fresh] = global_index_.emplace(g, static_cast<int>(mod_.global_vars.size()));
         if (fresh) {
             global_decls_.push_back(g);
-            mod_.global_vars.push_back({g->var.name, g->var.type});
+            const int cols = is_matrix(g->var.type) ? mat_dim(g->var.type) : 1; // a matrix: its columns
+            for (int c = 0; c < cols; ++c)
+                mod_.global_vars.push_back({g->var.name, cols == 1 ? g->var.type : vec_type(cols)});
         }
         return it->second;
     }
@@ -89,10 +91,15 @@ class Lowerer {
         fn_ = &funcs_[idx];
         Region init;
         cur_ = &init;
-        for (size_t k = 0; k < global_decls_.size(); ++k) {
-            const ConstDecl& g = *global_decls_[k];
-            emit(Op::StoreGlobalVar, Type::Void, {konst(g.value, g.var.name_span)}, static_cast<int>(k),
-                 g.var.name_span);
+        for (const ConstDecl* decl : global_decls_) {
+            const ConstDecl& g = *decl;
+            const int k = global_index_.at(decl);
+            if (is_matrix(g.var.type)) { // its constant initializer, lowered here
+                store_matrix(-1 - k, g.var.init ? mexpr(*g.var.init) : mx(g.var.name_span).zero(g.var.type),
+                             g.var.name_span);
+                continue;
+            }
+            emit(Op::StoreGlobalVar, Type::Void, {konst(g.value, g.var.name_span)}, k, g.var.name_span);
         }
         auto& body = fn_->body.insts;
         body.insert(body.begin(), std::make_move_iterator(init.insts.begin()),
@@ -446,17 +453,19 @@ class Lowerer {
                                          int imm) { return emit(op, t, std::move(a), imm, loc); },
                              [this, loc](Constant c) { return konst(c, loc); });
     }
-    // The first column variable of a matrix local or argument.
+    // The place (var_of's) of a matrix local, argument or global: its first column's.
     int matrix_var(const Expr& name) {
-        return name.ref == RefKind::Local ? vars_.at(name.local) : arg_vars_[name.index];
+        return name.ref == RefKind::Arg ? arg_vars_[name.index] : var_of(name);
     }
-    MatValue load_matrix(int var, Type t, Span loc) {
+    static int column_place(int place, int c) { return place >= 0 ? place + c : place - c; }
+    MatValue load_matrix(int place, Type t, Span loc) {
         MatValue m{t, {}};
-        for (int c = 0; c < mat_dim(t); ++c) m.v.push_back(load(var + c, loc));
+        for (int c = 0; c < mat_dim(t); ++c) m.v.push_back(load_from(column_place(place, c), loc));
         return m;
     }
-    void store_matrix(int var, const MatValue& m, Span loc) {
-        for (size_t c = 0; c < m.v.size(); ++c) store(var + static_cast<int>(c), m.v[c], loc);
+    void store_matrix(int place, const MatValue& m, Span loc) {
+        for (size_t c = 0; c < m.v.size(); ++c)
+            store_to(column_place(place, static_cast<int>(c)), m.v[c], loc);
     }
     // A matrix index: constant when written as a literal (sema checked its range), else clamped.
     std::pair<ValueId, std::optional<int>> matrix_index(const Expr& idx) {
@@ -472,7 +481,10 @@ class Lowerer {
     // A matrix-valued expression: its columns.
     MatValue mexpr(const Expr& e) {
         switch (e.kind) {
-        case ExprKind::Name: return load_matrix(matrix_var(e), e.type, e.span);
+        case ExprKind::Name:
+            if (e.ref == RefKind::Const) // a const matrix: its constant initializer, lowered at each use
+                return e.konst->var.init ? mexpr(*e.konst->var.init) : mx(e.span).zero(e.type);
+            return load_matrix(matrix_var(e), e.type, e.span);
         case ExprKind::Unary:
             return e.op == Tok::Minus ? mx(e.span).negate(mexpr(*e.args[0])) : mexpr(*e.args[0]);
         case ExprKind::Binary:

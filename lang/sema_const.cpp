@@ -33,8 +33,7 @@ Constant Sema::const_value(ConstDecl& c) {
     light_vars_.clear();
     c.value = Constant::zero(c.var.type);
     if (is_matrix(c.var.type)) {
-        diags_.error(c.var.name_span, "a file- or material-scope '" + std::string(type_name(c.var.type)) +
-                                          "' is not supported (yet); declare it inside the function");
+        check_matrix_global(c); // sema_matrix.cpp
     } else if (c.var.init && check_expr(c.var.init) != Type::Error) {
         if (!coerce(c.var.init, c.var.type)) {
             diags_.error(c.var.init->span,

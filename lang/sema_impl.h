@@ -79,7 +79,8 @@ class Sema {
     Type check_matrix_binary(ExprPtr& e, Type a, Type b);
     Type check_matrix_builtin(Expr& e);
     void check_matrix_compound(Stmt& s, Type lt, Type rt);
-    void check_matrix_functions(); // after check_global_writes
+    void check_matrix_functions();          // after check_global_writes
+    void check_matrix_global(ConstDecl& c); // a file- or material-scope matrix
     std::vector<std::string> visible_names() const;
     std::vector<std::string> visible_function_names() const;
     const std::vector<FuncDecl*>* find_user_funcs(std::string_view name) const;

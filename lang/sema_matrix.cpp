@@ -135,6 +135,41 @@ Type Sema::check_matrix_builtin(Expr& e) {
     return b.operands == 'M' ? t : mat_type(width(t));
 }
 
+namespace {
+// Built from literals, constants and builtin calls only: lowering evaluates it where it is used (a
+// const) or at the entry's start (a global variable), and the folder makes it a constant.
+bool is_constant_tree(const Expr& e) {
+    switch (e.kind) {
+    case ExprKind::IntLit:
+    case ExprKind::FloatLit:
+    case ExprKind::BoolLit: return true;
+    case ExprKind::Name: return e.ref == RefKind::Const || e.ref == RefKind::BuiltinConst;
+    case ExprKind::Member:
+        if (e.ref != RefKind::Swizzle) return false;
+        break;
+    case ExprKind::Call:
+        if (e.ref != RefKind::Constructor && e.ref != RefKind::Builtin && e.ref != RefKind::MatrixBuiltin)
+            return false;
+        break;
+    default: break;
+    }
+    return std::all_of(e.args.begin(), e.args.end(), [](const ExprPtr& a) { return is_constant_tree(*a); });
+}
+} // namespace
+
+void Sema::check_matrix_global(ConstDecl& c) {
+    if (!c.var.init || check_expr(c.var.init) == Type::Error) return;
+    if (c.var.init->type != c.var.type) {
+        diags_.error(c.var.init->span, "cannot initialize '" + tname(c.var.type) + " " + c.var.name +
+                                           "' with a value of type '" + tname(c.var.init->type) + "'");
+        return;
+    }
+    if (!is_constant_tree(*c.var.init))
+        diags_.error(c.var.init->span,
+                     "the initializer of '" + c.var.name +
+                         "' is not a constant expression (literals, constants and builtins)");
+}
+
 // Lowering builds a function that returns a matrix once per column, each run of the body returning
 // one column: a body with effects (an assignment to a non-const global) would run them N times.
 void Sema::check_matrix_functions() {

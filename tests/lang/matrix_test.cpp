@@ -184,5 +184,40 @@ TEST(Matrices, EveryConstructHasItsGlslValue) {
     }
 }
 
+// File- and material-scope matrices: a const is its initializer at each use, a global variable N
+// column globals that each evaluation starts from its initializer, shared with the helpers.
+TEST(Matrices, ConstAndGlobalMatrices) {
+    auto c = test::compile_ok(R"(
+const mat2 R = mat2(0.0, 1.0, -1.0, 0.0);   // a quarter turn
+mat2 acc = mat2(1.0);
+void turn() { acc = R * acc; }
+material g {
+    const mat3 K = mat3(2.0);
+    color surface() {
+        turn();
+        turn();                                 // acc = R R = -I
+        acc[1][0] += 0.5;
+        return color(acc[0][0], acc[1][1], acc[1][0] + K[2][2] + determinant(R));
+    }
+})",
+                              false);
+    Module lowered = c->lower(*c->user_materials().at(0));
+    EXPECT_EQ(lowered.global_vars.size(), 2u); // acc's two columns
+    for (int level : {-1, 0, 2}) {
+        Module m = lowered;
+        if (level >= 0) {
+            ASSERT_EQ(run_passes(m, {"inline"}, true), "");
+            ASSERT_EQ(run_passes(m, optimization_pipeline(level), true), "");
+        }
+        for (int run = 0; run < 2; ++run) { // each evaluation starts afresh
+            EvalResult r = evaluate(m, {});
+            ASSERT_TRUE(r.ok) << r.error;
+            EXPECT_EQ(r.value.v[0], -1.0) << level;
+            EXPECT_EQ(r.value.v[1], -1.0) << level;
+            EXPECT_EQ(r.value.v[2], 3.5) << level;
+        }
+    }
+}
+
 } // namespace
 } // namespace lobe
