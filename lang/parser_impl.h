@@ -118,9 +118,11 @@ class Parser {
     void report_unknown_type() {
         std::string name(text(cur()));
         Diagnostic& d = diags_.error(cur().span, "unknown type '" + name + "'");
-        std::string best =
-            closest_match(name, {"bool", "int", "float", "vec2", "vec3", "vec4", "color", "void"});
-        if (name.rfind("vec", 0) == 0)
+        std::string best = closest_match(
+            name, {"bool", "int", "float", "vec2", "vec3", "vec4", "color", "void", "mat2", "mat3", "mat4"});
+        if (name.rfind("mat", 0) == 0 || name.rfind("dmat", 0) == 0)
+            Diagnostics::note(d, cur().span, "lobe's matrices are mat2, mat3 and mat4 (square, float)");
+        else if (name.rfind("vec", 0) == 0)
             Diagnostics::note(d, cur().span,
                               "lobe's vectors are vec2, vec3 and vec4 (and color, an alias of vec3)");
         else if (!best.empty())

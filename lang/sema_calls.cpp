@@ -53,7 +53,8 @@ struct NodeCount {
     std::vector<const FuncDecl*> calls;
     void expr(const Expr& e) {
         ++nodes;
-        if (e.kind == ExprKind::Call && e.ref == RefKind::UserFunc && e.func) calls.push_back(e.func);
+        if (e.kind == ExprKind::Call && e.ref == RefKind::UserFunc && e.func) // a matN: N calls (lowering)
+            for (int k = 0; k < std::max(1, mat_dim(e.type)); ++k) calls.push_back(e.func);
         for (const auto& a : e.args) expr(*a);
     }
     void stmt(const Stmt& s) {
@@ -77,8 +78,8 @@ struct LoopCount {
     void expr(const Expr* e, Size times) {
         if (!e) return;
         add_to(work, times);
-        if (e->kind == ExprKind::Call && e->ref == RefKind::UserFunc && e->func)
-            calls.push_back({e->func, times});
+        if (e->kind == ExprKind::Call && e->ref == RefKind::UserFunc && e->func) // a matN: N calls
+            calls.push_back({e->func, mul(times, Size(std::max(1, mat_dim(e->type))))});
         for (const auto& a : e->args) expr(a.get(), times);
     }
     void stmt(const Stmt* s, Size times) {

@@ -219,5 +219,17 @@ material g {
     }
 }
 
+// A call of a function returning a mat4 is lowered as 4 calls (one per column): the inlined-size
+// budget counts it so, or chains of such calls would pass sema 4^depth times too small.
+TEST(Matrices, TheInlineBudgetCountsAMatrixCallOncePerColumn) {
+    std::string src = "mat4 f0(mat4 m) { return m * m; }\n";
+    for (int k = 1; k <= 7; ++k)
+        src += "mat4 f" + std::to_string(k) + "(mat4 m) { return f" + std::to_string(k - 1) + "(m) * f" +
+               std::to_string(k - 1) + "(m); }\n";
+    src += "material m { color surface() { return f7(mat4(1.0))[0].xyz; } }\n";
+    EXPECT_NE(test::diagnostics_of(src).find("once its calls are inlined"), std::string::npos)
+        << test::diagnostics_of(src);
+}
+
 } // namespace
 } // namespace lobe
