@@ -6,9 +6,9 @@
 // changes a sum of products by a few of its largest term's ulps; a matrix of entries ≤ 3, whose
 // inverse (≤ 1.5 here: diagonally dominant) multiplies a few such sums, stays within 2e-6 absolute.
 // Measured on Mesa 22.3.6 llvmpipe (1024 points): glsl450 bit-exact everywhere; glsl330 and essl300
-// bit-exact except the componentwise m / n, 5.96e-8 (1 ulp of a quotient below 1: a / b computed as
-// a · (1 / b), which GLSL allows without `precise`). The singular inverse is the zero matrix on all three:
-// its determinant's terms cancel exactly (x - x) even where the driver may contract.
+// bit-exact except the componentwise m / n, 5.96e-8 (1 ulp of a quotient below 1; GLSL allows a / b
+// 2.5 ulp). The singular inverse (s: two equal columns,
+// whose determinant's terms cancel exactly) is the zero matrix on all three, as on the CPU.
 #include "lang/pipeline.h"
 #include "tests/gl/emit_util.h"
 #include "tests/gl/gl_test_util.h"
