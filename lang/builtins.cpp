@@ -17,6 +17,8 @@ void expand(std::string_view name, Op op, std::string_view sigs, std::string_vie
             std::vector<BuiltinOverload>& out) {
     auto type_of = [](std::string_view t, Type g) {
         if (t == "G") return g;
+        if (t == "J") return vector_of(Type::Int, width(g));
+        if (t == "B") return vector_of(Type::Bool, width(g));
         if (t == "f") return Type::Float;
         if (t == "v3") return Type::Vec3;
         if (t == "i") return Type::Int;
@@ -27,8 +29,10 @@ void expand(std::string_view name, Op op, std::string_view sigs, std::string_vie
         size_t bar = sigs.find('|');
         std::string_view sig = sigs.substr(0, bar);
         sigs = bar == std::string_view::npos ? std::string_view{} : sigs.substr(bar + 1);
-        bool generic = sig.find('G') != std::string_view::npos;
-        for (int w = 1; w <= (generic ? 4 : 1); ++w) {
+        const bool vectors_only = !sig.empty() && sig[0] == '>';
+        if (vectors_only) sig.remove_prefix(1);
+        const bool generic = sig.find_first_of("GJB") != std::string_view::npos;
+        for (int w = vectors_only ? 2 : 1; w <= (generic ? 4 : 1); ++w) {
             Type g = vec_type(w);
             size_t open = sig.find('(');
             BuiltinOverload b{name, op, type_of(sig.substr(0, open), g), {}, doc};

@@ -1,6 +1,7 @@
 // Builtin functions, expanded from builtins.def into concrete overloads.
 #pragma once
 #include <string>
+#include <utility>
 #include <string_view>
 #include <vector>
 
@@ -19,6 +20,12 @@ struct BuiltinOverload {
 
 // All overloads named `name` (empty if it is not a builtin).
 const std::vector<const BuiltinOverload*>& builtin_overloads(std::string_view name);
+// The op's operands in the order of the builtin's arguments, put in the op's order: GLSL's
+// mix(x, y, a) with a bool selector is select(a, y, x). Lowering and sema's constant evaluation both
+// call this, so the two agree.
+template <class V> void order_operands(const BuiltinOverload& b, std::vector<V>& args) {
+    if (b.op == Op::Select && args.size() == 3) std::swap(args[0], args[2]);
+}
 const BuiltinOverload& builtin(int index);
 int builtin_index(const BuiltinOverload* b);
 const std::vector<std::string>& builtin_names();

@@ -39,23 +39,20 @@ std::string format_number(double x, bool as_float_type) {
 }
 
 std::string Constant::to_string() const {
-    switch (type) {
-    case Type::Bool: return v[0] != 0 ? "true" : "false";
-    case Type::Int: return format_number(v[0], false);
-    case Type::Float: return format_number(v[0], true);
-    case Type::Vec2:
-    case Type::Vec3:
-    case Type::Vec4: {
-        std::string s(type_name(type));
-        s += "(";
-        for (int k = 0; k < width(type); ++k) {
-            if (k) s += ", ";
-            s += format_number(v[k], true);
-        }
-        return s + ")";
+    auto comp = [](Type s, double x) {
+        if (s == Type::Bool) return std::string(x != 0 ? "true" : "false");
+        return format_number(x, s == Type::Float);
+    };
+    const Type s = scalar_of(type);
+    if (s == Type::Error) return "<error>";
+    if (width(type) == 1) return comp(s, v[0]);
+    std::string out(type_name(type));
+    out += "(";
+    for (int k = 0; k < width(type); ++k) {
+        if (k) out += ", ";
+        out += comp(s, v[k]);
     }
-    default: return "<error>";
-    }
+    return out + ")";
 }
 
 } // namespace lobe

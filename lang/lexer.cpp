@@ -27,7 +27,13 @@ bool is_type_keyword(Tok t) {
     case Tok::KwVec2:
     case Tok::KwVec3:
     case Tok::KwVec4:
-    case Tok::KwColor: return true;
+    case Tok::KwColor:
+    case Tok::KwBvec2:
+    case Tok::KwBvec3:
+    case Tok::KwBvec4:
+    case Tok::KwIvec2:
+    case Tok::KwIvec3:
+    case Tok::KwIvec4: return true;
     default: return false;
     }
 }

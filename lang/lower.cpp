@@ -144,7 +144,7 @@ class Lowerer {
     void store(int var, ValueId v, Span loc = {}) { emit(Op::Store, Type::Void, {v}, var, loc); }
     ValueId load(int var, Span loc = {}) { return emit(Op::Load, fn_->vars[var].type, {}, var, loc); }
     ValueId splat_to(ValueId v, Type t, Span loc) {
-        if (fn_->type_of(v) == t || !is_vector(t)) return v;
+        if (fn_->type_of(v) == t || !is_any_vector(t) || width(fn_->type_of(v)) != 1) return v;
         return emit(Op::Splat, t, {v}, 0, loc);
     }
     // Builds `body` into region `r` of `inst` (a local Inst, so the parent region is untouched).
@@ -375,7 +375,7 @@ class Lowerer {
             ValueId cur = expr(target);
             Type t = target.type;
             ValueId rhs = value ? expr(*value)
-                                : konst(Constant::splat(t == Type::Int ? Type::Int : Type::Float, 1), loc);
+                                : konst(Constant::splat(is_int_based(t) ? Type::Int : Type::Float, 1), loc);
             rhs = splat_to(rhs, t, loc);
             v = emit(binary_op(op), t, {cur, rhs}, 0, loc);
         }
@@ -422,7 +422,8 @@ class Lowerer {
         case ExprKind::Name: return name(e);
         case ExprKind::Convert: {
             ValueId v = expr(*e.args[0]);
-            if (is_vector(e.type)) return emit(Op::Splat, e.type, {v}, 0, e.span);
+            if (width(e.type) > 1 && width(fn_->type_of(v)) == 1)
+                return emit(Op::Splat, e.type, {v}, 0, e.span);
             return emit(Op::Convert, e.type, {v}, 0, e.span);
         }
         case ExprKind::Unary: {
@@ -450,9 +451,9 @@ class Lowerer {
             const Expr& idx = *e.args[1];
             if (idx.kind == ExprKind::IntLit) {
                 int comp = static_cast<int>(idx.ival);
-                return emit(Op::Swizzle, Type::Float, {v}, make_swizzle(&comp, 1), e.span);
+                return emit(Op::Swizzle, e.type, {v}, make_swizzle(&comp, 1), e.span);
             }
-            return emit(Op::ExtractDyn, Type::Float, {v, expr(idx)}, 0, e.span);
+            return emit(Op::ExtractDyn, e.type, {v, expr(idx)}, 0, e.span);
         }
         }
         return 0;
@@ -486,10 +487,13 @@ class Lowerer {
                 if (fn_->type_of(args[0]) == e.type) return args[0];
                 return emit(Op::Convert, e.type, {args[0]}, 0, e.span);
             }
+            // every argument converted to the vector's component type, per component (ivec3(v)
+            // truncates, bvec3(v) is v != 0, vec3(b) is 0 or 1)
+            const Type comp = scalar_of(e.type);
             for (auto& a : args)
-                if (fn_->type_of(a) == Type::Int || fn_->type_of(a) == Type::Bool)
-                    a = emit(Op::Convert, Type::Float, {a}, 0, e.span);
-            if (args.size() == 1 && fn_->type_of(args[0]) == Type::Float)
+                if (const Type at = fn_->type_of(a); scalar_of(at) != comp)
+                    a = emit(Op::Convert, vector_of(comp, width(at)), {a}, 0, e.span);
+            if (args.size() == 1 && width(fn_->type_of(args[0])) == 1)
                 return emit(Op::Splat, e.type, {args[0]}, 0, e.span);
             if (args.size() == 1) {
                 if (fn_->type_of(args[0]) == e.type) return args[0];
@@ -502,6 +506,7 @@ class Lowerer {
             const BuiltinOverload& b = builtin(e.index);
             if (op_info(b.op).flags & CW)
                 for (auto& a : args) a = splat_to(a, b.ret, e.span);
+            order_operands(b, args);
             return emit(b.op, b.ret, args, 0, e.span);
         }
         assert(e.ref == RefKind::UserFunc);

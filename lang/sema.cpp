@@ -200,6 +200,14 @@ void Sema::check_material(MaterialDecl& m) {
         }
         if (material_consts_.count(p->name))
             diags_.error(p->name_span, "parameter '" + p->name + "' has the same name as a constant");
+        if (is_any_vector(p->type) && !is_float_based(p->type)) { // scenes and uniforms carry no ivec/bvec
+            Diagnostic& d = diags_.error(p->type_span, "a parameter cannot have type '" +
+                                                           std::string(type_name(p->type)) + "'");
+            Diagnostics::note(
+                d, p->type_span,
+                "parameters are bool, int, float or vecN; build the vector from those in the code");
+            continue;
+        }
         // default value: a constant expression of the parameter's type
         if (check_expr(p->default_value) != Type::Error) {
             Type got = p->default_value->type;
@@ -464,6 +472,7 @@ void Sema::check_stmt(StmtPtr& sp) {
         if (check_expr(s.value) != Type::Error && s.value->type != Type::Bool) {
             Diagnostic& d = diags_.error(s.value->span, "condition must be 'bool', found '" +
                                                             std::string(type_name(s.value->type)) + "'");
+            note_vector_condition(d, *s.value);
             if (is_numeric(s.value->type) && is_scalar(s.value->type)) {
                 std::string text(sm_.text(s.value->span));
                 ExprKind k = s.value->kind;
@@ -489,8 +498,10 @@ void Sema::check_stmt(StmtPtr& sp) {
         const int errors_before = diags_.error_count();
         if (s.init) check_stmt(s.init);
         if (s.value && check_expr(s.value) != Type::Error && s.value->type != Type::Bool)
-            diags_.error(s.value->span, "loop condition must be 'bool', found '" +
-                                            std::string(type_name(s.value->type)) + "'");
+            note_vector_condition(diags_.error(s.value->span, "loop condition must be 'bool', found '" +
+                                                                  std::string(type_name(s.value->type)) +
+                                                                  "'"),
+                                  *s.value);
         if (s.step) check_stmt(s.step);
         if (diags_.error_count() == errors_before) check_for_bounds(s); // a broken header says enough
         const VarDecl* counter = s.init && s.init->kind == StmtKind::Var && s.init->vars.size() == 1
@@ -565,17 +576,18 @@ void Sema::check_assign(Stmt& s) {
     }
     // compound: target op= value has the type of target op value, which must be the target's type
     if (s.op == Tok::PercentEq) {
-        if (lt != Type::Int || !coerce(s.value, Type::Int))
+        if (!is_int_based(lt) || !(coerce(s.value, lt) || rt == Type::Int))
             diags_.error(s.span, "'%=' needs int operands; use mod() for floats");
         return;
     }
-    if (lt == Type::Bool) {
-        diags_.error(s.span,
-                     "'" + std::string(tok_spelling(s.op)) + "' needs a numeric target, found 'bool'");
+    if (is_bool_based(lt)) {
+        diags_.error(s.span, "'" + std::string(tok_spelling(s.op)) + "' needs a numeric target, found '" +
+                                 std::string(type_name(lt)) + "'");
         return;
     }
     bool ok = coerce(s.value, lt) ||
-              (is_vector(lt) && (rt == Type::Float || rt == Type::Int) && coerce(s.value, Type::Float));
+              (is_vector(lt) && (rt == Type::Float || rt == Type::Int) && coerce(s.value, Type::Float)) ||
+              (is_int_based(lt) && rt == Type::Int); // ivecN op= int: the int is splatted
     if (!ok)
         diags_.error(s.value->span, "'" + std::string(tok_spelling(s.op)) + "' cannot combine '" +
                                         std::string(type_name(lt)) + "' with '" + std::string(type_name(rt)) +

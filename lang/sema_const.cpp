@@ -88,7 +88,7 @@ std::optional<Constant> Sema::eval_const(const Expr& e, bool report) {
         }
     case ExprKind::Convert:
         if (!eval_args()) return std::nullopt;
-        if (is_vector(e.type)) return op_on(Op::Splat);
+        if (width(e.type) > 1 && width(args[0].type) == 1) return op_on(Op::Splat);
         return op_on(Op::Convert);
     case ExprKind::Unary:
         if (!eval_args()) return std::nullopt;
@@ -116,10 +116,11 @@ std::optional<Constant> Sema::eval_const(const Expr& e, bool report) {
                 if (saved == e.type) return args[0];
                 return op_on(Op::Convert);
             }
-            // vectors: splat, truncate or concatenate (ints and bools convert to float first)
+            // vectors: splat, truncate or concatenate (the arguments convert to the component type first)
             for (auto& a : args)
-                if (a.type == Type::Int || a.type == Type::Bool)
-                    a = eval_pure_op(Op::Convert, 0, Type::Float, std::span<const Constant>(&a, 1));
+                if (scalar_of(a.type) != scalar_of(e.type))
+                    a = eval_pure_op(Op::Convert, 0, vector_of(scalar_of(e.type), width(a.type)),
+                                     std::span<const Constant>(&a, 1));
             if (args.size() == 1 && is_scalar(args[0].type)) return op_on(Op::Splat);
             if (args.size() == 1 && width(args[0].type) > width(e.type)) {
                 int comps[4] = {0, 1, 2, 3};
@@ -133,7 +134,8 @@ std::optional<Constant> Sema::eval_const(const Expr& e, bool report) {
             // scalar operands of componentwise ops are splatted, exactly as lowering does
             if (op_info(b.op).flags & CW)
                 for (auto& a : args)
-                    if (a.type == Type::Float && is_vector(b.ret)) a = Constant::splat(b.ret, a.v[0]);
+                    if (width(a.type) == 1 && is_any_vector(b.ret)) a = Constant::splat(b.ret, a.v[0]);
+            order_operands(b, args);
             return eval_pure_op(b.op, 0, b.ret, args);
         }
         return fail(e, "calls to user functions are not constant expressions");

@@ -86,12 +86,15 @@ Op binary_op(Tok t) {
 bool Sema::coerce(ExprPtr& e, Type to, bool allow_splat) {
     Type from = e->type;
     if (from == to) return true;
-    if (from == Type::Int && to == Type::Float) {
-        e = wrap_convert(std::move(e), Type::Float);
+    if (implicitly_converts(from, to)) { // int -> float, ivecN -> vecN
+        e = wrap_convert(std::move(e), to);
         return true;
     }
-    if (allow_splat && is_vector(to) && (from == Type::Float || from == Type::Int)) {
-        if (from == Type::Int) e = wrap_convert(std::move(e), Type::Float);
+    // a scalar operand of a vector operation: int or float for vecN, int for ivecN
+    const bool splat_ok = is_vector(to) ? (from == Type::Float || from == Type::Int)
+                                        : is_any_vector(to) && from == scalar_of(to);
+    if (allow_splat && splat_ok) {
+        if (from != scalar_of(to)) e = wrap_convert(std::move(e), scalar_of(to));
         e = wrap_convert(std::move(e), to);
         return true;
     }
@@ -228,7 +231,8 @@ Type Sema::check_unary(ExprPtr& ep) {
     if (t == Type::Error) return t;
     if (e.op == Tok::Bang) {
         if (t != Type::Bool) {
-            diags_.error(e.span, "'!' needs a 'bool' operand, found '" + tname(t) + "'");
+            Diagnostic& d = diags_.error(e.span, "'!' needs a 'bool' operand, found '" + tname(t) + "'");
+            if (is_bool_based(t)) Diagnostics::note(d, e.span, "use not(...) for a per-component negation");
             return Type::Error;
         }
         return Type::Bool;
@@ -253,6 +257,15 @@ Type Sema::check_binary(ExprPtr& ep) {
         if (!why.empty()) Diagnostics::note(d, e.span, why);
         return Type::Error;
     };
+    // int and ivecN operands (+ - * / %): one ivecN and an int splatted to it, or one type
+    auto int_result = [&]() {
+        if (width(a) > 1 && width(b) > 1 && a != b)
+            return mismatch("vector operands must have the same size");
+        const Type result = width(a) > 1 ? a : b;
+        coerce(e.args[0], result, true);
+        coerce(e.args[1], result, true);
+        return result;
+    };
     switch (e.op) {
     case Tok::AmpAmp:
     case Tok::PipePipe:
@@ -260,10 +273,10 @@ Type Sema::check_binary(ExprPtr& ep) {
         if (a != Type::Bool || b != Type::Bool) return mismatch("logical operators need 'bool' operands");
         return Type::Bool;
     case Tok::Percent:
-        if (a != Type::Int || b != Type::Int)
+        if (!is_int_based(a) || !is_int_based(b))
             return mismatch(
                 is_float_based(a) || is_float_based(b) ? "use mod(x, y) for floating-point remainders" : "");
-        return Type::Int;
+        return int_result();
     case Tok::Less:
     case Tok::LessEq:
     case Tok::Greater:
@@ -284,7 +297,13 @@ Type Sema::check_binary(ExprPtr& ep) {
     }
     // + - * /
     if (!is_numeric(a) || !is_numeric(b)) return mismatch("");
-    if (a == Type::Int && b == Type::Int) return Type::Int;
+    if (is_int_based(a) && is_int_based(b)) return int_result();
+    // an ivecN operand of float arithmetic converts to vecN, as GLSL's implicit conversions
+    for (auto* side : {&e.args[0], &e.args[1]})
+        if (is_int_based((*side)->type) && width((*side)->type) > 1)
+            coerce(*side, vector_of(Type::Float, width((*side)->type)));
+    a = e.args[0]->type;
+    b = e.args[1]->type;
     if (is_vector(a) && is_vector(b) && a != b) return mismatch("vector operands must have the same size");
     Type result = is_vector(a) ? a : is_vector(b) ? b : Type::Float;
     coerce(e.args[0], result, true);
@@ -299,7 +318,9 @@ Type Sema::check_ternary(ExprPtr& ep) {
     Type b = check_expr(e.args[2]);
     if (c == Type::Error || a == Type::Error || b == Type::Error) return Type::Error;
     if (c != Type::Bool) {
-        diags_.error(e.args[0]->span, "condition of '?:' must be 'bool', found '" + tname(c) + "'");
+        Diagnostic& d =
+            diags_.error(e.args[0]->span, "condition of '?:' must be 'bool', found '" + tname(c) + "'");
+        note_vector_condition(d, *e.args[0]);
         return Type::Error;
     }
     if (a == b) return a;
@@ -324,11 +345,11 @@ Type Sema::check_constructor(Expr& e, Type t) {
         return Type::Error;
     }
     if (is_scalar(t)) {
-        if (e.args.size() != 1 || (!is_scalar(e.args[0]->type) && !is_vector(e.args[0]->type))) {
+        if (e.args.size() != 1 || (!is_scalar(e.args[0]->type) && !is_any_vector(e.args[0]->type))) {
             diags_.error(e.span, "constructor '" + tn + "' takes exactly one scalar argument");
             return Type::Error;
         }
-        if (is_vector(e.args[0]->type)) {
+        if (is_any_vector(e.args[0]->type)) {
             diags_.error(e.args[0]->span, "cannot convert '" + tname(e.args[0]->type) + "' to '" + tn +
                                               "'; take a component (v.x)");
             return Type::Error;
@@ -337,7 +358,8 @@ Type Sema::check_constructor(Expr& e, Type t) {
     }
     // vectors: one scalar (splat), one vector of at least the width (truncation), or exactly width components
     if (e.args.size() == 1 && is_scalar(e.args[0]->type)) return t;
-    if (e.args.size() == 1 && is_vector(e.args[0]->type) && width(e.args[0]->type) >= width(t)) return t;
+    // (components of another scalar type convert: ivec3(v) truncates, bvec3(v) is v != 0, vec3(b) 0 or 1)
+    if (e.args.size() == 1 && is_any_vector(e.args[0]->type) && width(e.args[0]->type) >= width(t)) return t;
     int comps = 0;
     for (auto& a : e.args) {
         if (a->type == Type::Void) {
@@ -425,6 +447,9 @@ Type Sema::check_call(ExprPtr& ep) {
                               "candidate: " + signature_text(e.name, c.ret, c.args) +
                                   (c.user ? "" : " (builtin)"));
         }
+        std::vector<std::pair<Type, std::vector<Type>>> sigs;
+        for (const auto& c : cands) sigs.push_back({c.ret, c.args});
+        note_vector_overload(*d, e.span, e.name, got, sigs);
         return Type::Error;
     }
     if (best_count > 1) {
@@ -487,7 +512,7 @@ Type Sema::check_member(Expr& e) {
     }
     Type t = check_expr(e.args[0]);
     if (t == Type::Error) return t;
-    if (!is_vector(t)) {
+    if (!is_any_vector(t)) {
         diags_.error(e.name_span, "'" + tname(t) + "' has no components; swizzles apply to vectors");
         return Type::Error;
     }
@@ -526,14 +551,14 @@ Type Sema::check_member(Expr& e) {
     }
     e.ref = RefKind::Swizzle;
     e.index = make_swizzle(comps, static_cast<int>(e.name.size()));
-    return vec_type(static_cast<int>(e.name.size()));
+    return vector_of(scalar_of(t), static_cast<int>(e.name.size()));
 }
 
 Type Sema::check_index(Expr& e) {
     Type t = check_expr(e.args[0]);
     Type it = check_expr(e.args[1]);
     if (t == Type::Error || it == Type::Error) return Type::Error;
-    if (!is_vector(t)) {
+    if (!is_any_vector(t)) {
         diags_.error(e.args[0]->span, "cannot index a value of type '" + tname(t) + "'");
         return Type::Error;
     }
@@ -549,7 +574,7 @@ Type Sema::check_index(Expr& e) {
             return Type::Error;
         }
     }
-    return Type::Float;
+    return scalar_of(t);
 }
 
 } // namespace lobe

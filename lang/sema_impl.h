@@ -35,9 +35,15 @@ class Sema {
     // ---- expressions (sema_expr.cpp) ----
     Type check_expr(ExprPtr& e);
     bool coerce(ExprPtr& e, Type to, bool allow_splat = false);
-    bool implicitly_converts(Type from, Type to) const {
-        return from == to || (from == Type::Int && to == Type::Float);
+    bool implicitly_converts(Type from, Type to) const { // int -> float, ivecN -> vecN (GLSL's rule)
+        return from == to || (is_int_based(from) && to == vector_of(Type::Float, width(from)));
     }
+    // A note for a bvecN where a bool is wanted (if, ?:, loops): any() or all() (sema_vectors.cpp).
+    void note_vector_condition(Diagnostic& d, const Expr& cond);
+    // For a call with bvecN/ivecN arguments that matches no overload: the overload with the same
+    // component types at the first argument's width, when there is one (mix(vec3, vec3, bvec2)).
+    void note_vector_overload(Diagnostic& d, Span at, const std::string& name, const std::vector<Type>& got,
+                              const std::vector<std::pair<Type, std::vector<Type>>>& candidates);
 
     // ---- constants (sema_const.cpp) ----
     std::optional<Constant> eval_const(const Expr& e, bool report = true);

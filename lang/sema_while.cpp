@@ -65,8 +65,9 @@ void Sema::check_while(Stmt& s) {
     const int errors_before = diags_.error_count();
     // the condition sees the scope around the loop (a do-while's body declarations end before it)
     if (check_expr(s.value) != Type::Error && s.value->type != Type::Bool)
-        diags_.error(s.value->span,
-                     "loop condition must be 'bool', found '" + std::string(type_name(s.value->type)) + "'");
+        note_vector_condition(diags_.error(s.value->span, "loop condition must be 'bool', found '" +
+                                                              std::string(type_name(s.value->type)) + "'"),
+                              *s.value);
     auto unbounded = [&](Span at, const std::string& why) {
         Diagnostic& d =
             diags_.error(at, std::string("cannot prove this '") + what + "' loop is bounded: " + why);

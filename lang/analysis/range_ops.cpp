@@ -50,7 +50,7 @@ bool AbsVal::operator==(const AbsVal& o) const {
 AbsVal top(const Math& m, Type t) {
     AbsVal v;
     v.type = t;
-    for (int k = 0; k < v.n(); ++k) v.c[k] = type_range(m, is_float_based(t) ? Type::Float : t);
+    for (int k = 0; k < v.n(); ++k) v.c[k] = type_range(m, scalar_of(t));
     return v;
 }
 AbsVal bottom(Type t) {
@@ -294,23 +294,25 @@ AbsVal geometric(const Math& m, Op op, Type result, std::span<const AbsVal> a, b
     }
 }
 
-AbsVal convert(const Math& m, Type to, const AbsVal& a) {
-    const Type from = a.type;
-    const Itv x = a.c[0];
-    AbsVal r = bottom(to);
-    if (from == to) return a;
-    if (to == Type::Bool) { // x != 0 (NaN -> true)
-        const bool t = x.nan || (!x.empty() && !(x.lo == 0 && x.hi == 0));
-        r.c[0] = boolean(t, x.may_zero());
-    } else if (from == Type::Bool) {
-        r.c[0] = x;
-    } else if (to == Type::Int) { // truncation, NaN -> 0, saturating: non-decreasing
-        Itv c = x.empty() ? Itv::none() : Itv::of(sem::to_int(x.lo), sem::to_int(x.hi));
-        r.c[0] = x.nan ? join(c, Itv::point(0)) : c;
-    } else { // int -> float, rounded to the working type: non-decreasing
-        r.c[0] = x.empty() ? x
-                           : Itv::of(m.is_double ? x.lo : static_cast<float>(x.lo),
-                                     m.is_double ? x.hi : static_cast<float>(x.hi));
+AbsVal convert(const Math& m, Type to_type, const AbsVal& a) {
+    const Type from = scalar_of(a.type), to = scalar_of(to_type);
+    AbsVal r = bottom(to_type);
+    if (a.type == to_type) return a;
+    for (int k = 0; k < r.n(); ++k) { // per component (bvecN, ivecN, vecN of one width)
+        const Itv x = a.c[k];
+        if (to == Type::Bool) { // x != 0 (NaN -> true)
+            const bool t = x.nan || (!x.empty() && !(x.lo == 0 && x.hi == 0));
+            r.c[k] = boolean(t, x.may_zero());
+        } else if (from == Type::Bool) {
+            r.c[k] = x;
+        } else if (to == Type::Int) { // truncation, NaN -> 0, saturating: non-decreasing
+            Itv c = x.empty() ? Itv::none() : Itv::of(sem::to_int(x.lo), sem::to_int(x.hi));
+            r.c[k] = x.nan ? join(c, Itv::point(0)) : c;
+        } else { // int -> float, rounded to the working type: non-decreasing
+            r.c[k] = x.empty() ? x
+                               : Itv::of(m.is_double ? x.lo : static_cast<float>(x.lo),
+                                         m.is_double ? x.hi : static_cast<float>(x.hi));
+        }
     }
     return r;
 }
@@ -382,7 +384,7 @@ AbsVal apply_op(const Math& m, Op op, int imm, Type result, std::span<const AbsV
     const uint32_t flags = op_info(op).flags;
     AbsVal r = bottom(result);
     if (flags & CW) { // componentwise, int or float
-        const bool is_int = a[0].type == Type::Int;
+        const bool is_int = is_int_based(a[0].type);
         for (int k = 0; k < r.n(); ++k) {
             Itv args[3];
             for (size_t j = 0; j < a.size(); ++j) args[j] = a[j].c[a[j].n() > 1 ? k : 0];
@@ -396,53 +398,95 @@ AbsVal apply_op(const Math& m, Op op, int imm, Type result, std::span<const AbsV
         tighten(m, r);
         return r;
     }
+    // component k of operand j (a scalar operand for every k)
+    auto comp = [&](size_t j, int k) -> const Itv& { return a[j].c[a[j].n() > 1 ? k : 0]; };
+    auto equal_itv = [](const Itv& x, const Itv& y, bool& t, bool& f) { // may be equal (t), unequal (f)
+        t = t && !meet(Itv::of(x.lo, x.hi), Itv::of(y.lo, y.hi)).empty();
+        f = f || x.nan || y.nan || !(x.is_point() && y.is_point() && x.lo == y.lo);
+    };
     switch (op) {
-    case Op::Rem: r.c[0] = apply_scalar(m, op, true, std::array{a[0].c[0], a[1].c[0]}); return r;
+    case Op::Rem:
+        for (int k = 0; k < r.n(); ++k)
+            r.c[k] = apply_scalar(m, op, true, std::array{comp(0, k), comp(1, k)});
+        return r;
     case Op::Lt:
     case Op::Le:
     case Op::Gt:
-    case Op::Ge: r.c[0] = compare(op, a[0].c[0], a[1].c[0]); return r;
+    case Op::Ge:
+        for (int k = 0; k < r.n(); ++k) r.c[k] = compare(op, comp(0, k), comp(1, k));
+        return r;
+    case Op::EqualCw:
+    case Op::NotEqualCw:
+        for (int k = 0; k < r.n(); ++k) {
+            bool t = true, f = false;
+            equal_itv(comp(0, k), comp(1, k), t, f);
+            r.c[k] = op == Op::EqualCw ? boolean(t, f) : boolean(f, t);
+        }
+        return r;
+    case Op::Any:
+    case Op::All: {
+        bool some_t = false, some_f = false, all_t = true, all_f = true;
+        for (int k = 0; k < a[0].n(); ++k) {
+            const bool t = may_true(a[0].c[k]), f = may_false(a[0].c[k]);
+            some_t = some_t || t, some_f = some_f || f, all_t = all_t && t, all_f = all_f && f;
+        }
+        r.c[0] = op == Op::Any ? boolean(some_t, all_f) : boolean(all_t, some_f);
+        return r;
+    }
     case Op::Eq:
     case Op::Ne: {
         bool t = true, f = false;
         for (int k = 0; k < a[0].n(); ++k) {
-            const Itv &x = a[0].c[k], &y = a[1].c[k];
-            t = t && !meet(Itv::of(x.lo, x.hi), Itv::of(y.lo, y.hi)).empty();
-            f = f || x.nan || y.nan || !(x.is_point() && y.is_point() && x.lo == y.lo);
+            equal_itv(a[0].c[k], a[1].c[k], t, f);
         }
         r.c[0] = op == Op::Eq ? boolean(t, f) : boolean(f, t);
         return r;
     }
     case Op::And:
     case Op::Or:
-    case Op::Xor: {
-        const Itv &x = a[0].c[0], &y = a[1].c[0];
-        const bool xt = may_true(x), xf = may_false(x), yt = may_true(y), yf = may_false(y);
-        if (op == Op::And) r.c[0] = boolean(xt && yt, xf || yf);
-        if (op == Op::Or) r.c[0] = boolean(xt || yt, xf && yf);
-        if (op == Op::Xor) r.c[0] = boolean((xt && yf) || (xf && yt), (xt && yt) || (xf && yf));
+    case Op::Xor:
+        for (int k = 0; k < r.n(); ++k) {
+            const Itv &x = comp(0, k), &y = comp(1, k);
+            const bool xt = may_true(x), xf = may_false(x), yt = may_true(y), yf = may_false(y);
+            if (op == Op::And) r.c[k] = boolean(xt && yt, xf || yf);
+            if (op == Op::Or) r.c[k] = boolean(xt || yt, xf && yf);
+            if (op == Op::Xor) r.c[k] = boolean((xt && yf) || (xf && yt), (xt && yt) || (xf && yf));
+        }
         return r;
-    }
-    case Op::Not: r.c[0] = boolean(may_false(a[0].c[0]), may_true(a[0].c[0])); return r;
+    case Op::Not:
+        for (int k = 0; k < r.n(); ++k) r.c[k] = boolean(may_false(comp(0, k)), may_true(comp(0, k)));
+        return r;
     case Op::Select: {
+        if (a[0].n() > 1) { // a bvecN selector: per component
+            for (int k = 0; k < r.n(); ++k) {
+                const Itv c = a[0].c[k];
+                r.c[k] = !may_false(c) ? a[1].c[k] : !may_true(c) ? a[2].c[k] : join(a[1].c[k], a[2].c[k]);
+            }
+            r.len = kInf;
+            tighten(m, r);
+            return r;
+        }
         const Itv c = a[0].c[0];
         if (!may_false(c)) return a[1];
         if (!may_true(c)) return a[2];
         return join(a[1], a[2]);
     }
     case Op::Convert: return convert(m, result, a[0]);
-    case Op::Ldexp: r.c[0] = ldexp_itv(m, a[0].c[0], a[1].c[0]); return r;
-    case Op::IsNan: {
-        const Itv& x = a[0].c[0];
-        r.c[0] = boolean(x.nan, !x.empty());
+    case Op::Ldexp:
+        for (int k = 0; k < r.n(); ++k) r.c[k] = ldexp_itv(m, comp(0, k), comp(1, k));
+        r.len = kInf;
+        tighten(m, r);
         return r;
-    }
-    case Op::IsInf: {
-        const Itv& x = a[0].c[0];
-        r.c[0] = boolean(x.may_inf(), x.nan || (!x.empty() && !(x.lo == -kInf && x.hi == -kInf) &&
-                                                !(x.lo == kInf && x.hi == kInf)));
+    case Op::IsNan:
+        for (int k = 0; k < r.n(); ++k) r.c[k] = boolean(comp(0, k).nan, !comp(0, k).empty());
         return r;
-    }
+    case Op::IsInf:
+        for (int k = 0; k < r.n(); ++k) {
+            const Itv& x = comp(0, k);
+            r.c[k] = boolean(x.may_inf(), x.nan || (!x.empty() && !(x.lo == -kInf && x.hi == -kInf) &&
+                                                    !(x.lo == kInf && x.hi == kInf)));
+        }
+        return r;
     case Op::Splat:
     case Op::Construct:
     case Op::Swizzle:

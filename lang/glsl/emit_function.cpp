@@ -140,7 +140,12 @@ class Emitter {
         case Type::Bool: return "false";
         case Type::Int: return "0";
         case Type::Float: return "0.0";
-        default: return std::string(glsl_type(t)) + "(0.0)";
+        default: {
+            const Type s = scalar_of(t);
+            return std::string(glsl_type(t)) + (s == Type::Bool  ? "(false)"
+                                                : s == Type::Int ? "(0)"
+                                                                 : "(0.0)");
+        }
         }
     }
 
@@ -154,6 +159,8 @@ class Emitter {
     Expr expression(const Inst& i) {
         const OpGlsl& g = op_glsl(i.op);
         const Type t0 = i.args.empty() ? i.type : type_of(i.args[0]);
+        if (width(t0) > 1)
+            if (std::string_view f = op_glsl_vector(i.op); !f.empty()) return call(f, i.args);
         switch (g.form) {
         case OpForm::Prefix: return {std::string(g.text) + operand(i.args[0]), false};
         case OpForm::Infix:
@@ -161,15 +168,15 @@ class Emitter {
         case OpForm::Scale:
             return {operand(i.args[0]) + " * " + float_literal(static_cast<float>(g.factor)), false};
         case OpForm::Call: {
-            std::string_view name = t0 == Type::Int ? g.int_text : g.text;
-            if (env_.math == MathPolicy::Fast && t0 != Type::Int)
+            const bool ints = is_int_based(t0);
+            std::string_view name = ints ? g.int_text : g.text;
+            if (env_.math == MathPolicy::Fast && !ints)
                 if (std::string_view native = op_glsl_fast(i.op); !native.empty()) name = native;
             if (name.empty())
                 throw EmitError("op " + std::string(op_name(i.op)) + " on " + std::string(type_name(t0)));
-            env_.helpers->use(name, t0 == Type::Int ? 1 : width(t0));
-            std::string s = std::string(name) + "(";
-            for (size_t k = 0; k < i.args.size(); ++k) s += (k ? ", " : "") + arg(i.args[k]);
-            return {s + ")", true};
+            if (!helper_has_overload(name, t0)) return per_component(name, i.type, i.args);
+            env_.helpers->use(name, ints ? 1 : width(t0));
+            return call(name, i.args);
         }
         case OpForm::Special: break;
         }
@@ -194,17 +201,27 @@ class Emitter {
         }
         case Op::Load: return {vars_.at(static_cast<size_t>(i.imm)), true};
         case Op::Select:
+            if (width(t0) > 1) // a bvecN selector: GLSL's mix(x, y, a) takes y where a is true
+                return {"mix(" + arg(i.args[2]) + ", " + arg(i.args[1]) + ", " + arg(i.args[0]) + ")", true};
             return {operand(i.args[0]) + " ? " + operand(i.args[1]) + " : " + operand(i.args[2]), false};
         case Op::Convert: {
-            const Type from = t0, to = i.type;
+            const Type from = scalar_of(t0), to = scalar_of(i.type);
+            const int n = width(i.type);
             if (from == to) return expr_.at(i.args[0]);
             if (to == Type::Int && from == Type::Float) {
+                if (n > 1) return per_component("lobe_to_int", i.type, i.args);
                 env_.helpers->use("lobe_to_int");
                 return {"lobe_to_int(" + arg(i.args[0]) + ")", true};
             }
-            if (to == Type::Bool)
-                return {operand(i.args[0]) + (from == Type::Float ? " != 0.0" : " != 0"), false};
-            return {std::string(glsl_type(to)) + "(" + arg(i.args[0]) + ")", true};
+            if (to == Type::Bool) {
+                const char* zero = from == Type::Float ? "0.0" : "0";
+                if (n > 1)
+                    return {"notEqual(" + arg(i.args[0]) + ", " + std::string(glsl_type(t0)) + "(" + zero +
+                                "))",
+                            true};
+                return {operand(i.args[0]) + " != " + zero, false};
+            }
+            return {std::string(glsl_type(i.type)) + "(" + arg(i.args[0]) + ")", true};
         }
         case Op::Splat: return {std::string(glsl_type(i.type)) + "(" + arg(i.args[0]) + ")", true};
         case Op::Construct: {
@@ -234,6 +251,35 @@ class Emitter {
         }
     }
 
+    Expr call(std::string_view name, const std::vector<ValueId>& args) const {
+        std::string s = std::string(name) + "(";
+        for (size_t k = 0; k < args.size(); ++k) s += (k ? ", " : "") + arg(args[k]);
+        return {s + ")", true};
+    }
+    // T(name(a.x, b.x), name(a.y, b.y), ...): a scalar helper applied per component (scalar operands
+    // are passed whole)
+    Expr per_component(std::string_view name, Type t, const std::vector<ValueId>& args) {
+        env_.helpers->use(name, 1);
+        // a vector operand is read once per component: one that is not a name gets a temporary first
+        for (ValueId v : args)
+            if (width(type_of(v)) > 1 && !is_name(v) && !is_constant(v)) {
+                const std::string tmp = names_.unique("t" + std::to_string(++temps_));
+                line(qualifier(type_of(v)) + std::string(glsl_type(type_of(v))) + " " + tmp + " = " + arg(v) +
+                         ";",
+                     {});
+                expr_[v] = {tmp, true};
+            }
+        std::string s = std::string(glsl_type(t)) + "(";
+        for (int c = 0; c < width(t); ++c) {
+            s += (c ? ", " : "") + std::string(name) + "(";
+            for (size_t k = 0; k < args.size(); ++k)
+                s += (k ? ", " : "") +
+                     (width(type_of(args[k])) > 1 ? operand(args[k]) + "." + "xyzw"[c] : arg(args[k]));
+            s += ")";
+        }
+        return {s + ")", true};
+    }
+
     void value(const Inst& i) {
         const ValueId v = i.result;
         if (i.op == Op::InsertDyn) {
@@ -254,6 +300,11 @@ class Emitter {
         const std::string t = names_.unique("t" + std::to_string(++temps_));
         line(qualifier(i.type) + std::string(glsl_type(i.type)) + " " + t + " = " + e.text + ";", i.loc);
         expr_[v] = {t, true};
+    }
+
+    bool is_constant(ValueId v) const {
+        const Site& d = def_.at(v);
+        return d.region && d.region->insts[d.index].op == Op::Const;
     }
 
     // The value is a name or a literal: no arithmetic for `precise` to protect.

@@ -43,12 +43,16 @@ constexpr OpGlsl kOps[] = {
     {Op::Le, OpForm::Infix, "<=", "<="},
     {Op::Gt, OpForm::Infix, ">", ">"},
     {Op::Ge, OpForm::Infix, ">=", ">="},
+    {Op::EqualCw, OpForm::Infix, "==", "=="}, // vectors: equal(), notEqual() (op_glsl_vector)
+    {Op::NotEqualCw, OpForm::Infix, "!=", "!="},
     {Op::Eq, OpForm::Infix, "==", "=="}, // vectors: true when all components are equal, as in lobe
     {Op::Ne, OpForm::Infix, "!=", "!="},
     {Op::And, OpForm::Infix, "&&", ""},
     {Op::Or, OpForm::Infix, "||", ""},
     {Op::Xor, OpForm::Infix, "^^", ""},
-    {Op::Not, OpForm::Prefix, "!", ""},
+    {Op::Not, OpForm::Prefix, "!", ""}, // bvecN: not()
+    {Op::Any, OpForm::Call, "any", ""},
+    {Op::All, OpForm::Call, "all", ""},
     {Op::Select, OpForm::Special, "", ""},
     {Op::Convert, OpForm::Special, "", ""}, // float -> int through lobe_to_int
     {Op::Splat, OpForm::Special, "", ""},
@@ -59,8 +63,9 @@ constexpr OpGlsl kOps[] = {
     {Op::InsertDyn, OpForm::Special, "", ""},
     // exact built-ins: abs, floor, ceil; exp, exp2, sin, cos, tan are defined for every input (their
     // accuracy on llvmpipe is in docs/glsl.md)
-    {Op::Abs, OpForm::Call, "abs", ""},
-    {Op::Sign, OpForm::Call, "lobe_sign", ""},
+    // int abs wraps (lobe_iabs); GLSL's int sign, min and max are exact; clamp is min(max()) (lobe_iclamp)
+    {Op::Abs, OpForm::Call, "abs", "lobe_iabs"},
+    {Op::Sign, OpForm::Call, "lobe_sign", "sign"},
     {Op::Floor, OpForm::Call, "floor", ""},
     {Op::Ceil, OpForm::Call, "ceil", ""},
     {Op::Fract, OpForm::Call, "lobe_fract", ""},
@@ -81,9 +86,9 @@ constexpr OpGlsl kOps[] = {
     {Op::Degrees, OpForm::Scale, "", "", 57.295779513082320877},
     {Op::Pow, OpForm::Call, "lobe_pow", ""},
     {Op::Mod, OpForm::Call, "lobe_mod", ""},
-    {Op::Min, OpForm::Call, "lobe_min", ""},
-    {Op::Max, OpForm::Call, "lobe_max", ""},
-    {Op::Clamp, OpForm::Call, "lobe_clamp", ""},
+    {Op::Min, OpForm::Call, "lobe_min", "min"},
+    {Op::Max, OpForm::Call, "lobe_max", "max"},
+    {Op::Clamp, OpForm::Call, "lobe_clamp", "lobe_iclamp"},
     {Op::Mix, OpForm::Call, "lobe_mix", ""},
     {Op::Step, OpForm::Call, "lobe_step", ""},
     {Op::Smoothstep, OpForm::Call, "lobe_smoothstep", ""},
@@ -252,6 +257,26 @@ std::vector<HelperDef> base_helpers() {
     if (b == 0) return 0;
     uint r = uint(a < 0 ? -a : a) % uint(b < 0 ? -b : b);
     return a < 0 ? -int(r) : int(r);
+}
+)",
+         nullptr,
+         {}},
+        {"lobe_iabs",
+         Shape::Fixed,
+         1,
+         R"(int lobe_iabs(int a) {
+    // lobe: abs(INT_MIN) = INT_MIN, as negation wraps (GLSL's abs(int) leaves it open)
+    return a < 0 ? -a : a;
+}
+)",
+         nullptr,
+         {}},
+        {"lobe_iclamp",
+         Shape::Fixed,
+         3,
+         R"(int lobe_iclamp(int x, int lo, int hi) {
+    // lobe: min(max(x, lo), hi), so lo > hi gives hi (GLSL's clamp is undefined there)
+    return min(max(x, lo), hi);
 }
 )",
          nullptr,
@@ -589,6 +614,26 @@ std::string definition(const HelperDef& h, int n) {
 
 const OpGlsl& op_glsl(Op op) {
     return kOps[static_cast<int>(op)];
+}
+
+std::string_view op_glsl_vector(Op op) {
+    switch (op) { // GLSL's operators take scalars only (== and != compare whole vectors)
+    case Op::Lt: return "lessThan";
+    case Op::Le: return "lessThanEqual";
+    case Op::Gt: return "greaterThan";
+    case Op::Ge: return "greaterThanEqual";
+    case Op::EqualCw: return "equal";
+    case Op::NotEqualCw: return "notEqual";
+    case Op::Not: return "not";
+    default: return "";
+    }
+}
+
+bool helper_has_overload(std::string_view name, Type t) {
+    const int k = helper_index(name);
+    if (k < 0) return true; // a GLSL built-in: genType, genIType and genBType overloads
+    if (width(t) == 1) return true;
+    return is_float_based(t) && helper_table()[k].shape != Shape::Fixed;
 }
 
 std::string_view op_glsl_fast(Op op) {

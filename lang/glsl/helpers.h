@@ -39,6 +39,12 @@ const OpGlsl& op_glsl(Op op);
 // case (division, normalize(0), pow, log, sqrt, min/max,
 // ...): those hold in every policy.
 std::string_view op_glsl_fast(Op op);
+// The GLSL built-in that computes an op per component on vector operands where its scalar form is an
+// operator (lessThan for lt, not for not, ...); empty for the other ops.
+std::string_view op_glsl_vector(Op op);
+// Whether `name` (a helper or a GLSL built-in) has an overload for operands of type t; where not (an int
+// helper on ivecN, a scalar-only helper on vecN), the emitter applies the scalar one per component.
+bool helper_has_overload(std::string_view name, Type t);
 
 // Every helper's name, and the other fixed names the helpers declare (a struct): reserved in every shader.
 const std::vector<std::string_view>& helper_names();

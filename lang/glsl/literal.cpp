@@ -27,26 +27,22 @@ std::string int_literal(int32_t x) {
 }
 
 std::string constant_text(const Constant& c) {
-    switch (c.type) {
-    case Type::Bool: return c.v[0] != 0 ? "true" : "false";
-    case Type::Int: return int_literal(static_cast<int32_t>(c.v[0]));
-    case Type::Float: return float_literal(static_cast<float>(c.v[0]));
-    case Type::Vec2:
-    case Type::Vec3:
-    case Type::Vec4: {
-        std::string s(type_name(c.type));
-        const int n = width(c.type);
-        bool splat = true;
-        for (int k = 1; k < n; ++k)
-            splat = splat && std::bit_cast<uint32_t>(static_cast<float>(c.v[k])) ==
-                                 std::bit_cast<uint32_t>(static_cast<float>(c.v[0]));
-        s += "(";
-        for (int k = 0; k < (splat ? 1 : n); ++k)
-            s += (k ? ", " : "") + float_literal(static_cast<float>(c.v[k]));
-        return s + ")";
-    }
-    default: return "<error>";
-    }
+    // one component of scalar type `s`
+    auto comp = [](Type s, double v) {
+        if (s == Type::Bool) return std::string(v != 0 ? "true" : "false");
+        if (s == Type::Int) return int_literal(static_cast<int32_t>(v));
+        return float_literal(static_cast<float>(v));
+    };
+    const Type s = scalar_of(c.type);
+    const int n = width(c.type);
+    if (s == Type::Error || n == 0) return "<error>";
+    if (n == 1) return comp(s, c.v[0]);
+    std::string out(type_name(c.type));
+    bool splat = true;
+    for (int k = 1; k < n; ++k) splat = splat && comp(s, c.v[k]) == comp(s, c.v[0]);
+    out += "(";
+    for (int k = 0; k < (splat ? 1 : n); ++k) out += (k ? ", " : "") + comp(s, c.v[k]);
+    return out + ")";
 }
 
 } // namespace lobe::glsl

@@ -32,9 +32,15 @@ enum class Shape : uint8_t {
     Convert, // between bool, int and float (sem::to_int, to_bool, ...)
     ExtractDyn,
     InsertDyn,
-    Vec,   // geometric ops on n-component vectors: f(x, y, z, out, n)
-    Ldexp, // (float, int) -> float: f(x, e)
-    Pred,  // float -> bool: f
+    Vec,    // geometric ops on n-component vectors: f(x, y, z, out, n)
+    Ldexp,  // (G, int of G's width) -> G, per component: f(x, e)
+    Pred,   // G -> bool of G's width, per component: f
+    Reduce, // bvecN -> bool: f(components, n) (any, all)
+};
+// Componentwise float ops that also have an int form (abs sign min max clamp: GLSL's genIType) give it as
+// fi, as the Arith shapes do; the folder and the interpreter call fi on int and ivecN operands.
+template <class S> constexpr bool kHasIntForm = requires {
+    S::has_int_form;
 };
 
 template <Op> struct OpSem; // no primary definition: every op must have an entry below
@@ -94,8 +100,6 @@ template <> struct OpSem<Op::Rem> {
         static constexpr Shape shape = Shape::SHAPE;                                                         \
         template <class P, class... T> static auto f(T... a) { return FN(a...); }                            \
     };
-LOBE_CW(Abs, Cw1, sem::abs)
-LOBE_CW(Sign, Cw1, sem::sign)
 LOBE_CW(Floor, Cw1, sem::floor)
 LOBE_CW(Ceil, Cw1, sem::ceil)
 LOBE_CW(Fract, Cw1, sem::fract)
@@ -104,10 +108,7 @@ LOBE_CW(InverseSqrt, Cw1, sem::inversesqrt)
 LOBE_CW(Radians, Cw1, sem::radians)
 LOBE_CW(Degrees, Cw1, sem::degrees)
 LOBE_CW(Mod, Cw2, sem::mod)
-LOBE_CW(Min, Cw2, sem::min)
-LOBE_CW(Max, Cw2, sem::max)
 LOBE_CW(Step, Cw2, sem::step)
-LOBE_CW(Clamp, Cw3, sem::clamp)
 LOBE_CW(Mix, Cw3, sem::mix)
 LOBE_CW(Smoothstep, Cw3, sem::smoothstep)
 LOBE_CW(Sinh, Cw1, sem::sinh)
@@ -121,6 +122,20 @@ LOBE_CW(Round, Cw1, sem::round)
 LOBE_CW(RoundEven, Cw1, sem::round_even)
 LOBE_CW(Fma, Cw3, sem::fma)
 #undef LOBE_CW
+#define LOBE_CWI(OPN, SHAPE, FN, IFN)                                                                        \
+    template <> struct OpSem<Op::OPN> {                                                                      \
+        static constexpr Shape shape = Shape::SHAPE;                                                         \
+        static constexpr bool has_int_form = true;                                                           \
+        template <class P, class... T> static auto f(T... a) { return FN(a...); }                            \
+        template <class... I> static int32_t fi(I... a) { return IFN(a...); }                                \
+    };
+LOBE_CWI(Abs, Cw1, sem::abs, sem::iabs)
+LOBE_CWI(Sign, Cw1, sem::sign, sem::isign)
+LOBE_CWI(Min, Cw2, sem::min, sem::imin)
+LOBE_CWI(Max, Cw2, sem::max, sem::imax)
+LOBE_CWI(Clamp, Cw3, sem::clamp, sem::iclamp)
+#undef LOBE_CWI
+static_assert(kHasIntForm<OpSem<Op::Clamp>> && !kHasIntForm<OpSem<Op::Floor>>);
 
 // ---- elementary functions: sem::FN = post(args, Lib(pre(args))) ----
 // The folder calls the composed function; the interpreter runs pre, the library's batch call and
@@ -177,6 +192,8 @@ LOBE_CMP(Lt, <)
 LOBE_CMP(Le, <=)
 LOBE_CMP(Gt, >)
 LOBE_CMP(Ge, >=)
+LOBE_CMP(EqualCw, ==)
+LOBE_CMP(NotEqualCw, !=)
 #undef LOBE_CMP
 template <> struct OpSem<Op::Eq> {
     static constexpr Shape shape = Shape::Equal;
@@ -203,6 +220,15 @@ template <> struct OpSem<Op::Not> { // on bool: !a; on lane masks (all ones / ze
         else
             return ~a;
     }
+};
+
+template <> struct OpSem<Op::Any> {
+    static constexpr Shape shape = Shape::Reduce;
+    static bool f(const bool* a, int n) { return sem::any_of(a, n); }
+};
+template <> struct OpSem<Op::All> {
+    static constexpr Shape shape = Shape::Reduce;
+    static bool f(const bool* a, int n) { return sem::all_of(a, n); }
 };
 
 // ---- geometric ----

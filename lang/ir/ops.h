@@ -26,6 +26,7 @@ enum class TypeRule : uint8_t {
     Refract,
     Ldexp,
     Pred,
+    Reduce,
     Special
 };
 

@@ -102,6 +102,23 @@ inline int32_t imul(int32_t a, int32_t b) {
 inline int32_t ineg(int32_t a) {
     return static_cast<int32_t>(0u - static_cast<uint32_t>(a));
 }
+// The int forms of abs, sign, min, max and clamp (GLSL's genIType overloads). abs wraps as negation
+// does: abs(INT_MIN) = INT_MIN. clamp is min(max(x, lo), hi) as for floats, so lo > hi gives hi.
+inline int32_t iabs(int32_t a) {
+    return a < 0 ? ineg(a) : a;
+}
+inline int32_t isign(int32_t a) {
+    return (a > 0) - (a < 0);
+}
+inline int32_t imin(int32_t a, int32_t b) {
+    return b < a ? b : a;
+}
+inline int32_t imax(int32_t a, int32_t b) {
+    return b > a ? b : a;
+}
+inline int32_t iclamp(int32_t x, int32_t lo, int32_t hi) {
+    return imin(imax(x, lo), hi);
+}
 
 template <class T> inline int32_t to_int(T x) {
     if (!(x == x)) return 0;
@@ -285,6 +302,17 @@ template <class T> inline T int_to_float(int32_t i) {
 // v[i] and insert v[i] = x for a dynamic index: i clamped to [0, n - 1].
 inline int clamp_index(int32_t i, int n) {
     return i < 0 ? 0 : i > n - 1 ? n - 1 : i;
+}
+// any() and all() of n bools (bvecN).
+inline bool any_of(const bool* a, int n) {
+    bool r = false;
+    for (int k = 0; k < n; ++k) r = r || a[k];
+    return r;
+}
+inline bool all_of(const bool* a, int n) {
+    bool r = true;
+    for (int k = 0; k < n; ++k) r = r && a[k];
+    return r;
 }
 // Vector ==: true when every component is equal (float: IEEE ==, so -0 == 0 and NaN != NaN).
 template <class T> inline bool all_equal(const T* a, const T* b, int n) {

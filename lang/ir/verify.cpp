@@ -122,21 +122,29 @@ class Verifier {
                 bad("operands and result must share one numeric type");
             break;
         case TypeRule::SameI:
-            if (i.type != Type::Int || !all_same(Type::Int)) bad("operands and result must be int");
+            if (!is_int_based(i.type) || !all_same(i.type))
+                bad("operands and result must share one int type");
             break;
         case TypeRule::Cmp:
-            if (i.type != Type::Bool || !(arg(0) == Type::Int || arg(0) == Type::Float) || arg(1) != arg(0))
-                bad("compares two scalars of one type");
+            // bool operands only for equal / not_equal (sema never orders bools)
+            if (scalar_of(arg(0)) == Type::Error || arg(1) != arg(0) ||
+                i.type != vector_of(Type::Bool, width(arg(0))))
+                bad("compares two values of one type, giving bool of their width");
             break;
         case TypeRule::Eq:
             if (i.type != Type::Bool || arg(0) != arg(1) || arg(0) == Type::Void)
                 bad("compares two values of one type");
             break;
         case TypeRule::Logic:
-            if (i.type != Type::Bool || !all_same(Type::Bool)) bad("needs bool operands");
+            if (!is_bool_based(i.type) || !all_same(i.type)) bad("needs bool operands of the result's type");
+            break;
+        case TypeRule::Reduce:
+            if (i.type != Type::Bool || !is_bool_based(arg(0)) || width(arg(0)) < 2) bad("(bvecN) -> bool");
             break;
         case TypeRule::Select:
-            if (arg(0) != Type::Bool || arg(1) != i.type || arg(2) != i.type) bad("select(bool, T, T) -> T");
+            if (!(arg(0) == Type::Bool || arg(0) == vector_of(Type::Bool, width(i.type))) ||
+                arg(1) != i.type || arg(2) != i.type)
+                bad("select(bool or bvecN, T, T) -> T");
             break;
         case TypeRule::Dot:
             if (i.type != Type::Float || !is_float_based(arg(0)) || arg(1) != arg(0)) bad("(G, G) -> float");
@@ -153,11 +161,12 @@ class Verifier {
                 bad("(G, G, float) -> G");
             break;
         case TypeRule::Ldexp:
-            if (i.type != Type::Float || arg(0) != Type::Float || arg(1) != Type::Int)
-                bad("(float, int) -> float");
+            if (!is_float_based(i.type) || arg(0) != i.type || arg(1) != vector_of(Type::Int, width(i.type)))
+                bad("(G, int of G's width) -> G");
             break;
         case TypeRule::Pred:
-            if (i.type != Type::Bool || arg(0) != Type::Float) bad("(float) -> bool");
+            if (!is_float_based(arg(0)) || i.type != vector_of(Type::Bool, width(arg(0))))
+                bad("(G) -> bool of G's width");
             break;
         case TypeRule::Special: special(i, bad, arg); break;
         }
@@ -217,37 +226,42 @@ class Verifier {
             break;
         }
         case Op::Convert:
-            if (!is_scalar(i.type) || !is_scalar(arg(0))) bad("converts between scalars");
+            if (scalar_of(i.type) == Type::Error || scalar_of(arg(0)) == Type::Error ||
+                width(i.type) != width(arg(0)))
+                bad("converts between bool, int and float types of one width");
             break;
         case Op::Splat:
-            if (!is_vector(i.type) || arg(0) != Type::Float) bad("float -> vecN");
+            if (!is_any_vector(i.type) || arg(0) != scalar_of(i.type)) bad("scalar -> vector of it");
             break;
         case Op::Construct: {
             int n = 0;
-            for (size_t k = 0; k < i.args.size(); ++k) n += is_float_based(arg(k)) ? width(arg(k)) : 100;
-            if (!is_vector(i.type) || n != width(i.type)) bad("components must add up to the result");
+            for (size_t k = 0; k < i.args.size(); ++k)
+                n += scalar_of(arg(k)) == scalar_of(i.type) ? width(arg(k)) : 100;
+            if (!is_any_vector(i.type) || n != width(i.type)) bad("components must add up to the result");
             break;
         }
         case Op::Swizzle: {
             int n = swizzle_count(i.imm);
-            bool ok = n >= 1 && n <= 4 && is_float_based(arg(0)) && i.type == vec_type(n);
+            bool ok = n >= 1 && n <= 4 && width(arg(0)) >= 1 && i.type == vector_of(scalar_of(arg(0)), n);
             for (int k = 0; ok && k < n; ++k) ok = swizzle_comp(i.imm, k) < width(arg(0));
             if (!ok) bad("bad swizzle");
             break;
         }
         case Op::Insert: {
             int n = swizzle_count(i.imm);
-            bool ok = n >= 1 && n <= 4 && is_float_based(arg(0)) && i.type == arg(0) && arg(1) == vec_type(n);
+            bool ok = n >= 1 && n <= 4 && width(arg(0)) >= 1 && i.type == arg(0) &&
+                      arg(1) == vector_of(scalar_of(arg(0)), n);
             for (int k = 0; ok && k < n; ++k) ok = swizzle_comp(i.imm, k) < width(arg(0));
             if (!ok) bad("bad insert");
             break;
         }
         case Op::ExtractDyn:
-            if (!is_vector(arg(0)) || arg(1) != Type::Int || i.type != Type::Float)
-                bad("(vecN, int) -> float");
+            if (!is_any_vector(arg(0)) || arg(1) != Type::Int || i.type != scalar_of(arg(0)))
+                bad("(vecN, int) -> its component type");
             break;
         case Op::InsertDyn:
-            if (!is_vector(arg(0)) || arg(1) != Type::Int || arg(2) != Type::Float || i.type != arg(0))
+            if (!is_any_vector(arg(0)) || arg(1) != Type::Int || arg(2) != scalar_of(arg(0)) ||
+                i.type != arg(0))
                 bad("(vecN, int, float) -> vecN");
             break;
         case Op::If:

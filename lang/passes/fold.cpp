@@ -65,12 +65,12 @@ struct Folder {
             make_const(in, eval_pure_op(in.op, in.imm, in.type, args, math));
             return true;
         }
-        bool is_int = in.type == Type::Int;
+        const bool is_int = is_int_based(in.type);
         switch (in.op) {
         case Op::Mul:
             if (is(a[1], 1)) return to(in, a[0]), false;
             if (is(a[0], 1)) return to(in, a[1]), false;
-            if (is_int && (is(a[0], 0) || is(a[1], 0))) return make_const(in, Constant::i(0)), true;
+            if (is_int && (is(a[0], 0) || is(a[1], 0))) return make_const(in, Constant::zero(in.type)), true;
             break;
         case Op::Add:
             if (is(a[1], is_int ? 0.0 : -0.0)) return to(in, a[0]), false;
@@ -84,12 +84,15 @@ struct Folder {
             if (const auto& d = def[a[0]]; d && d->op == in.op) return to(in, d->args[0]), false;
             break;
         case Op::Select:
-            if (c(a[0])) return to(in, c(a[0])->v[0] != 0 ? a[1] : a[2]), false;
+            // a constant bool selector (a bvecN one chooses per component: the folder above, when constant)
+            if (c(a[0]) && f.type_of(a[0]) == Type::Bool)
+                return to(in, c(a[0])->v[0] != 0 ? a[1] : a[2]), false;
             if (a[1] == a[2]) return to(in, a[1]), false;
             break;
         case Op::And:
         case Op::Or:
             if (a[0] == a[1]) return to(in, a[0]), false; // x && x, x || x
+            if (in.type != Type::Bool) break;
             for (int k = 0; k < 2; ++k)
                 if (const Constant* x = c(a[k])) {
                     bool v = x->v[0] != 0;

@@ -12,7 +12,16 @@ Ty code_type(const std::string& c, Ty g) {
     if (c == "v3") return Ty::Vec3;
     if (c == "i") return Ty::Int;
     if (c == "b") return Ty::Bool;
-    return Ty::Void;
+    return Ty::Void; // J, B and vectors-only signatures ('>'): see below
+}
+
+// The generator has no ivecN or bvecN, and keeps the programs it made before they came: of the J and B
+// forms it takes ldexp's exponent and isnan/isinf's result at G = float (the forms that existed), not
+// the int overloads of abs, min, ... nor mix with a bool selector.
+Ty sig_type(const std::string& c, Ty g, bool is_result, bool has_g) {
+    if (g == Ty::Float && has_g && c == "J" && !is_result) return Ty::Int;
+    if (g == Ty::Float && has_g && c == "B" && is_result) return Ty::Bool;
+    return code_type(c, g);
 }
 
 } // namespace
@@ -49,15 +58,18 @@ const std::vector<Callable>& builtin_table() {
                         cur += sig[i];
                     }
                 }
-                const bool generic = sig.find('G') != std::string::npos;
+                const bool generic = sig.find_first_of("GJB") != std::string::npos;
                 for (Ty g : {Ty::Float, Ty::Vec2, Ty::Vec3, Ty::Vec4}) {
-                    Callable c{r.name, code_type(ret, g), {}};
+                    const bool has_g = sig.find('G') != std::string::npos;
+                    Callable c{r.name, sig_type(ret, g, true, has_g), {}};
                     std::string key = std::string(r.name) + ty_name(c.ret);
                     for (const std::string& a : args) {
-                        c.args.push_back(code_type(a, g));
+                        c.args.push_back(sig_type(a, g, false, has_g));
                         key += std::string(",") + ty_name(c.args.back());
                     }
-                    if (seen.insert(key).second) out.push_back(c);
+                    bool typed = c.ret != Ty::Void;
+                    for (Ty t : c.args) typed = typed && t != Ty::Void;
+                    if (typed && seen.insert(key).second) out.push_back(c);
                     if (!generic) break;
                 }
             }

@@ -80,6 +80,8 @@ bool is_discontinuous(Op op) {
     case Op::Ge:
     case Op::Eq:
     case Op::Ne:
+    case Op::EqualCw:
+    case Op::NotEqualCw:
     case Op::InverseSqrt: // 0 for x <= 0
     case Op::Log:         // log(smallest normal) for x <= 0
     case Op::Log2:

@@ -20,9 +20,9 @@ struct VSlot {
 
 // One component of a constant: its scalar type and exact value (the Frame converts it to lanes).
 std::pair<Type, double> const_comp(const Constant& c, int k) {
-    switch (c.type) {
-    case Type::Bool: return {Type::Bool, c.v[0] != 0 ? 1.0 : 0.0};
-    case Type::Int: return {Type::Int, c.v[0]};
+    switch (scalar_of(c.type)) {
+    case Type::Bool: return {Type::Bool, c.v[k] != 0 ? 1.0 : 0.0};
+    case Type::Int: return {Type::Int, c.v[k]};
     default: return {Type::Float, c.v[k]};
     }
 }

@@ -215,24 +215,32 @@ template <class P> class LaneEngine final : public Engine {
         auto src = [&](int k, int c) -> T* { return in.src[k][c] == kNoSlot ? nullptr : slot(in.src[k][c]); };
         auto dst = [&](int c) -> T* { return in.dst[c] == kNoSlot ? nullptr : slot(in.dst[c]); };
         auto wsrc = [&](int k, int c) { return word(in.src[k][c]); };
-        auto mask_out = [&](auto f) { // f(i) -> bool
+        auto mask_out = [&](int c, auto f) { // component c of the result: f(i) -> bool
             const int n = n_;
-            W* o = word(in.dst[0]);
+            W* o = word(in.dst[c]);
             for (int i = 0; i < n; ++i) o[i] = f(i) ? kTrue : W(0);
+        };
+        // int and ivecN operands, per component: o = fn(a, b, c) through the op's int form
+        auto int_lanes = [&](auto fn) {
+            for (int c = 0; c < w; ++c) {
+                I* o = ints(in.dst[c]);
+                const I* a = ints(in.src[0][c]);
+                const I* b = in.nargs > 1 ? ints(in.src[1][c]) : a;
+                const I* d = in.nargs > 2 ? ints(in.src[2][c]) : a;
+                const int n = n_;
+                for (int i = 0; i < n; ++i)
+                    o[i] = fn(static_cast<int32_t>(a[i]), static_cast<int32_t>(b[i]),
+                              static_cast<int32_t>(d[i]));
+            }
         };
         const int n = n_;
 
         if constexpr (shape == Shape::Arith1 || shape == Shape::Arith2 || shape == Shape::Int2) {
-            if (in.type == Type::Int) {
-                I* o = ints(in.dst[0]);
-                const I* a = ints(in.src[0][0]);
-                if constexpr (shape == Shape::Arith1) {
-                    for (int i = 0; i < n; ++i) o[i] = S::fi(static_cast<int32_t>(a[i]));
-                } else {
-                    const I* b = ints(in.src[1][0]);
-                    for (int i = 0; i < n; ++i)
-                        o[i] = S::fi(static_cast<int32_t>(a[i]), static_cast<int32_t>(b[i]));
-                }
+            if (is_int_based(in.type)) {
+                if constexpr (shape == Shape::Arith1)
+                    int_lanes([](int32_t a, int32_t, int32_t) { return S::fi(a); });
+                else
+                    int_lanes([](int32_t a, int32_t b, int32_t) { return S::fi(a, b); });
                 return;
             }
             if constexpr (shape == Shape::Arith1) {
@@ -246,6 +254,29 @@ template <class P> class LaneEngine final : public Engine {
                     T* o = dst(c);
                     const T *a = src(0, c), *b = src(1, c);
                     for (int i = 0; i < n; ++i) o[i] = S::template f<P>(a[i], b[i]);
+                }
+            }
+        } else if constexpr (kHasIntForm<S> &&
+                             (shape == Shape::Cw1 || shape == Shape::Cw2 || shape == Shape::Cw3)) {
+            if (is_int_based(in.type)) {
+                if constexpr (shape == Shape::Cw1)
+                    int_lanes([](int32_t a, int32_t, int32_t) { return S::fi(a); });
+                else if constexpr (shape == Shape::Cw2)
+                    int_lanes([](int32_t a, int32_t b, int32_t) { return S::fi(a, b); });
+                else
+                    int_lanes([](int32_t a, int32_t b, int32_t d) { return S::fi(a, b, d); });
+                return;
+            }
+            for (int c = 0; c < w; ++c) {
+                T* o = dst(c);
+                const T *a = src(0, c), *b = in.nargs > 1 ? src(1, c) : a, *d = in.nargs > 2 ? src(2, c) : a;
+                for (int i = 0; i < n; ++i) {
+                    if constexpr (shape == Shape::Cw1)
+                        o[i] = S::template f<P>(a[i]);
+                    else if constexpr (shape == Shape::Cw2)
+                        o[i] = S::template f<P>(a[i], b[i]);
+                    else
+                        o[i] = S::template f<P>(a[i], b[i], d[i]);
                 }
             }
         } else if constexpr (shape == Shape::Cw1) {
@@ -294,20 +325,33 @@ template <class P> class LaneEngine final : public Engine {
                 for (int i = 0; i < n; ++i) o[i] = S::post(a[i], b[i], o[i]);
             }
         } else if constexpr (shape == Shape::Ldexp) {
-            T* o = dst(0);
-            const T* a = src(0, 0);
-            const I* e = ints(in.src[1][0]);
-            for (int i = 0; i < n; ++i) o[i] = S::template f<P>(a[i], static_cast<int32_t>(e[i]));
+            for (int c = 0; c < w; ++c) {
+                T* o = dst(c);
+                const T* a = src(0, c);
+                const I* e = ints(in.src[1][c]);
+                for (int i = 0; i < n; ++i) o[i] = S::template f<P>(a[i], static_cast<int32_t>(e[i]));
+            }
         } else if constexpr (shape == Shape::Pred) {
-            const T* a = src(0, 0);
-            mask_out([&](int i) { return S::f(a[i]); });
+            for (int c = 0; c < aw; ++c) {
+                const T* a = src(0, c);
+                mask_out(c, [&](int i) { return S::f(a[i]); });
+            }
         } else if constexpr (shape == Shape::Cmp) {
-            if (in.arg_type == Type::Int) {
-                const I *a = ints(in.src[0][0]), *b = ints(in.src[1][0]);
-                mask_out([&](int i) { return S::f(a[i], b[i]); });
-            } else {
-                const T *a = src(0, 0), *b = src(1, 0);
-                mask_out([&](int i) { return S::f(a[i], b[i]); });
+            for (int c = 0; c < aw; ++c) {
+                if (!is_float_based(in.arg_type)) { // int, and bool (masks) for equal / notEqual
+                    const I *a = ints(in.src[0][c]), *b = ints(in.src[1][c]);
+                    mask_out(c, [&](int i) { return S::f(a[i], b[i]); });
+                } else {
+                    const T *a = src(0, c), *b = src(1, c);
+                    mask_out(c, [&](int i) { return S::f(a[i], b[i]); });
+                }
+            }
+        } else if constexpr (shape == Shape::Reduce) {
+            W* o = word(in.dst[0]);
+            for (int i = 0; i < n; ++i) {
+                bool x[4] = {};
+                for (int c = 0; c < aw; ++c) x[c] = word(in.src[0][c])[i] != 0;
+                o[i] = S::f(x, aw) ? kTrue : W(0);
             }
         } else if constexpr (shape == Shape::Equal) { // sem::all_equal, one component at a time
             W* o = word(in.dst[0]);
@@ -324,32 +368,37 @@ template <class P> class LaneEngine final : public Engine {
             if constexpr (S::negate)
                 for (int i = 0; i < n; ++i) o[i] = ~o[i];
         } else if constexpr (shape == Shape::Logic2) {
-            W* o = word(in.dst[0]);
-            const W *a = wsrc(0, 0), *b = wsrc(1, 0);
-            for (int i = 0; i < n; ++i) o[i] = S::f(a[i], b[i]);
-        } else if constexpr (shape == Shape::Logic1) {
-            W* o = word(in.dst[0]);
-            const W* a = wsrc(0, 0);
-            for (int i = 0; i < n; ++i) o[i] = S::f(a[i]);
-        } else if constexpr (shape == Shape::Select) {
-            const W* m = wsrc(0, 0);
             for (int c = 0; c < w; ++c) {
+                W* o = word(in.dst[c]);
+                const W *a = wsrc(0, c), *b = wsrc(1, c);
+                for (int i = 0; i < n; ++i) o[i] = S::f(a[i], b[i]);
+            }
+        } else if constexpr (shape == Shape::Logic1) {
+            for (int c = 0; c < w; ++c) {
+                W* o = word(in.dst[c]);
+                const W* a = wsrc(0, c);
+                for (int i = 0; i < n; ++i) o[i] = S::f(a[i]);
+            }
+        } else if constexpr (shape == Shape::Select) {
+            const bool per_comp = width(in.arg_type) > 1; // a bvecN selector
+            for (int c = 0; c < w; ++c) {
+                const W* m = wsrc(0, per_comp ? c : 0);
                 W* o = word(in.dst[c]);
                 const W *a = wsrc(1, c), *b = wsrc(2, c);
                 for (int i = 0; i < n; ++i) o[i] = (a[i] & m[i]) | (b[i] & ~m[i]);
             }
         } else if constexpr (shape == Shape::Convert) {
-            convert(in);
-        } else if constexpr (shape == Shape::ExtractDyn) {
-            T* o = dst(0);
+            for (int c = 0; c < w; ++c) convert(in, c);
+        } else if constexpr (shape == Shape::ExtractDyn) { // lane words: any component type
+            W* o = word(in.dst[0]);
             const I* idx = ints(in.src[1][0]);
-            for (int i = 0; i < n; ++i) o[i] = src(0, sem::clamp_index(static_cast<int32_t>(idx[i]), aw))[i];
+            for (int i = 0; i < n; ++i) o[i] = wsrc(0, sem::clamp_index(static_cast<int32_t>(idx[i]), aw))[i];
         } else if constexpr (shape == Shape::InsertDyn) {
             const I* idx = ints(in.src[1][0]);
-            const T* x = src(2, 0);
+            const W* x = wsrc(2, 0);
             for (int c = 0; c < w; ++c) {
-                T* o = dst(c);
-                const T* a = src(0, c);
+                W* o = word(in.dst[c]);
+                const W* a = wsrc(0, c);
                 for (int i = 0; i < n; ++i)
                     o[i] = sem::clamp_index(static_cast<int32_t>(idx[i]), w) == c ? x[i] : a[i];
             }
@@ -376,16 +425,16 @@ template <class P> class LaneEngine final : public Engine {
         // Shuffle ops are slot renames and NotPure ops control instructions: never computed here.
     }
 
-    // Between bool (mask), int and float lanes, through sem's conversion rules.
-    void convert(const SlotOp& in) {
+    // Component c between bool (mask), int and float lanes, through sem's conversion rules.
+    void convert(const SlotOp& in, int c) {
         const int n = n_;
-        const Type from = in.arg_type, to = in.type;
-        W* ow = word(in.dst[0]);
-        const W* aw = word(in.src[0][0]);
-        T* of = slot(in.dst[0]);
-        const T* af = slot(in.src[0][0]);
-        I* oi = ints(in.dst[0]);
-        const I* ai = ints(in.src[0][0]);
+        const Type from = scalar_of(in.arg_type), to = scalar_of(in.type);
+        W* ow = word(in.dst[c]);
+        const W* aw = word(in.src[0][c]);
+        T* of = slot(in.dst[c]);
+        const T* af = slot(in.src[0][c]);
+        I* oi = ints(in.dst[c]);
+        const I* ai = ints(in.src[0][c]);
         if (from == to)
             std::memcpy(ow, aw, sizeof(W) * n);
         else if (to == Type::Float && from == Type::Int)

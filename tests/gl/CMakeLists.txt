@@ -36,6 +36,7 @@ add_executable(gl_emit_tests
     emit_validate_test.cpp
     emit_hard_cases_test.cpp
     emit_builtin_sweep_test.cpp
+    emit_bool_int_vectors_test.cpp
     emit_semantics_test.cpp
     emit_unit_test.cpp
     emit_precise_test.cpp

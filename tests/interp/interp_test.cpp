@@ -307,5 +307,41 @@ TEST(Interpreter, SlotsAreReused) {
     EXPECT_LT(static_cast<size_t>(p.slot_count), values * 3);
 }
 
+// bvecN and ivecN (issue 12): interpreter = reference evaluator, and folding = execution, in the exact,
+// fast and double policies, on a material that uses every new form, with constant operands (folded at
+// -O2) beside run-time ones, and NaN in the operand that mix with a bvec selector does not choose.
+TEST(Interpreter, BoolAndIntVectorsMatchTheEvaluatorInEveryPolicy) {
+    auto c = test::compile_ok(R"(
+const ivec3 kStep = ivec3(1, -1, 2);
+bvec2 g_flip = bvec2(false, true);
+ivec3 cell_of(vec3 p, int scale) { return ivec3(floor(p * float(scale))); }
+bool none_of(bvec3 b) { return !any(b); }
+material boolvec {
+    param float k = 0.5;
+    color surface() {
+        ivec3 cell = cell_of(P, 4);
+        ivec3 q = cell / ivec3(2, 0, -1) + cell % ivec3(3, 0, -2) * kStep;
+        q += 1;
+        q[int(abs(N.x) * 3.0)] = -2147483647 - 1;
+        ivec2 m = abs(q.xy) + min(q.yz, 1) - max(q.zx, ivec2(-1)) + clamp(q.xz, -2, 2) + sign(q.yx);
+        bvec3 lt = lessThan(P, N);
+        bvec3 ge = greaterThanEqual(ivec3(m, q.z), ivec3(0));
+        bvec2 e = notEqual(q.xy, q.yx);
+        bvec3 f = equal(lessThanEqual(V, N), greaterThan(ivec3(V * 5.0), ivec3(1)));
+        bool odd = (any(lt) && !all(ge)) || any(not(e)) || g_flip.y != all(f);
+        float nan = exp(1000.0 * (N.x + 2.0)) - exp(1000.0 * (N.x + 2.0));
+        vec3 sel = mix(vec3(nan, N.y, 3.0), vec3(V.x, nan, nan), bvec3(true, false, lt.z));
+        vec3 n = vec3(ge) + vec3(q) * 0.25 + vec3(bvec3(P));
+        bvec3 bad = any(isinf(sel / n)) || isnan(sel.xy).x ? bvec3(true) : isnan(sel);
+        vec3 l = ldexp(P, ivec3(m, 1)) + ldexp(vec3(1.5), ivec3(127, -149, 3));
+        float pick = none_of(bad) ? l.x : float(q[1]) + float(ivec3(sel * 1e9).x);
+        float cst = float(clamp(ivec3(-5, 0, 9), ivec3(-1), ivec3(1, -2, 3)).z + abs(-2147483647 - 1));
+        return color(odd ? 1.0 : 0.0, float(m.x) + cst, pick) + sel + n * k + l;
+    }
+})");
+    for (const MaterialDecl* m : c->user_materials())
+        check_material(*c, *m, {MathPolicy::Exact, MathPolicy::Fast, MathPolicy::Double});
+}
+
 } // namespace
 } // namespace lobe

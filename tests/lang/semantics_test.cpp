@@ -264,5 +264,63 @@ TEST(EvalOp, VectorOpsSplatAndSwizzle) {
     EXPECT_FLOAT_EQ(static_cast<float>(len.v[0]), std::sqrt(14.0f));
 }
 
+// The int forms of abs, sign, min, max and clamp (ivecN and int): abs wraps, clamp is min(max()).
+TEST(Semantics, IntAbsSignMinMaxClamp) {
+    constexpr int32_t kMin = std::numeric_limits<int32_t>::min();
+    EXPECT_EQ(sem::iabs(kMin), kMin);
+    EXPECT_EQ(sem::iabs(-5), 5);
+    EXPECT_EQ(sem::isign(-7), -1);
+    EXPECT_EQ(sem::isign(0), 0);
+    EXPECT_EQ(sem::imin(3, -2), -2);
+    EXPECT_EQ(sem::imax(3, -2), 3);
+    EXPECT_EQ(sem::iclamp(0, 1, -2), -2); // lo > hi gives hi
+    EXPECT_EQ(sem::iclamp(9, -1, 3), 3);
+    bool t[3] = {false, true, false};
+    EXPECT_TRUE(sem::any_of(t, 3));
+    EXPECT_FALSE(sem::all_of(t, 3));
+}
+
+// bvecN and ivecN through the folder's entry point, per component, in every policy: int division's hard
+// cases, comparisons giving bvecN, a select with a bvecN selector that never reads the operand it does
+// not choose, conversions, any/all, and vector isnan and ldexp.
+TEST(EvalOp, BoolAndIntVectorsPerComponent) {
+    constexpr double kMin = -2147483648.0;
+    for (MathPolicy p : {MathPolicy::Exact, MathPolicy::Fast, MathPolicy::Double}) {
+        SCOPED_TRACE(policy_name(p));
+        const Constant div[2] = {{Type::IVec3, {kMin, 7, -7, 0}}, {Type::IVec3, {-1, 0, 2, 0}}};
+        const Constant q = eval_pure_op(Op::Div, 0, Type::IVec3, div, p);
+        EXPECT_EQ(q, (Constant{Type::IVec3, {kMin, 0, -3, 0}}));
+        const Constant r = eval_pure_op(Op::Rem, 0, Type::IVec3, div, p);
+        EXPECT_EQ(r, (Constant{Type::IVec3, {0, 0, -1, 0}}));
+        const Constant a = eval_pure_op(Op::Abs, 0, Type::IVec3, std::span(div, 1), p);
+        EXPECT_EQ(a, (Constant{Type::IVec3, {kMin, 7, 7, 0}}));
+        const Constant cmp[2] = {{Type::Vec3, {1, NAN, 3, 0}}, {Type::Vec3, {2, 2, 3, 0}}};
+        EXPECT_EQ(eval_pure_op(Op::Lt, 0, Type::BVec3, cmp, p), (Constant{Type::BVec3, {1, 0, 0, 0}}));
+        EXPECT_EQ(eval_pure_op(Op::Ge, 0, Type::BVec3, cmp, p), (Constant{Type::BVec3, {0, 0, 1, 0}}));
+        EXPECT_EQ(eval_pure_op(Op::NotEqualCw, 0, Type::BVec3, cmp, p),
+                  (Constant{Type::BVec3, {1, 1, 0, 0}}));
+        const Constant sel[3] = {
+            {Type::BVec3, {1, 0, 1, 0}}, {Type::Vec3, {NAN, 2, 3, 0}}, {Type::Vec3, {10, NAN, 30, 0}}};
+        EXPECT_EQ(eval_pure_op(Op::Select, 0, Type::Vec3, sel, p), (Constant{Type::Vec3, {NAN, NAN, 3, 0}}));
+        const Constant keep[3] = {{Type::BVec3, {0, 1, 0, 0}}, sel[1], sel[2]};
+        EXPECT_EQ(eval_pure_op(Op::Select, 0, Type::Vec3, keep, p), (Constant{Type::Vec3, {10, 2, 30, 0}}));
+        const Constant f{Type::Vec3, {-2.7, 3e10, NAN, 0}};
+        EXPECT_EQ(eval_pure_op(Op::Convert, 0, Type::IVec3, std::span(&f, 1), p),
+                  (Constant{Type::IVec3, {-2, 2147483647, 0, 0}}));
+        EXPECT_EQ(eval_pure_op(Op::Convert, 0, Type::BVec3, std::span(&f, 1), p),
+                  (Constant{Type::BVec3, {1, 1, 1, 0}}));
+        const Constant b{Type::BVec3, {0, 1, 0, 0}};
+        EXPECT_EQ(eval_pure_op(Op::Any, 0, Type::Bool, std::span(&b, 1), p).v[0], 1);
+        EXPECT_EQ(eval_pure_op(Op::All, 0, Type::Bool, std::span(&b, 1), p).v[0], 0);
+        EXPECT_EQ(eval_pure_op(Op::Not, 0, Type::BVec3, std::span(&b, 1), p),
+                  (Constant{Type::BVec3, {1, 0, 1, 0}}));
+        EXPECT_EQ(eval_pure_op(Op::IsNan, 0, Type::BVec3, std::span(&f, 1), p),
+                  (Constant{Type::BVec3, {0, 0, 1, 0}}));
+        const Constant ld[2] = {{Type::Vec2, {1.5, 3, 0, 0}}, {Type::IVec2, {130, -2, 0, 0}}};
+        EXPECT_EQ(eval_pure_op(Op::Ldexp, 0, Type::Vec2, ld, p),
+                  (Constant{Type::Vec2, {p == MathPolicy::Double ? 0x1.8p130 : INFINITY, 0.75, 0, 0}}));
+    }
+}
+
 } // namespace
 } // namespace lobe
