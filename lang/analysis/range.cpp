@@ -347,6 +347,12 @@ Itv int_op(const Math& m, Op op, std::span<const Itv> args) {
     const Itv& a = args[0];
     if (a.empty()) return Itv::none();
     if (op == Op::Neg) return a.lo == kIntMin ? Itv::of(kIntMin, kIntMax) : Itv::of(-a.hi, -a.lo);
+    if (op == Op::Abs) { // abs(INT_MIN) = INT_MIN (it wraps)
+        if (a.lo == kIntMin) return Itv::of(kIntMin, kIntMax);
+        return a.lo >= 0 ? a : a.hi <= 0 ? Itv::of(-a.hi, -a.lo) : Itv::of(0, std::max(-a.lo, a.hi));
+    }
+    if (op == Op::Sign) return Itv::of(a.lo < 0 ? -1 : a.lo > 0 ? 1 : 0, a.hi > 0 ? 1 : a.hi < 0 ? -1 : 0);
+    if (args.size() < 2) return Itv::of(kIntMin, kIntMax);
     const Itv& b = args[1];
     if (b.empty()) return Itv::none();
     switch (op) {
@@ -365,6 +371,9 @@ Itv int_op(const Math& m, Op op, std::span<const Itv> args) {
         if (a.lo == kIntMin && b.contains(-1)) r = join(r, Itv::point(m.eval_int(Op::Div, kIntMin, -1)));
         return r;
     }
+    case Op::Min: return min_max(a, b, true);
+    case Op::Max: return min_max(a, b, false);
+    case Op::Clamp: return args[2].empty() ? Itv::none() : min_max(min_max(a, b, false), args[2], true);
     case Op::Rem: { // |a % b| < |b|, with the sign of a; x % 0 = 0
         const double bm = std::max(0.0, std::max(std::fabs(b.lo), std::fabs(b.hi)) - 1);
         return Itv::of(a.lo >= 0 ? 0.0 : std::max(a.lo, -bm), a.hi <= 0 ? 0.0 : std::min(a.hi, bm));

@@ -1,7 +1,8 @@
 // bvecN and ivecN on llvmpipe (issue 12): each expression below, emitted for GLSL 4.50 and ESSL 3.00 and
 // run on llvmpipe, gives the reference evaluator's bits in every component, on random points and on
 // points with NaN, infinities, zeros and large values. Every op involved is exact (int arithmetic with
-// lobe's division and remainder, comparisons, selections, conversions, ldexp), so the allowance is 0 ulps.
+// lobe's division and remainder, comparisons, selections, conversions, ldexp), so the allowance is 0 ulps,
+// except that llvmpipe flushes denormal results to zero (docs/glsl.md).
 #include "lang/pipeline.h"
 #include "tests/gl/emit_util.h"
 #include "tests/gl/gl_test_util.h"
@@ -38,8 +39,10 @@ constexpr const char* kExpressions[] = {
     "vec3(bvec3(i))",
     "vec3(isnan(P))",
     "vec3(isinf(P * 1e38))",
-    "mix(P, vec3(b, c, a), lt)",
-    "vec3(mix(a, b, a < b), mix(b, c, lt.y), 0.0)",
+    // selectors that do not compare the two operands: Mesa turns mix(x, y, lessThan(x, y)) into fmax
+    // without `precise` (ESSL), as it does x < y ? y : x (docs/glsl.md, "Known differences")
+    "mix(P, vec3(b, c, a), greaterThan(vec3(c, a, b), vec3(0.0)))",
+    "vec3(mix(a, b, c > 0.0), mix(b, c, lt.x), mix(c, a, not(lt).y))",
     "ldexp(P, i)",
     "ldexp(P, ivec3(b * 20.0))",
     "vec3(any(lt), all(lt), any(not(lt)))",
@@ -83,7 +86,9 @@ void check(Target target) {
         for (size_t k = 0; k < ps.size(); ++k) {
             const glm::vec3 want = evaluate_at(m, ps[k]);
             for (int c = 0; c < 3; ++c)
-                if (!same_bits(want[c], got[k][c]) && wrong++ < 3)
+                if (!same_bits(want[c], got[k][c]) &&
+                    !(std::fabs(want[c]) < std::numeric_limits<float>::min() && got[k][c] == 0) && // FTZ
+                    wrong++ < 3)
                     ADD_FAILURE() << "P = (" << ps[k].x << ", " << ps[k].y << ", " << ps[k].z
                                   << ") component " << c << ": evaluator " << want[c] << ", llvmpipe "
                                   << got[k][c] << "\n"

@@ -132,17 +132,19 @@ TEST_P(TransferFunctions, IntOpsContainTheirSemantics) {
     std::mt19937 rng(7);
     const double vals[] = {INT32_MIN, INT32_MIN + 1.0, -65536, -7, -1, 0, 1, 2, 3, 46341, 65536, INT32_MAX};
     auto pick = [&] { return vals[std::uniform_int_distribution<size_t>(0, std::size(vals) - 1)(rng)]; };
-    for (Op op : {Op::Neg, Op::Add, Op::Sub, Op::Mul, Op::Div, Op::Rem}) {
-        const int arity = op == Op::Neg ? 1 : 2;
+    // and the int forms of abs, sign, min, max and clamp (int and ivecN)
+    for (Op op : {Op::Neg, Op::Add, Op::Sub, Op::Mul, Op::Div, Op::Rem, Op::Abs, Op::Sign, Op::Min, Op::Max,
+                  Op::Clamp}) {
+        const int arity = op == Op::Neg || op == Op::Abs || op == Op::Sign ? 1 : op == Op::Clamp ? 3 : 2;
         for (int trial = 0; trial < 2000; ++trial) {
-            Itv in[2];
+            Itv in[3];
             for (int k = 0; k < arity; ++k) {
                 double a = pick(), b = pick();
                 in[k] = Itv::of(std::min(a, b), std::max(a, b));
             }
             const Itv r = range::apply_scalar(m, op, true, std::span(in, arity));
             for (int p = 0; p < 6; ++p) {
-                double x[2];
+                double x[3];
                 for (int k = 0; k < arity; ++k)
                     x[k] = p == 0 ? in[k].lo
                            : p == 1
