@@ -272,9 +272,7 @@ class Emitter {
         std::string s = std::string(glsl_type(t)) + "(";
         for (int c = 0; c < width(t); ++c) {
             s += (c ? ", " : "") + std::string(name) + "(";
-            for (size_t k = 0; k < args.size(); ++k)
-                s += (k ? ", " : "") +
-                     (width(type_of(args[k])) > 1 ? operand(args[k]) + "." + "xyzw"[c] : arg(args[k]));
+            for (size_t k = 0; k < args.size(); ++k) s += (k ? ", " : "") + component(args[k], c);
             s += ")";
         }
         return {s + ")", true};
@@ -302,6 +300,15 @@ class Emitter {
         expr_[v] = {t, true};
     }
 
+    // Component c of v as an operand: v itself for a scalar, the literal for a constant, else v.x ...
+    std::string component(ValueId v, int c) const {
+        if (width(type_of(v)) == 1) return arg(v);
+        if (is_constant(v)) {
+            const Constant& k = def_.at(v).region->insts[def_.at(v).index].konst;
+            return constant_text(Constant{scalar_of(k.type), {k.v[c], 0, 0, 0}});
+        }
+        return operand(v) + "." + "xyzw"[c];
+    }
     bool is_constant(ValueId v) const {
         const Site& d = def_.at(v);
         return d.region && d.region->insts[d.index].op == Op::Const;
