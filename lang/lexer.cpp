@@ -30,7 +30,13 @@ bool is_type_keyword(Tok t) {
     case Tok::KwColor:
     case Tok::KwMat2:
     case Tok::KwMat3:
-    case Tok::KwMat4: return true;
+    case Tok::KwMat4:
+    case Tok::KwBvec2:
+    case Tok::KwBvec3:
+    case Tok::KwBvec4:
+    case Tok::KwIvec2:
+    case Tok::KwIvec3:
+    case Tok::KwIvec4: return true;
     default: return false;
     }
 }
