@@ -8,6 +8,7 @@
 
 #include "lang/constant.h"
 #include "lang/lexer.h"
+#include "lang/param_qual.h"
 #include "lang/types.h"
 
 namespace lobe {
@@ -124,7 +125,9 @@ struct FuncArg {
     Span span;
     bool is_const = false; // declared `const` (GLSL: the function may not assign it)
     Span const_span;
-    bool assigned = false; // sema: the body assigns to it (lowering gives it a variable)
+    bool assigned = false;          // sema: the body assigns to it (lowering gives it a variable)
+    ParamQual qual = ParamQual::In; // `out` / `inout`: copied back to the caller's l-value
+    Span qual_span;
 };
 
 struct MaterialDecl;

@@ -14,7 +14,7 @@ struct Table {
 
 // Expands one signature string ("G(G,f)|...") into concrete overloads.
 void expand(std::string_view name, Op op, std::string_view sigs, std::string_view doc,
-            std::vector<BuiltinOverload>& out) {
+            std::vector<BuiltinOverload>& out, bool has_out = false, Op out_op = Op::Const) {
     auto type_of = [](std::string_view t, Type g) {
         if (t == "G") return g;
         if (t == "f") return Type::Float;
@@ -31,7 +31,7 @@ void expand(std::string_view name, Op op, std::string_view sigs, std::string_vie
         for (int w = 1; w <= (generic ? 4 : 1); ++w) {
             Type g = vec_type(w);
             size_t open = sig.find('(');
-            BuiltinOverload b{name, op, type_of(sig.substr(0, open), g), {}, doc};
+            BuiltinOverload b{name, op, type_of(sig.substr(0, open), g), {}, doc, has_out, out_op};
             std::string_view args = sig.substr(open + 1, sig.size() - open - 2);
             while (!args.empty()) {
                 size_t comma = args.find(',');
@@ -51,6 +51,7 @@ const Table& table() {
     static const Table t = [] {
         Table t;
 #define BUILTIN(name, op, sigs, doc) expand(name, Op::op, sigs, doc, t.all);
+#define BUILTIN_OUT(name, op, out_op, sigs, doc) expand(name, Op::op, sigs, doc, t.all, true, Op::out_op);
 #include "lang/builtins.def"
         for (const auto& b : t.all) {
             auto& v = t.by_name[b.name];
@@ -80,9 +81,20 @@ const std::vector<std::string>& builtin_names() {
     return table().names;
 }
 
-std::string signature_text(std::string_view name, Type ret, const std::vector<Type>& args) {
+std::vector<ParamQual> builtin_quals(const BuiltinOverload& b) {
+    std::vector<ParamQual> q(b.args.size(), ParamQual::In);
+    if (b.has_out) q.back() = ParamQual::Out;
+    return q;
+}
+
+std::string signature_text(std::string_view name, Type ret, const std::vector<Type>& args,
+                           const std::vector<ParamQual>& quals) {
     std::string s = std::string(type_name(ret)) + " " + std::string(name) + "(";
-    for (size_t i = 0; i < args.size(); ++i) s += (i ? ", " : "") + std::string(type_name(args[i]));
+    for (size_t i = 0; i < args.size(); ++i) {
+        s += i ? ", " : "";
+        if (i < quals.size() && copies_out(quals[i])) s += std::string(param_qual_name(quals[i])) + " ";
+        s += std::string(type_name(args[i]));
+    }
     return s + ")";
 }
 

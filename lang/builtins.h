@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "lang/ir/ops.h"
+#include "lang/param_qual.h"
 #include "lang/types.h"
 
 namespace lobe {
@@ -15,6 +16,9 @@ struct BuiltinOverload {
     Type ret;
     std::vector<Type> args;
     std::string_view doc;
+    // modf, frexp: the last argument is an `out` parameter, given out_op of the others
+    bool has_out = false;
+    Op out_op = Op::Const;
 };
 
 // All overloads named `name` (empty if it is not a builtin).
@@ -22,6 +26,10 @@ const std::vector<const BuiltinOverload*>& builtin_overloads(std::string_view na
 const BuiltinOverload& builtin(int index);
 int builtin_index(const BuiltinOverload* b);
 const std::vector<std::string>& builtin_names();
-std::string signature_text(std::string_view name, Type ret, const std::vector<Type>& args);
+// `float f(float, out int)`: quals (empty: all `in`) spells the out and inout parameters
+std::string signature_text(std::string_view name, Type ret, const std::vector<Type>& args,
+                           const std::vector<ParamQual>& quals = {});
+// The qualifiers of an overload's parameters: its last one is `out` when it has one.
+std::vector<ParamQual> builtin_quals(const BuiltinOverload& b);
 
 } // namespace lobe

@@ -89,6 +89,7 @@ class Lowerer {
         Region init;
         cur_ = &init;
         for (size_t k = 0; k < global_decls_.size(); ++k) {
+            if (!global_decls_[k]) continue; // an out parameter's slot: stored before it is read
             const ConstDecl& g = *global_decls_[k];
             emit(Op::StoreGlobalVar, Type::Void, {konst(g.value, g.var.name_span)}, static_cast<int>(k),
                  g.var.name_span);
@@ -98,6 +99,24 @@ class Lowerer {
                     std::make_move_iterator(init.insts.end()));
         fn_ = nullptr;
         cur_ = nullptr;
+    }
+
+    // The slot through which out / inout parameter k of f passes its final value back: a global
+    // variable no entry initialises, stored by the callee just before its `ret` and loaded by the
+    // caller just after the call (no recursion: one slot per parameter suffices). The inline pass
+    // makes it a local like any global, and promote forwards the store to the load.
+    int out_slot(const FuncDecl* f, size_t k) {
+        auto [it, fresh] = out_slots_.emplace(std::pair{f, k}, static_cast<int>(global_decls_.size()));
+        if (fresh) {
+            global_decls_.push_back(nullptr);
+            mod_.global_vars.push_back({funcs_[func_index(f)].name + "." + f->args[k].name, f->args[k].type});
+        }
+        return it->second;
+    }
+    void store_out_params(Span loc) {
+        for (size_t k = 0; k < func_->args.size(); ++k)
+            if (copies_out(func_->args[k].qual))
+                emit(Op::StoreGlobalVar, Type::Void, {load(arg_vars_[k], loc)}, out_slot(func_, k), loc);
     }
 
     int func_index(const FuncDecl* f) {
@@ -167,6 +186,7 @@ class Lowerer {
     void lower_function(const FuncDecl& f, int idx) {
         Function& fn = funcs_[idx];
         fn_ = &fn;
+        func_ = &f;
         fn.ret = f.ret;
         fn.loc = f.name_span;
         fn.values.assign(1, Type::Void);
@@ -178,7 +198,7 @@ class Lowerer {
         vars_.clear();
         cur_ = &fn.body;
         for (size_t k = 0; k < f.args.size(); ++k)
-            if (f.args[k].assigned) {
+            if (f.args[k].assigned || copies_out(f.args[k].qual)) {
                 arg_vars_[k] = new_var(f.args[k].name, f.args[k].type);
                 store(arg_vars_[k], static_cast<ValueId>(k + 1));
             }
@@ -195,6 +215,7 @@ class Lowerer {
         loop_depth_ = 0;
         bool ended = stmt_list(f.body->body, 0);
         if (!ended || !simple_) {
+            store_out_params(f.body->span);
             if (ret_var_ >= 0)
                 emit(Op::Ret, Type::Void, {load(ret_var_)}, 0, f.body->span);
             else
@@ -262,6 +283,7 @@ class Lowerer {
     void ret_stmt(const Stmt& s) {
         ValueId v = s.value ? expr(*s.value) : 0;
         if (simple_ && loop_depth_ == 0 && cur_ == &fn_->body) {
+            store_out_params(s.span);
             emit(Op::Ret, Type::Void, v ? std::vector<ValueId>{v} : std::vector<ValueId>{}, 0, s.span);
             return;
         }
@@ -297,9 +319,10 @@ class Lowerer {
         case StmtKind::IncDec:
             assign(*s.target, s.op == Tok::PlusPlus ? Tok::PlusEq : Tok::MinusEq, nullptr, s.span);
             break;
-        case StmtKind::Expr: // pure, unless it calls a function that writes a global
-            if (s.value->kind == ExprKind::Call && s.value->ref == RefKind::UserFunc &&
-                s.value->func->writes_globals)
+        case StmtKind::Expr: // pure, unless it calls a function that writes a global or an argument
+            if ((s.value->kind == ExprKind::Call && s.value->ref == RefKind::UserFunc &&
+                 s.value->func->writes_globals) ||
+                call_copies_out(*s.value))
                 expr(*s.value);
             break;
         case StmtKind::If: {
@@ -366,8 +389,6 @@ class Lowerer {
 
     // target op= value (value null: ++/--)
     void assign(const Expr& target, Tok op, const Expr* value, Span loc) {
-        const Expr& base = target.kind == ExprKind::Name ? target : *target.args[0];
-        int var = var_of(base);
         ValueId v;
         if (op == Tok::Eq) {
             v = expr(*value);
@@ -379,6 +400,13 @@ class Lowerer {
             rhs = splat_to(rhs, t, loc);
             v = emit(binary_op(op), t, {cur, rhs}, 0, loc);
         }
+        store_place(target, v, loc);
+    }
+    // Stores v into an l-value: a variable, a swizzle or component of one (a dynamic index's value
+    // may be given: an out argument's is taken before the call).
+    void store_place(const Expr& target, ValueId v, Span loc, ValueId dyn_index = 0) {
+        const Expr& base = target.kind == ExprKind::Name ? target : *target.args[0];
+        int var = var_of(base);
         if (target.kind == ExprKind::Name) {
             store_to(var, v, loc);
             return;
@@ -390,7 +418,9 @@ class Lowerer {
             int comp = static_cast<int>(idx.ival);
             store_to(var, emit(Op::Insert, base.type, {whole, v}, make_swizzle(&comp, 1), loc), loc);
         } else {
-            store_to(var, emit(Op::InsertDyn, base.type, {whole, expr(idx), v}, 0, loc), loc);
+            store_to(var,
+                     emit(Op::InsertDyn, base.type, {whole, dyn_index ? dyn_index : expr(idx), v}, 0, loc),
+                     loc);
         }
     }
     void store_to(int place, ValueId v, Span loc) {
@@ -479,6 +509,7 @@ class Lowerer {
     }
 
     ValueId call(const Expr& e) {
+        if (call_copies_out(e)) return call_with_out_args(e);
         std::vector<ValueId> args;
         for (const auto& a : e.args) args.push_back(expr(*a));
         if (e.ref == RefKind::Constructor) {
@@ -508,13 +539,51 @@ class Lowerer {
         return emit(Op::Call, e.type, args, func_index(e.func), e.span);
     }
 
+    // A call that writes arguments: `in` and `inout` arguments are evaluated (an `out` one passes 0,
+    // the value an out parameter starts from), then the call, then each out / inout argument gets its
+    // parameter's final value, in parameter order (GLSL's copy-out). modf and frexp: two pure ops, the
+    // value and the out argument's (builtins.def).
+    ValueId call_with_out_args(const Expr& e) {
+        const std::vector<ParamQual> quals = call_quals(e);
+        std::vector<ValueId> args, dyn(e.args.size(), 0);
+        for (size_t k = 0; k < e.args.size(); ++k) {
+            const Expr& a = *e.args[k];
+            if (copies_out(quals[k]) && a.kind == ExprKind::Index && a.args[1]->kind != ExprKind::IntLit)
+                dyn[k] = expr(*a.args[1]); // the place is decided before the call, as in GLSL
+            if (quals[k] == ParamQual::Out)
+                args.push_back(e.ref == RefKind::Builtin ? 0 : konst(Constant::zero(a.type), a.span));
+            else
+                args.push_back(expr(a));
+        }
+        if (e.ref == RefKind::Builtin) {
+            const BuiltinOverload& b = builtin(e.index);
+            args.pop_back(); // the out argument, last
+            ValueId part = emit(b.out_op, fn_->type_of(args[0]), args, 0, e.span);
+            if (fn_->type_of(part) != b.args.back())
+                part = emit(Op::Convert, b.args.back(), {part}, 0, e.span);
+            ValueId v = emit(b.op, b.ret, args, 0, e.span);
+            store_place(*e.args.back(), part, e.args.back()->span, dyn.back());
+            return v;
+        }
+        ValueId v = emit(Op::Call, e.type, args, func_index(e.func), e.span);
+        for (size_t k = 0; k < e.args.size(); ++k)
+            if (copies_out(quals[k])) {
+                const Expr& a = *e.args[k];
+                ValueId back = emit(Op::LoadGlobalVar, a.type, {}, out_slot(e.func, k), a.span);
+                store_place(a, back, a.span, dyn[k]);
+            }
+        return v;
+    }
+
     const MaterialDecl& mat_;
     Module mod_;
     std::deque<Function> funcs_;
     std::map<const FuncDecl*, int> index_;
     std::vector<const FuncDecl*> pending_;
     std::map<const ConstDecl*, int> global_index_;
-    std::vector<const ConstDecl*> global_decls_; // Module::global_vars, in order
+    std::vector<const ConstDecl*> global_decls_; // Module::global_vars, in order (null: an out slot)
+    std::map<std::pair<const FuncDecl*, size_t>, int> out_slots_;
+    const FuncDecl* func_ = nullptr; // the function being lowered
     Function* fn_ = nullptr;
     Region* cur_ = nullptr;
     std::map<const VarDecl*, int> vars_;

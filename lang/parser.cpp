@@ -216,19 +216,35 @@ std::unique_ptr<FuncDecl> Parser::function(MaterialDecl* m) {
     if (at(Tok::KwVoid) && peek().kind == Tok::RParen) advance();
     if (!at(Tok::RParen)) {
         do {
-            // GLSL's qualifiers: `const` and `in` in either order (in is the default)
-            Span const_span;
-            bool is_const = false, is_in = false;
+            // GLSL's qualifiers: `const` and one of `in` (the default), `out`, `inout`, in either order
+            Span const_span, qual_span;
+            bool is_const = false;
+            ParamQual qual = ParamQual::In;
             while (at(Tok::KwConst) || at(Tok::KwIn) ||
                    (at(Tok::Ident) && (text(cur()) == "out" || text(cur()) == "inout"))) {
-                if (at(Tok::Ident))
-                    fail(cur().span, "'" + std::string(text(cur())) +
-                                         "' parameters are not supported; return a value instead");
-                bool& seen = at(Tok::KwConst) ? is_const : is_in;
-                if (seen) diags_.error(cur().span, "'" + std::string(text(cur())) + "' is repeated");
-                seen = true;
-                if (at(Tok::KwConst)) const_span = cur().span;
+                const std::string word(text(cur()));
+                if (at(Tok::KwConst)) {
+                    if (is_const) diags_.error(cur().span, "'const' is repeated");
+                    is_const = true;
+                    const_span = cur().span;
+                } else {
+                    const ParamQual q = word == "in"    ? ParamQual::In
+                                        : word == "out" ? ParamQual::Out
+                                                        : ParamQual::InOut;
+                    if (qual_span.valid())
+                        diags_.error(cur().span, q == qual ? "'" + word + "' is repeated"
+                                                           : "'" + word + "' cannot be combined with '" +
+                                                                 std::string(param_qual_name(qual)) + "'");
+                    qual = q;
+                    qual_span = cur().span;
+                }
                 advance();
+            }
+            if (is_const && copies_out(qual)) {
+                const std::string q(param_qual_name(qual));
+                diags_.error(const_span, "a 'const' parameter cannot be '" + q +
+                                             "': the function writes an " + q + " parameter");
+                is_const = false; // reported once: the body's writes are not errors too
             }
             if (!at_type()) {
                 if (at_unknown_type_decl()) fail_unknown_type();
@@ -237,6 +253,8 @@ std::unique_ptr<FuncDecl> Parser::function(MaterialDecl* m) {
             FuncArg a;
             a.is_const = is_const;
             a.const_span = const_span;
+            a.qual = qual;
+            a.qual_span = qual_span;
             Span ts;
             a.type = parse_type(&ts);
             if (a.type == Type::Void) fail(ts, "a function parameter cannot have type 'void'");

@@ -43,7 +43,8 @@ static std::string func_signature(const SourceManager& sm, const FuncDecl& f) {
                 --b;
             ts = {a.span.file, b, e};
         }
-        out += (k ? ", " : "") + spelled(sm, ts, a.type);
+        out += (k ? ", " : "") + std::string(copies_out(a.qual) ? param_qual_name(a.qual) : "") +
+               (copies_out(a.qual) ? " " : "") + spelled(sm, ts, a.type);
     }
     return out + ")";
 }
@@ -255,7 +256,7 @@ void Sema::check_material(MaterialDecl& m) {
     for (auto& f : m.funcs) {
         if (f->name == "brdf") {
             bool ok = f->ret == Type::Vec3 && f->args.size() == 3;
-            for (auto& a : f->args) ok = ok && a.type == Type::Vec3;
+            for (auto& a : f->args) ok = ok && a.type == Type::Vec3 && a.qual == ParamQual::In;
             if (!ok) {
                 Diagnostic& d = diags_.error(
                     f->name_span, "'brdf' must have the signature 'color brdf(vec3 L, vec3 V, vec3 N)'");
@@ -315,7 +316,8 @@ void Sema::check_sampling(MaterialDecl& m, bool surface_form) {
         for (auto& f : m.funcs) {
             if (f->name != kSampling[i].name) continue;
             bool ok = f->ret == kSampling[i].ret && f->args.size() == 3;
-            for (size_t a = 0; ok && a < 3; ++a) ok = f->args[a].type == kSampling[i].args[a];
+            for (size_t a = 0; ok && a < 3; ++a)
+                ok = f->args[a].type == kSampling[i].args[a] && f->args[a].qual == ParamQual::In;
             if (!ok) {
                 Diagnostic& d = diags_.error(f->name_span, "'" + std::string(kSampling[i].name) +
                                                                "' must have the signature '" +
@@ -455,6 +457,8 @@ void Sema::check_stmt(StmtPtr& sp) {
                 diags_.warning(s.value->span, "comparison result unused; did you mean '='?");
             else if (s.value->kind == ExprKind::Call && s.value->ref == RefKind::UserFunc)
                 call_stmts_.push_back(&s); // decided once the call graph says whether it writes globals
+            else if (call_copies_out(*s.value))
+                ; // modf / frexp writing their out argument
             else
                 diags_.warning(s.value->span,
                                "expression result unused (lobe expressions have no side effects)");

@@ -43,5 +43,9 @@ void analyze(AnalyzedProgram& prog, const SourceManager& sm, Diagnostics& diags)
 
 // Shared with lowering: the IR op of a binary / unary source operator.
 Op binary_op(Tok t);
+// Shared with lowering: a call that writes some of its arguments (out / inout parameters, modf, frexp),
+// and the qualifiers of the parameters a checked call binds (lang/sema_out_params.cpp).
+bool call_copies_out(const Expr& call);
+std::vector<ParamQual> call_quals(const Expr& call);
 
 } // namespace lobe

@@ -368,17 +368,18 @@ Type Sema::check_call(ExprPtr& ep) {
         FuncDecl* user;
         const BuiltinOverload* builtin;
         Span decl;
+        std::vector<ParamQual> quals;
     };
     std::vector<Cand> cands;
     if (const auto* user = find_user_funcs(e.name)) {
         for (FuncDecl* f : *user) {
-            Cand c{{}, f->ret, f, nullptr, f->name_span};
-            for (const auto& a : f->args) c.args.push_back(a.type);
+            Cand c{{}, f->ret, f, nullptr, f->name_span, {}};
+            for (const auto& a : f->args) c.args.push_back(a.type), c.quals.push_back(a.qual);
             cands.push_back(std::move(c));
         }
     } else {
         for (const BuiltinOverload* b : builtin_overloads(e.name))
-            cands.push_back({b->args, b->ret, nullptr, b, {}});
+            cands.push_back({b->args, b->ret, nullptr, b, {}, builtin_quals(*b)});
     }
     if (cands.empty()) {
         const std::string message = "unknown function '" + e.name + "'";
@@ -388,14 +389,16 @@ Type Sema::check_call(ExprPtr& ep) {
         if (!best.empty()) Diagnostics::note(d, e.name_span, "did you mean '" + best + "'?");
         return Type::Error;
     }
-    // cost: 0 per exact argument, 1 per int -> float conversion
+    // cost: 0 per exact argument, 1 per int -> float conversion (none for an out / inout argument)
     int best_cost = 1 << 30, best_count = 0;
     const Cand* best = nullptr;
     for (const auto& c : cands) {
         if (c.args.size() != got.size()) continue;
         int cost = 0;
         for (size_t i = 0; i < got.size() && cost < (1 << 30); ++i)
-            cost += got[i] == c.args[i] ? 0 : implicitly_converts(got[i], c.args[i]) ? 1 : (1 << 30);
+            cost += got[i] == c.args[i]                                                 ? 0
+                    : !copies_out(c.quals[i]) && implicitly_converts(got[i], c.args[i]) ? 1
+                                                                                        : (1 << 30);
         if (cost < best_cost)
             best_cost = cost, best = &c, best_count = 1;
         else if (cost == best_cost)
@@ -422,7 +425,7 @@ Type Sema::check_call(ExprPtr& ep) {
             if (arity_only && !c.user) continue;
             if (shown++ == 6) break;
             Diagnostics::note(*d, c.decl,
-                              "candidate: " + signature_text(e.name, c.ret, c.args) +
+                              "candidate: " + signature_text(e.name, c.ret, c.args, c.quals) +
                                   (c.user ? "" : " (builtin)"));
         }
         return Type::Error;
@@ -432,11 +435,13 @@ Type Sema::check_call(ExprPtr& ep) {
         for (const auto& c : cands)
             if (c.args.size() == got.size())
                 Diagnostics::note(d, c.decl,
-                                  "candidate: " + signature_text(e.name, c.ret, c.args) +
+                                  "candidate: " + signature_text(e.name, c.ret, c.args, c.quals) +
                                       (c.user ? "" : " (builtin)"));
         return Type::Error;
     }
-    for (size_t i = 0; i < e.args.size(); ++i) coerce(e.args[i], best->args[i]);
+    for (size_t i = 0; i < e.args.size(); ++i)
+        if (!copies_out(best->quals[i])) coerce(e.args[i], best->args[i]);
+    check_out_args(e, best->quals, best->user); // sema_out_params.cpp
     if (best->user) {
         e.ref = RefKind::UserFunc;
         e.func = best->user;

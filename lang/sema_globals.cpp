@@ -1,7 +1,7 @@
 // Sema for non-const globals: which functions write them (directly or through a call), the warning
 // for a call statement whose callee has no effect, and the operands lobe evaluates unconditionally
-// (`?:` branches, the right side of `&&` / `||`), where a call that writes a global would run
-// although GLSL skips it.
+// (`?:` branches, the right side of `&&` / `||`), where a call that writes a global or an out argument
+// would run although GLSL skips it.
 #include <functional>
 
 #include "lang/sema_impl.h"
@@ -12,6 +12,7 @@ namespace {
 
 const Expr* writing_call(const Expr& e) {
     if (e.kind == ExprKind::Call && e.ref == RefKind::UserFunc && e.func && e.func->writes_globals) return &e;
+    if (call_copies_out(e)) return &e;
     for (const auto& a : e.args)
         if (const Expr* r = writing_call(*a)) return r;
     return nullptr;
@@ -20,8 +21,9 @@ const Expr* writing_call(const Expr& e) {
 void check_operands(const Expr& e, Diagnostics& diags) {
     auto refuse = [&](const Expr& operand, const char* op) {
         if (const Expr* c = writing_call(operand))
-            diags.error(c->span, "'" + c->name +
-                                     "' writes a global variable, and lobe evaluates this operand of '" + op +
+            diags.error(c->span, "'" + c->name + "' writes " +
+                                     (call_copies_out(*c) ? "an out argument" : "a global variable") +
+                                     ", and lobe evaluates this operand of '" + op +
                                      "' even when GLSL would skip it: call it in an 'if' statement instead");
     };
     if (e.kind == ExprKind::Ternary) refuse(*e.args[1], "?:"), refuse(*e.args[2], "?:");

@@ -27,6 +27,9 @@ struct FuncLevel { // one level of function lookup (material, user file scope, s
     std::map<std::string, std::vector<FuncDecl*>, std::less<>> funcs;
 };
 
+// `e` holds a call that writes local `v` through an out or inout argument.
+bool writes_through_out_arg(const Expr& e, const VarDecl* v);
+
 class Sema {
   public:
     Sema(AnalyzedProgram& p, const SourceManager& sm, Diagnostics& d) : prog_(p), sm_(sm), diags_(d) {}
@@ -59,6 +62,8 @@ class Sema {
     void check_block_list(std::vector<StmtPtr>& list);
     void check_assign(Stmt& s);
     bool check_lvalue(Expr& e, const char* what);
+    // out / inout arguments are l-values (sema_out_params.cpp)
+    void check_out_args(Expr& call, const std::vector<ParamQual>& quals, const FuncDecl* user);
     void check_call_graph();
     void check_global_writes(); // sema_globals.cpp
     void check_function_count();

@@ -29,6 +29,10 @@ bool writes(const Stmt& s, const VarDecl* v) {
         const Expr& base = (t.kind == ExprKind::Member || t.kind == ExprKind::Index) ? *t.args[0] : t;
         if (names_local(base, v)) return true;
     }
+    for (const auto& d : s.vars)
+        if (d->init && writes_through_out_arg(*d->init, v)) return true;
+    for (const ExprPtr* x : {&s.value, &s.target})
+        if (*x && writes_through_out_arg(**x, v)) return true;
     for (const StmtPtr* c : {&s.then_s, &s.else_s, &s.init, &s.step, &s.loop_body})
         if (*c && writes(**c, v)) return true;
     for (const auto& b : s.body)

@@ -311,6 +311,19 @@ Itv unary(const Math& m, Op op, const Itv& a) {
     case Op::Trunc:
     case Op::Round:
     case Op::RoundEven: return with_nan(mono(m, op, a.lo, a.hi, true, false), nan);
+    case Op::Modf: // the fraction, with x's sign: in (-1, 1), +-0 at +-inf
+        if (a.empty()) return with_nan(Itv::none(), nan);
+        return with_nan(Itv::of(a.lo < 0 ? -1 : 0, a.hi > 0 ? 1 : 0), nan);
+    case Op::FrexpMant: { // |m| in [0.5, 1); 0, +-inf and NaN are their own mantissa
+        Itv r = Itv::none();
+        if (a.may_pos()) r = join(r, Itv::of(0.5, 1));
+        if (a.may_neg()) r = join(r, Itv::of(-1, -0.5));
+        if (a.lo == -kInf) r = join(r, Itv::point(-kInf));
+        if (a.hi == kInf) r = join(r, Itv::point(kInf));
+        return with_nan(a.may_zero() ? join(r, Itv::point(0)) : r, nan);
+    }
+    case Op::FrexpExp: // the exponent of the working type (denormals included), 0 for 0, inf and NaN
+        return m.is_double ? Itv::of(-1073, 1024) : Itv::of(-148, 128);
     // glibc's float sinh..atanh are within 2.2 ulp (docs/accuracy.md), not 1: widened by 3 ulps more
     case Op::Sinh:
     case Op::Asinh: return with_nan(hyperbolic(m, op, a.lo, a.hi, true), nan);

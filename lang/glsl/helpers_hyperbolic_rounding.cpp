@@ -1,10 +1,10 @@
-// The GLSL helpers of the hyperbolic functions, round, fma, ldexp, isnan and isinf: each computes what the
-// function of the same name in lang/ir/semantics.h defines. The CPU calls the C library for sinh..atanh;
-// GLSL's built-ins for them are written by Mesa as exp/log formulas that cancel near 0 (sinh(1e-5) off
-// by 0.6 %), so the helpers use a short series where the formula cancels, the formula elsewhere, and a
-// form that cannot overflow early near the top of the range. Their distance from the C library on
-// llvmpipe (exp and log are not correctly rounded there) is measured in tests/gl/emit_hard_cases_test.cpp
-// and listed in docs/glsl.md.
+// The GLSL helpers of the hyperbolic functions, round, fma, ldexp, isnan, isinf, modf and frexp: each
+// computes what the function of the same name in lang/ir/semantics.h defines. The CPU calls the C library for
+// sinh..atanh; GLSL's built-ins for them are written by Mesa as exp/log formulas that cancel near 0
+// (sinh(1e-5) off by 0.6 %), so the helpers use a short series where the formula cancels, the formula
+// elsewhere, and a form that cannot overflow early near the top of the range. Their distance from the C
+// library on llvmpipe (exp and log are not correctly rounded there) is measured in
+// tests/gl/emit_hard_cases_test.cpp and listed in docs/glsl.md.
 #include "lang/glsl/helper_def.h"
 
 namespace lobe::glsl {
@@ -176,6 +176,47 @@ std::vector<HelperDef> hyperbolic_rounding_helpers() {
          1,
          R"(bool lobe_isinf(float x) {
     return (floatBitsToUint(x) & 0x7FFFFFFFu) == 0x7F800000u;
+}
+)",
+         nullptr,
+         {}},
+        {"lobe_modf",
+         HelperShape::Componentwise,
+         1,
+         R"(float lobe_modf(float x) {
+    // lobe: modf's fraction x - trunc(x) (exact) with the sign of x, +-0 for +-inf (GLSL: undefined)
+    uint sign = floatBitsToUint(x) & 0x80000000u;
+    if ((floatBitsToUint(x) & 0x7FFFFFFFu) == 0x7F800000u) return uintBitsToFloat(sign);
+    return uintBitsToFloat((floatBitsToUint(x - trunc(x)) & 0x7FFFFFFFu) | sign);
+}
+)",
+         nullptr,
+         {}},
+        {"lobe_frexp_mant",
+         HelperShape::Componentwise,
+         1,
+         R"(float lobe_frexp_mant(float x) {
+    // lobe: x = m * 2^e, 0.5 <= |m| < 1, on the bits (frexp() needs 4.00 or ES 3.10); 0, inf and NaN
+    // are their own mantissa; a denormal is scaled by 2^24 first
+    uint b = floatBitsToUint(x);
+    uint ex = (b >> 23) & 0xFFu;
+    if (ex == 0xFFu || (b & 0x7FFFFFFFu) == 0u) return x;
+    if (ex == 0u) b = floatBitsToUint(x * 16777216.0);
+    return uintBitsToFloat((b & 0x807FFFFFu) | 0x3F000000u);
+}
+)",
+         nullptr,
+         {}},
+        {"lobe_frexp_exp",
+         HelperShape::Componentwise,
+         1,
+         R"(float lobe_frexp_exp(float x) {
+    // lobe: frexp's exponent, as a float; 0 for 0, inf and NaN
+    uint b = floatBitsToUint(x);
+    int ex = int((b >> 23) & 0xFFu);
+    if (ex == 255 || (b & 0x7FFFFFFFu) == 0u) return 0.0;
+    if (ex == 0) return float(int((floatBitsToUint(x * 16777216.0) >> 23) & 0xFFu) - 150);
+    return float(ex - 126);
 }
 )",
          nullptr,

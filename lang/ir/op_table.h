@@ -120,6 +120,9 @@ LOBE_CW(Trunc, Cw1, sem::trunc)
 LOBE_CW(Round, Cw1, sem::round)
 LOBE_CW(RoundEven, Cw1, sem::round_even)
 LOBE_CW(Fma, Cw3, sem::fma)
+LOBE_CW(Modf, Cw1, sem::modf_fract)
+LOBE_CW(FrexpMant, Cw1, sem::frexp_mant)
+LOBE_CW(FrexpExp, Cw1, sem::frexp_exp)
 #undef LOBE_CW
 
 // ---- elementary functions: sem::FN = post(args, Lib(pre(args))) ----

@@ -29,6 +29,10 @@
 //   fma(a, b, c)        a * b + c rounded twice, as written without `precise` (GLSL: either)
 //   ldexp(x, e)         x * 2^e rounded once: +-inf on overflow, 0 or a denormal on underflow
 //   isnan, isinf        the IEEE classification of the value (GLSL: may be false without NaN support)
+//   modf(x, out i)      i = trunc(x); the fraction x - i with the sign of x (-0 for -3.0); +-inf gives
+//                       i = +-inf and fraction +-0; NaN gives NaN for both
+//   frexp(x, out e)     x = m * 2^e with 0.5 <= |m| < 1, denormals included (exact: x's own exponent);
+//                       x = +-0, +-inf or NaN gives m = x and e = 0 (GLSL: undefined for inf and NaN)
 #pragma once
 #include <algorithm>
 #include <bit>
@@ -264,6 +268,24 @@ template <class T> inline bool isnan(T x) {
 }
 template <class T> inline bool isinf(T x) {
     return std::fabs(x) == std::numeric_limits<T>::infinity();
+}
+// modf's fraction (the integer part is trunc): x - trunc(x) is exact; it takes x's sign, and is +-0
+// for +-inf (where x - trunc(x) would be NaN)
+template <class T> inline T modf_fract(T x) {
+    return isinf(x) ? std::copysign(T(0), x) : std::copysign(x - std::trunc(x), x);
+}
+// frexp: the mantissa and the exponent (as a T, exact) of x = m * 2^e; 0, inf and NaN are their own
+// mantissa with exponent 0
+template <class T> inline T frexp_mant(T x) {
+    if (x == T(0) || !std::isfinite(x)) return x;
+    int e = 0;
+    return std::frexp(x, &e);
+}
+template <class T> inline T frexp_exp(T x) {
+    if (x == T(0) || !std::isfinite(x)) return T(0);
+    int e = 0;
+    std::frexp(x, &e);
+    return T(e);
 }
 
 // ---- conversions, dynamic indexing, equality ----

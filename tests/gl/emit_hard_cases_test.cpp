@@ -92,7 +92,7 @@ void cross_check(Target target) {
     std::map<std::string, Stats> all;
     for (const std::string& e : hard_case_expressions()) {
         SCOPED_TRACE(e + " on " + std::string(glsl::target_name(target)));
-        const std::string source = abc_material("hc", substitute(e, "a", "b", "c"));
+        const std::string source = hard_case_prelude() + abc_material("hc", substitute(e, "a", "b", "c"));
         std::string error;
         Module m = library_module(lower_material(source, "hc", &error), &error);
         ASSERT_TRUE(error.empty()) << error;

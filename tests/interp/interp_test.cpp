@@ -259,9 +259,10 @@ TEST(Interpreter, HardCasesMatchTheEvaluator) {
     for (const auto& e : test::hard_case_expressions()) {
         SCOPED_TRACE(e);
         Compilation comp;
-        ASSERT_TRUE(comp.load({{"t.lobe", "material t { color surface() { return vec3(" +
-                                              test::substitute(e, "P.x", "P.y", "P.z") + "); } }"}},
-                              {}));
+        ASSERT_TRUE(
+            comp.load({{"t.lobe", test::hard_case_prelude() + "material t { color surface() { return vec3(" +
+                                      test::substitute(e, "P.x", "P.y", "P.z") + "); } }"}},
+                      {}));
         Module m = test::lower_first(comp);
         ASSERT_EQ(run_passes(m, optimization_pipeline(2), true), "");
         interp::Bytecode prog = interp::compile(m);

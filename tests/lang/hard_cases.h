@@ -67,8 +67,25 @@ inline const std::vector<std::string>& hard_case_expressions() {
                                                    "fma($a, $b, $c)",
                                                    "ldexp($a, int($b) * 40)",
                                                    "float(isnan($a * $b))",
-                                                   "float(isinf($a + $b))"};
+                                                   "float(isinf($a + $b))",
+                                                   "hc_modf_fract($a)",
+                                                   "hc_modf_whole($a)",
+                                                   "hc_modf_whole3(vec3($c, $b, $a)).z",
+                                                   "hc_frexp_mant($a)",
+                                                   "hc_frexp_exp($a)"};
     return exprs;
+}
+
+// File-scope helpers the expressions may call: the builtins with an out argument (modf, frexp) need a
+// variable to write, which an expression alone cannot declare. Prepended to every test's source.
+inline const std::string& hard_case_prelude() {
+    static const std::string prelude =
+        "float hc_modf_fract(float x) { float i; return modf(x, i); }\n"
+        "float hc_modf_whole(float x) { float i; modf(x, i); return i; }\n"
+        "vec3 hc_modf_whole3(vec3 x) { vec3 i; modf(x, i); return i; }\n"
+        "float hc_frexp_mant(float x) { int e; return frexp(x, e); }\n"
+        "float hc_frexp_exp(float x) { int e; frexp(x, e); return float(e); }\n";
+    return prelude;
 }
 
 inline const std::vector<double>& hard_case_values() {

@@ -86,15 +86,16 @@ struct OpCase {
     int arity;
 };
 const OpCase kFloatOps[] = {
-    {Op::Neg, 1},   {Op::Add, 2},         {Op::Sub, 2},        {Op::Mul, 2},     {Op::Div, 2},
-    {Op::Abs, 1},   {Op::Sign, 1},        {Op::Floor, 1},      {Op::Ceil, 1},    {Op::Fract, 1},
-    {Op::Sqrt, 1},  {Op::InverseSqrt, 1}, {Op::Exp, 1},        {Op::Exp2, 1},    {Op::Log, 1},
-    {Op::Log2, 1},  {Op::Sin, 1},         {Op::Cos, 1},        {Op::Tan, 1},     {Op::Asin, 1},
-    {Op::Acos, 1},  {Op::Atan, 1},        {Op::Atan2, 2},      {Op::Radians, 1}, {Op::Degrees, 1},
-    {Op::Pow, 2},   {Op::Mod, 2},         {Op::Min, 2},        {Op::Max, 2},     {Op::Clamp, 3},
-    {Op::Mix, 3},   {Op::Step, 2},        {Op::Smoothstep, 3}, {Op::Sinh, 1},    {Op::Cosh, 1},
-    {Op::Tanh, 1},  {Op::Asinh, 1},       {Op::Acosh, 1},      {Op::Atanh, 1},   {Op::Trunc, 1},
-    {Op::Round, 1}, {Op::RoundEven, 1},   {Op::Fma, 3}};
+    {Op::Neg, 1},     {Op::Add, 2},         {Op::Sub, 2},        {Op::Mul, 2},     {Op::Div, 2},
+    {Op::Abs, 1},     {Op::Sign, 1},        {Op::Floor, 1},      {Op::Ceil, 1},    {Op::Fract, 1},
+    {Op::Sqrt, 1},    {Op::InverseSqrt, 1}, {Op::Exp, 1},        {Op::Exp2, 1},    {Op::Log, 1},
+    {Op::Log2, 1},    {Op::Sin, 1},         {Op::Cos, 1},        {Op::Tan, 1},     {Op::Asin, 1},
+    {Op::Acos, 1},    {Op::Atan, 1},        {Op::Atan2, 2},      {Op::Radians, 1}, {Op::Degrees, 1},
+    {Op::Pow, 2},     {Op::Mod, 2},         {Op::Min, 2},        {Op::Max, 2},     {Op::Clamp, 3},
+    {Op::Mix, 3},     {Op::Step, 2},        {Op::Smoothstep, 3}, {Op::Sinh, 1},    {Op::Cosh, 1},
+    {Op::Tanh, 1},    {Op::Asinh, 1},       {Op::Acosh, 1},      {Op::Atanh, 1},   {Op::Trunc, 1},
+    {Op::Round, 1},   {Op::RoundEven, 1},   {Op::Fma, 3},        {Op::Modf, 1},    {Op::FrexpMant, 1},
+    {Op::FrexpExp, 1}};
 
 class TransferFunctions : public ::testing::TestWithParam<MathPolicy> {};
 

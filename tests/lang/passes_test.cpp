@@ -151,10 +151,12 @@ TEST(Passes, FoldingAgreesWithRunTimeEvaluation) {
         for (size_t i = 0; i < values.size(); ++i)
             for (size_t j = 0; j < values.size(); j += 2) {
                 double a = values[i], b = values[j], cv = values[(i + j + 1) % values.size()];
-                std::string folded_src = "material k { color surface() { return vec3(" +
+                std::string folded_src = test::hard_case_prelude() +
+                                         "material k { color surface() { return vec3(" +
                                          subst(e, lit(a), lit(b), lit(cv)) + "); } }";
-                std::string runtime_src =
-                    "material r { color surface() { return vec3(" + subst(e, "P.x", "P.y", "P.z") + "); } }";
+                std::string runtime_src = test::hard_case_prelude() +
+                                          "material r { color surface() { return vec3(" +
+                                          subst(e, "P.x", "P.y", "P.z") + "); } }";
                 SCOPED_TRACE(folded_src);
                 Compilation ck, cr;
                 ASSERT_TRUE(ck.load({{"k.lobe", folded_src}}, {})) << ck.diagnostics().render_to_string();

@@ -228,6 +228,36 @@ TYPED_TEST(Semantics, RoundingFmaLdexpAndClassification) {
     EXPECT_FALSE(sem::isinf<T>(std::numeric_limits<T>::max()));
 }
 
+// modf and frexp (lang/ir/semantics.h): the hard cases lobe defines where GLSL leaves them undefined.
+TYPED_TEST(Semantics, ModfFrexpHardCases) {
+    using T = TypeParam;
+    const T inf = std::numeric_limits<T>::infinity(), nan = std::numeric_limits<T>::quiet_NaN();
+    EXPECT_EQ(sem::modf_fract<T>(T(2.75)), T(0.75));
+    EXPECT_EQ(sem::modf_fract<T>(T(-2.75)), T(-0.75));
+    EXPECT_EQ(sem::trunc<T>(T(-2.75)), T(-2));
+    EXPECT_TRUE(std::signbit(sem::modf_fract<T>(T(-3)))); // the fraction has x's sign: -0
+    EXPECT_FALSE(std::signbit(sem::modf_fract<T>(T(3))));
+    EXPECT_EQ(sem::modf_fract<T>(inf), T(0)); // x - trunc(x) would be NaN
+    EXPECT_TRUE(std::signbit(sem::modf_fract<T>(-inf)));
+    EXPECT_TRUE(std::isnan(sem::modf_fract<T>(nan)));
+    const T tiny = T(std::numeric_limits<float>::denorm_min());
+    EXPECT_EQ(sem::modf_fract<T>(tiny), tiny);
+    EXPECT_EQ(sem::frexp_mant<T>(T(24)), T(0.75));
+    EXPECT_EQ(sem::frexp_exp<T>(T(24)), T(5));
+    EXPECT_EQ(sem::frexp_mant<T>(T(-0.5)), T(-0.5));
+    EXPECT_EQ(sem::frexp_exp<T>(T(-0.5)), T(0));
+    EXPECT_EQ(sem::frexp_mant<T>(tiny), T(0.5)); // 2^-149 = 0.5 * 2^-148: denormals included
+    EXPECT_EQ(sem::frexp_exp<T>(tiny), T(-148));
+    EXPECT_EQ(sem::frexp_exp<T>(T(std::numeric_limits<float>::max())), T(128));
+    for (T x : {T(0), T(-0.0), inf, -inf}) {
+        EXPECT_EQ(sem::frexp_mant<T>(x), x);
+        EXPECT_EQ(std::signbit(sem::frexp_mant<T>(x)), std::signbit(x));
+        EXPECT_EQ(sem::frexp_exp<T>(x), T(0));
+    }
+    EXPECT_TRUE(std::isnan(sem::frexp_mant<T>(nan)));
+    EXPECT_EQ(sem::frexp_exp<T>(nan), T(0));
+}
+
 // ldexp's int operand and isnan's bool result through the folder's entry point, in every policy.
 TEST(EvalOp, LdexpAndClassification) {
     for (MathPolicy p : {MathPolicy::Exact, MathPolicy::Fast, MathPolicy::Double}) {

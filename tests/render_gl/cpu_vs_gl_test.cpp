@@ -219,6 +219,21 @@ TEST(CpuVsGl, HardCasesAtRunTime) {
     expect_same_picture(s, "hard cases", {});
 }
 
+// out / inout parameters, modf and frexp in a material, specialized and generic (docs/language.md).
+TEST(CpuVsGl, OutParameters) {
+    std::string json = R"({ "image": { "width": 96, "height": 96, "samples": 4 },
+  "camera": { "type": "orthographic", "eye": [0, 0, 5], "target": [0, 0, 0], "height": 2.4 },
+  "lights": [ { "type": "directional", "direction": [-0.4, -0.3, -1], "intensity": 3 },
+              { "type": "point", "position": [0.8, 0.6, 1.8], "intensity": 2 } ],
+  "materials": { "o": { "shader": "tests/render_gl/out_params.lobe" } },
+  "objects": [ { "mesh": "sphere", "segments": 64, "rings": 32, "material": "o" } ] })";
+    Scene s = parse_scene(json, LOBE_SOURCE_DIR, "out_params.json");
+    expect_same_picture(s, "out params", {});
+    RenderOptions generic;
+    generic.specialize = false;
+    expect_same_picture(s, "out params generic", generic);
+}
+
 // Specialization puts the bound parameter beside a literal; without `precise` Mesa regroups the
 // constants into an infinity (measured: 148 of 256 pixels Inf). Both back ends keep lobe's order.
 TEST(CpuVsGl, ConstantsAreNotRegroupedIntoAnOverflow) {
