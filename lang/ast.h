@@ -60,6 +60,12 @@ struct Expr {
     bool bval = false;  // BoolLit
     std::vector<std::unique_ptr<Expr>> args;
     int depth = 1; // height of the tree below and including this node (parser limit, docs/limits.md)
+    // Fixed-size arrays (lang/sema_array.cpp): `T[N](...)` is a Call with array_ctor set and N in
+    // array_size (null for `T[](...)`); sema sets array_len on every array-valued expression (its
+    // `type` is then the element type).
+    bool array_ctor = false;
+    std::unique_ptr<Expr> array_size;
+    int array_len = 0;
 
     // ---- sema results ----
     Type type = Type::Error;
@@ -76,6 +82,8 @@ using ExprPtr = std::unique_ptr<Expr>;
 struct Stmt;
 using StmtPtr = std::unique_ptr<Stmt>;
 
+inline constexpr long long kSizeFromInit = -1; // `float w[] = ...`: the initializer's length
+
 struct VarDecl {
     Type type = Type::Error;
     Span type_span;
@@ -84,6 +92,8 @@ struct VarDecl {
     ExprPtr init; // may be null: locals start at zero
     bool is_const = false;
     bool is_loop_counter = false; // set by sema for a bounded for-loop's counter
+    ExprPtr array_size; // `T name[N]` / `T[N] name`: N (lang/sema_array.cpp); `T name[]`: kSizeFromInit
+    int array_len = 0;  // sema: N, for an array
 };
 
 enum class StmtKind {

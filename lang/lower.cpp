@@ -310,6 +310,10 @@ class Lowerer {
         case StmtKind::Block: stmt_list(s.body, 0); break;
         case StmtKind::Var:
             for (const auto& v : s.vars) {
+                if (v->array_len) {
+                    array_var(*v);
+                    continue;
+                }
                 int var = new_var(v->name, v->type);
                 vars_[v.get()] = var;
                 store(var, v->init ? expr(*v->init) : konst(Constant::zero(v->type)), v->name_span);
@@ -389,6 +393,10 @@ class Lowerer {
 
     // target op= value (value null: ++/--)
     void assign(const Expr& target, Tok op, const Expr* value, Span loc) {
+        if (target.array_len) { // a whole array (sema: `=` only)
+            store_array(target, array_values(*value), loc);
+            return;
+        }
         ValueId v;
         if (op == Tok::Eq) {
             v = expr(*value);
@@ -406,6 +414,10 @@ class Lowerer {
     // may be given: an out argument's is taken before the call).
     void store_place(const Expr& target, ValueId v, Span loc, ValueId dyn_index = 0) {
         const Expr& base = target.kind == ExprKind::Name ? target : *target.args[0];
+        if (base.array_len) {
+            store_element(target, v, loc, dyn_index);
+            return;
+        }
         int var = var_of(base);
         if (target.kind == ExprKind::Name) {
             store_to(var, v, loc);
@@ -474,8 +486,10 @@ class Lowerer {
         case ExprKind::Call: return call(e);
         case ExprKind::Member:
             if (e.ref == RefKind::LightField) return emit(Op::LightField, e.type, {}, e.index, e.span);
+            if (e.name == "length()") return konst(Constant::i(e.index), e.span);
             return emit(Op::Swizzle, e.type, {expr(*e.args[0])}, e.index, e.span);
         case ExprKind::Index: {
+            if (e.args[0]->array_len) return load_element(e);
             ValueId v = expr(*e.args[0]);
             const Expr& idx = *e.args[1];
             if (idx.kind == ExprKind::IntLit) {
@@ -573,6 +587,71 @@ class Lowerer {
                 store_place(a, back, a.span, dyn[k]);
             }
         return v;
+    }
+
+    // ---- fixed-size arrays: one variable per element, vars_ naming the first ----
+    void array_var(const VarDecl& v) {
+        const int base = new_var(v.name + "[0]", v.type);
+        for (int k = 1; k < v.array_len; ++k) new_var(v.name + "[" + std::to_string(k) + "]", v.type);
+        vars_[&v] = base;
+        std::vector<ValueId> init;
+        if (v.init) init = array_values(*v.init);
+        for (int k = 0; k < v.array_len; ++k)
+            store(base + k, v.init ? init[k] : konst(Constant::zero(v.type)), v.name_span);
+    }
+    // The elements of an array value: a local array or a constructor (sema allows no other).
+    std::vector<ValueId> array_values(const Expr& e) {
+        std::vector<ValueId> out;
+        if (e.kind == ExprKind::Call) {
+            for (const auto& a : e.args) out.push_back(expr(*a));
+            return out;
+        }
+        const int base = vars_.at(e.local);
+        for (int k = 0; k < e.array_len; ++k) out.push_back(load(base + k, e.span));
+        return out;
+    }
+    void store_array(const Expr& target, const std::vector<ValueId>& v, Span loc) {
+        const int base = vars_.at(target.local);
+        for (size_t k = 0; k < v.size(); ++k) store(base + static_cast<int>(k), v[k], loc);
+    }
+    // a[i]: a constant index reads its element; a dynamic one, clamped to [0, n-1], picks the element
+    // of the largest k <= i through a chain of selects (i < 1 gives a[0], i > n-1 gives a[n-1]).
+    ValueId load_element(const Expr& e) {
+        const Expr& a = *e.args[0];
+        const Expr& idx = *e.args[1];
+        if (idx.kind == ExprKind::IntLit && a.kind == ExprKind::Name)
+            return load(vars_.at(a.local) + static_cast<int>(idx.ival), e.span);
+        std::vector<ValueId> elems = array_values(a);
+        if (idx.kind == ExprKind::IntLit) return elems[static_cast<size_t>(idx.ival)];
+        ValueId i = expr(idx), r = elems[0];
+        for (size_t k = 1; k < elems.size(); ++k) {
+            ValueId reach =
+                emit(Op::Ge, Type::Bool, {i, konst(Constant::i(static_cast<long long>(k)))}, 0, e.span);
+            r = emit(Op::Select, e.type, {reach, elems[k], r}, 0, e.span);
+        }
+        return r;
+    }
+    // a[i] = v: a constant index stores its element; a dynamic one (clamped as above) stores every
+    // element, v where k is the clamped index and the element's own value elsewhere.
+    void store_element(const Expr& target, ValueId v, Span loc, ValueId dyn_index) {
+        const Expr& a = *target.args[0];
+        const Expr& idx = *target.args[1];
+        const int base = vars_.at(a.local);
+        if (idx.kind == ExprKind::IntLit) {
+            store(base + static_cast<int>(idx.ival), v, loc);
+            return;
+        }
+        ValueId i = dyn_index ? dyn_index : expr(idx);
+        const int n = a.array_len;
+        for (int k = 0; k < n; ++k) {
+            if (n == 1) {
+                store(base, v, loc);
+                break;
+            }
+            const Op cmp = k == 0 ? Op::Le : k == n - 1 ? Op::Ge : Op::Eq;
+            ValueId here = emit(cmp, Type::Bool, {i, konst(Constant::i(k))}, 0, loc);
+            store(base + k, emit(Op::Select, a.type, {here, v, load(base + k, loc)}, 0, loc), loc);
+        }
     }
 
     const MaterialDecl& mat_;

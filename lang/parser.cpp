@@ -29,6 +29,11 @@ bool Parser::at_interface_qualifier() const {
            !(at(Tok::KwIn) && peek().kind == Tok::LBracket);
 }
 
+void Parser::fail_file_scope_array() {
+    fail(cur().span, "arrays at file or material scope are not supported yet: declare the array (a const one "
+                     "too) inside the function that uses it");
+}
+
 void Parser::fail_interface_qualifier() {
     const std::string q(text(cur()));
     if (q == "uniform")
@@ -45,6 +50,9 @@ void Parser::top_level() {
         material();
     } else if (at(Tok::KwConst)) {
         unit_.consts.push_back(const_decl());
+    } else if (at_type() && (peek().kind == Tok::LBracket ||
+                             (peek().kind == Tok::Ident && peek(2).kind == Tok::LBracket))) {
+        fail_file_scope_array();
     } else if (at_global_var()) {
         global_vars(unit_.consts);
     } else if (at_type()) {
@@ -77,6 +85,8 @@ void Parser::material() {
                 mp->params.push_back(param());
             else if (at(Tok::KwConst))
                 mp->consts.push_back(const_decl());
+            else if (at_type() && peek().kind == Tok::Ident && peek(2).kind == Tok::LBracket)
+                fail_file_scope_array();
             else if (at_global_var())
                 global_vars(mp->consts);
             else if (at_type())
@@ -177,6 +187,7 @@ std::unique_ptr<ConstDecl> Parser::const_decl() {
     const Token& name = expect_ident("a constant name");
     c->var.name = std::string(text(name));
     c->var.name_span = name.span;
+    if (at(Tok::LBracket)) fail_file_scope_array();
     if (!at(Tok::Eq)) fail(after_prev(), "constant '" + c->var.name + "' needs an initializer");
     advance();
     c->var.init = expression();
@@ -261,6 +272,9 @@ std::unique_ptr<FuncDecl> Parser::function(MaterialDecl* m) {
             const Token& an = expect_ident("a parameter name");
             a.name = std::string(text(an));
             a.span = an.span;
+            if (at(Tok::LBracket))
+                fail(cur().span, "array parameters are not supported yet: pass the elements, or declare the "
+                                 "array in the function");
             f->args.push_back(std::move(a));
         } while (accept(Tok::Comma));
     }
@@ -371,6 +385,7 @@ StmtPtr Parser::var_decl() {
         t = parse_type(&ts);
     }
     if (t == Type::Void) fail(ts, "a variable cannot have type 'void'");
+    ExprPtr type_size = at(Tok::LBracket) ? array_size() : nullptr; // `float[4] w`
     auto st = make(StmtKind::Var, begin);
     do {
         auto v = std::make_unique<VarDecl>();
@@ -380,13 +395,8 @@ StmtPtr Parser::var_decl() {
         const Token& n = expect_ident("a variable name");
         v->name = std::string(text(n));
         v->name_span = n.span;
-        if (at(Tok::LBracket)) {
-            // report, skip the brackets, and keep the name declared (with an error type)
-            diags_.error(cur().span, "arrays are not supported in lobe");
-            while (!at(Tok::RBracket) && !at(Tok::Semi) && !at(Tok::Eof)) advance();
-            accept(Tok::RBracket);
-            v->type = Type::Error;
-        }
+        if (at(Tok::LBracket) || type_size)
+            v->array_size = at(Tok::LBracket) ? array_size() : clone_size(*type_size);
         if (accept(Tok::Eq)) {
             try {
                 v->init = expression();

@@ -100,6 +100,11 @@ ExprPtr Parser::postfix(ExprPtr e) {
             auto m = make_expr(ExprKind::Member, Span::join(e->span, f.span));
             m->name = std::string(text(f));
             m->name_span = f.span;
+            if (m->name == "length" && at(Tok::LParen) && peek().kind == Tok::RParen) { // `w.length()`
+                advance();
+                m->name = "length()";
+                m->span = Span::join(m->span, advance().span);
+            }
             m->args.push_back(std::move(e));
             finish(*m);
             e = std::move(m);
@@ -191,6 +196,11 @@ ExprPtr Parser::primary() {
 ExprPtr Parser::name_or_call() {
     const Token& t = advance();
     std::string name(text(t));
+    ExprPtr size;
+    const bool array_ctor = is_type_keyword(t.kind) && at(Tok::LBracket); // `float[4](...)`
+    if (array_ctor) size = array_size(true);
+    if (array_ctor && !at(Tok::LParen))
+        fail(cur().span, "expected '(' after the array type '" + name + "[]'");
     if (!at(Tok::LParen)) {
         if (is_type_keyword(t.kind))
             fail(t.span, "type name '" + name + "' used as a value; did you mean '" + name + "(...)'?");
@@ -203,6 +213,8 @@ ExprPtr Parser::name_or_call() {
     auto e = make_expr(ExprKind::Call, t.span);
     e->name = std::move(name);
     e->name_span = t.span;
+    e->array_ctor = array_ctor;
+    e->array_size = std::move(size);
     if (!at(Tok::RParen)) {
         do e->args.push_back(expression());
         while (accept(Tok::Comma));
@@ -213,6 +225,37 @@ ExprPtr Parser::name_or_call() {
     e->span = Span::join(t.span, close);
     finish(*e);
     return e;
+}
+
+// `[N]` of an array declaration or constructor. Returns N's expression (sema checks it is a
+// constant); `[]` gives null for a constructor (it counts its arguments) and, in a declaration, the
+// int literal -1 (the size is the initializer's: kSizeFromInit).
+ExprPtr Parser::array_size(bool ctor) {
+    const Span open = expect(Tok::LBracket, "to open the array size").span;
+    ExprPtr n;
+    if (!at(Tok::RBracket)) n = expression();
+    Span close = expect(Tok::RBracket, "to close the array size").span;
+    if (!n && ctor) return nullptr;
+    if (!n) {
+        n = make_expr(ExprKind::IntLit, Span::join(open, close));
+        n->ival = kSizeFromInit;
+    }
+    n->span = Span::join(open, close);
+    return n;
+}
+
+// `float[4] a, b;`: each declarator gets its own copy of the size (a literal or a name).
+ExprPtr Parser::clone_size(const Expr& n) {
+    auto c = std::make_unique<Expr>();
+    c->kind = n.kind == ExprKind::IntLit || n.kind == ExprKind::Name ? n.kind : ExprKind::IntLit;
+    c->span = n.span;
+    c->name = n.name;
+    c->name_span = n.name_span;
+    c->ival = n.kind == ExprKind::IntLit ? n.ival : 0;
+    if (n.kind != ExprKind::IntLit && n.kind != ExprKind::Name)
+        diags_.error(n.span,
+                     "write the size of each array of this declaration as a literal or a constant's name");
+    return c;
 }
 
 } // namespace lobe::parser_detail

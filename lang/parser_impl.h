@@ -171,6 +171,10 @@ class Parser {
         }
     }
 
+    // ---- arrays (parser_expr.cpp) ----
+    ExprPtr array_size(bool ctor = false);
+    ExprPtr clone_size(const Expr& n);
+
     // ---- types ----
     bool at_type() const { return is_type_keyword(cur().kind); }
     Type parse_type(Span* span) {
@@ -190,6 +194,7 @@ class Parser {
     // `uniform`, `in`, `out`, `varying`, `attribute` (GLSL's interface qualifiers): an error that says
     // what a material uses instead
     [[noreturn]] void fail_interface_qualifier();
+    [[noreturn]] void fail_file_scope_array();
     bool at_interface_qualifier() const;
     void material();
     std::unique_ptr<ParamDecl> param();

@@ -410,8 +410,10 @@ void Sema::check_stmt(StmtPtr& sp) {
     case StmtKind::Var:
         for (auto& v : s.vars) {
             // an unknown type (already reported) declares the name without checking the initializer's type
-            if (v->init && check_expr(v->init) != Type::Error && v->type != Type::Error &&
-                !coerce(v->init, v->type)) {
+            if (v->array_size) {
+                check_array_var(*v); // sema_array.cpp
+            } else if (v->init && check_expr(v->init) != Type::Error && v->type != Type::Error &&
+                       !coerce(v->init, v->type)) {
                 const std::string want = spelled(sm_, v->type_span, v->type);
                 Diagnostic& d = diags_.error(v->init->span, "cannot initialize '" + want + " " + v->name +
                                                                 "' with a value of type '" +
@@ -421,7 +423,8 @@ void Sema::check_stmt(StmtPtr& sp) {
                                       "write " + want + "(" + std::string(sm_.text(v->init->span)) +
                                           ") to give every component that value");
             }
-            if (v->is_const && v->init && v->init->type != Type::Error && !eval_const(*v->init, false))
+            if (v->is_const && !v->array_size && v->init && v->init->type != Type::Error &&
+                !eval_const(*v->init, false))
                 diags_.error(v->init->span,
                              "the initializer of const '" + v->name + "' is not a constant expression");
             auto& scope = scopes_.back();
@@ -556,7 +559,8 @@ void Sema::check_stmt(StmtPtr& sp) {
 }
 
 void Sema::check_assign(Stmt& s) {
-    Type lt = check_expr(s.target);
+    Type lt = check_array_value(s.target);
+    if (lt != Type::Error && s.target->array_len) return check_array_assign(s); // sema_array.cpp
     Type rt = check_expr(s.value);
     if (lt == Type::Error || rt == Type::Error) return;
     if (!check_lvalue(*s.target, "assign to")) return;
@@ -599,7 +603,7 @@ bool Sema::check_lvalue(Expr& e, const char* what) {
                 return false;
             }
     }
-    if (base->kind != ExprKind::Name) {
+    if (base->kind != ExprKind::Name || (e.kind == ExprKind::Member && e.name == "length()")) {
         diags_.error(e.span, std::string("cannot ") + what + " this expression");
         return false;
     }

@@ -29,6 +29,9 @@ inline constexpr long long kMaxWorkPerPoint = 1LL << 24;
 // fragment shader for essl300 may count on 224 uniform vectors only, 115 of which the lighting
 // uniforms take (lang/glsl/interface.cpp), plus the view's.
 inline constexpr int kMaxParams = 96;
+// The most elements of an array: lowering gives each its own variable, and a dynamic index reads
+// through a select per element (docs/limits.md).
+inline constexpr int kMaxArrayLength = 256;
 // The most functions in the user's files together (the stdlib's not counted).
 inline constexpr int kMaxFunctions = 4096;
 

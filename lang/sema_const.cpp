@@ -65,6 +65,7 @@ std::optional<Constant> Sema::eval_const(const Expr& e, bool report) {
         return true;
     };
     auto op_on = [&](Op op, int imm = 0) { return eval_pure_op(op, imm, e.type, args); };
+    if (e.array_len) return fail(e, "an array is not a constant value; index it");
     switch (e.kind) {
     case ExprKind::IntLit: return Constant::i(e.ival);
     case ExprKind::FloatLit: return round_to(Constant::f(e.fval), MathPolicy::Exact);
@@ -101,10 +102,20 @@ std::optional<Constant> Sema::eval_const(const Expr& e, bool report) {
         if (!eval_args()) return std::nullopt;
         return op_on(Op::Select);
     case ExprKind::Member:
+        if (e.name == "length()") return Constant::i(e.index); // an array's or vector's, known to sema
         if (e.ref != RefKind::Swizzle) return fail(e, "light fields are not constants");
         if (!eval_args()) return std::nullopt;
         return op_on(Op::Swizzle, e.index);
     case ExprKind::Index: {
+        if (e.args[0]->array_len) { // an element of a const array (sema_array.cpp): clamped as at run time
+            const Expr* init = array_constant_init(*e.args[0]);
+            if (!init)
+                return fail(e, "'" + std::string(sm_.text(e.args[0]->span)) + "' is not a constant array");
+            auto i = eval_const(*e.args[1], report);
+            if (!i) return std::nullopt;
+            const long long k = std::clamp(static_cast<long long>(i->v[0]), 0LL, e.args[0]->array_len - 1LL);
+            return eval_const(*init->args[static_cast<size_t>(k)], report);
+        }
         if (!eval_args()) return std::nullopt;
         return op_on(Op::ExtractDyn);
     }

@@ -101,6 +101,8 @@ bool Sema::coerce(ExprPtr& e, Type to, bool allow_splat) {
 Type Sema::check_expr(ExprPtr& ep) {
     Expr& e = *ep;
     Type t = Type::Error;
+    const bool allow_array = allow_array_;
+    allow_array_ = false;
     switch (e.kind) {
     case ExprKind::IntLit: t = Type::Int; break;
     case ExprKind::FloatLit: t = Type::Float; break;
@@ -115,6 +117,8 @@ Type Sema::check_expr(ExprPtr& ep) {
     case ExprKind::Convert: t = e.type; break;
     }
     ep->type = t;
+    if (e.kind == ExprKind::Name && e.ref == RefKind::Local) ep->array_len = e.local->array_len;
+    if (!allow_array && refuse_array_value(*ep)) return ep->type = Type::Error; // sema_array.cpp
     return t;
 }
 
@@ -356,6 +360,7 @@ Type Sema::check_constructor(Expr& e, Type t) {
 
 Type Sema::check_call(ExprPtr& ep) {
     Expr& e = *ep;
+    if (e.array_ctor) return check_array_ctor(e); // sema_array.cpp
     if (auto t = parse_type_name(e.name)) return check_constructor(e, *t);
     for (auto& a : e.args)
         if (check_expr(a) == Type::Error) return Type::Error;
@@ -490,7 +495,16 @@ Type Sema::check_member(Expr& e) {
                               "loop over the lights with 'for light in lights { ... light.L ... }'");
         return Type::Error;
     }
-    Type t = check_expr(e.args[0]);
+    Type t = check_array_value(e.args[0]);
+    if (t != Type::Error && e.name == "length()") { // `a.length()`, `v.length()`: a constant int
+        if (!e.args[0]->array_len && !is_vector(t)) {
+            diags_.error(e.name_span, "'.length()' applies to arrays and vectors, not '" + tname(t) + "'");
+            return Type::Error;
+        }
+        e.index = e.args[0]->array_len ? e.args[0]->array_len : width(t);
+        return Type::Int;
+    }
+    if (t != Type::Error && refuse_array_value(*e.args[0])) return Type::Error;
     if (t == Type::Error) return t;
     if (!is_vector(t)) {
         diags_.error(e.name_span, "'" + tname(t) + "' has no components; swizzles apply to vectors");
@@ -535,9 +549,10 @@ Type Sema::check_member(Expr& e) {
 }
 
 Type Sema::check_index(Expr& e) {
-    Type t = check_expr(e.args[0]);
+    Type t = check_array_value(e.args[0]);
     Type it = check_expr(e.args[1]);
     if (t == Type::Error || it == Type::Error) return Type::Error;
+    if (e.args[0]->array_len) return check_array_index(e);
     if (!is_vector(t)) {
         diags_.error(e.args[0]->span, "cannot index a value of type '" + tname(t) + "'");
         return Type::Error;

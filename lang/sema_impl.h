@@ -62,6 +62,16 @@ class Sema {
     void check_block_list(std::vector<StmtPtr>& list);
     void check_assign(Stmt& s);
     bool check_lvalue(Expr& e, const char* what);
+    // fixed-size arrays (sema_array.cpp)
+    int array_length(ExprPtr& size);
+    Type check_array_value(ExprPtr& e); // check_expr, accepting an array value
+    void check_array_var(VarDecl& v);
+    Type check_array_ctor(Expr& e);
+    Type check_array_index(Expr& e);
+    void check_array_assign(Stmt& s);
+    bool refuse_array_value(Expr& e);
+    static const Expr* array_constant_init(const Expr& a); // a const local array's constructor
+    bool allow_array_ = false; // the next check_expr may yield an array (check_array_value)
     // out / inout arguments are l-values (sema_out_params.cpp)
     void check_out_args(Expr& call, const std::vector<ParamQual>& quals, const FuncDecl* user);
     void check_call_graph();

@@ -219,19 +219,31 @@ TEST(CpuVsGl, HardCasesAtRunTime) {
     expect_same_picture(s, "hard cases", {});
 }
 
-// out / inout parameters, modf and frexp in a material, specialized and generic (docs/language.md).
-TEST(CpuVsGl, OutParameters) {
-    std::string json = R"({ "image": { "width": 96, "height": 96, "samples": 4 },
+// One material of tests/render_gl on a lit sphere, specialized and generic: a language feature's
+// CPU = GL check.
+void expect_same_sphere(const std::string& shader) {
+    const std::string json = R"({ "image": { "width": 96, "height": 96, "samples": 4 },
   "camera": { "type": "orthographic", "eye": [0, 0, 5], "target": [0, 0, 0], "height": 2.4 },
   "lights": [ { "type": "directional", "direction": [-0.4, -0.3, -1], "intensity": 3 },
               { "type": "point", "position": [0.8, 0.6, 1.8], "intensity": 2 } ],
-  "materials": { "o": { "shader": "tests/render_gl/out_params.lobe" } },
+  "materials": { "o": { "shader": "tests/render_gl/)" +
+                             shader + R"(.lobe" } },
   "objects": [ { "mesh": "sphere", "segments": 64, "rings": 32, "material": "o" } ] })";
-    Scene s = parse_scene(json, LOBE_SOURCE_DIR, "out_params.json");
-    expect_same_picture(s, "out params", {});
+    Scene s = parse_scene(json, LOBE_SOURCE_DIR, shader + ".json");
+    expect_same_picture(s, shader, {});
     RenderOptions generic;
     generic.specialize = false;
-    expect_same_picture(s, "out params generic", generic);
+    expect_same_picture(s, shader + " generic", generic);
+}
+
+// out / inout parameters, modf and frexp in a material (docs/language.md).
+TEST(CpuVsGl, OutParameters) {
+    expect_same_sphere("out_params");
+}
+
+// Fixed-size arrays with constant, dynamic and out-of-range (clamped) indices (docs/language.md).
+TEST(CpuVsGl, Arrays) {
+    expect_same_sphere("arrays");
 }
 
 // Specialization puts the bound parameter beside a literal; without `precise` Mesa regroups the
