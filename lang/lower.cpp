@@ -92,6 +92,7 @@ class Lowerer {
         Region init;
         cur_ = &init;
         for (const ConstDecl* decl : global_decls_) {
+            if (!decl) continue; // an out parameter's slot: stored before it is read
             const ConstDecl& g = *decl;
             const int k = global_index_.at(decl);
             if (is_matrix(g.var.type)) { // its constant initializer, lowered here
@@ -106,6 +107,24 @@ class Lowerer {
                     std::make_move_iterator(init.insts.end()));
         fn_ = nullptr;
         cur_ = nullptr;
+    }
+
+    // The slot through which out / inout parameter k of f passes its final value back: a global
+    // variable no entry initialises, stored by the callee just before its `ret` and loaded by the
+    // caller just after the call (no recursion: one slot per parameter suffices). The inline pass
+    // makes it a local like any global, and promote forwards the store to the load.
+    int out_slot(const FuncDecl* f, size_t k) {
+        auto [it, fresh] = out_slots_.emplace(std::pair{f, k}, static_cast<int>(mod_.global_vars.size()));
+        if (fresh) {
+            global_decls_.push_back(nullptr);
+            mod_.global_vars.push_back({funcs_[func_index(f)].name + "." + f->args[k].name, f->args[k].type});
+        }
+        return it->second;
+    }
+    void store_out_params(Span loc) {
+        for (size_t k = 0; k < func_->args.size(); ++k)
+            if (copies_out(func_->args[k].qual))
+                emit(Op::StoreGlobalVar, Type::Void, {load(arg_vars_[k], loc)}, out_slot(func_, k), loc);
     }
 
     // A function returning a matrix is lowered once per column `col`, each copy returning that column.
@@ -180,6 +199,7 @@ class Lowerer {
     void lower_function(const FuncDecl& f, int idx, int col) {
         Function& fn = funcs_[idx];
         fn_ = &fn;
+        func_ = &f;
         fn.ret = is_matrix(f.ret) ? vec_type(mat_dim(f.ret)) : f.ret;
         ret_col_ = is_matrix(f.ret) ? col : -1;
         fn.loc = f.name_span;
@@ -197,7 +217,7 @@ class Lowerer {
         vars_.clear();
         cur_ = &fn.body;
         for (size_t k = 0; k < f.args.size(); ++k)
-            if (f.args[k].assigned || is_matrix(f.args[k].type)) {
+            if (f.args[k].assigned || is_matrix(f.args[k].type) || copies_out(f.args[k].qual)) {
                 arg_vars_[k] = new_var(f.args[k].name, f.args[k].type);
                 const int cols = is_matrix(f.args[k].type) ? mat_dim(f.args[k].type) : 1;
                 for (int c = 0; c < cols; ++c) store(arg_vars_[k] + c, arg_value_[k] + c);
@@ -215,6 +235,7 @@ class Lowerer {
         loop_depth_ = 0;
         bool ended = stmt_list(f.body->body, 0);
         if (!ended || !simple_) {
+            store_out_params(f.body->span);
             if (ret_var_ >= 0)
                 emit(Op::Ret, Type::Void, {load(ret_var_)}, 0, f.body->span);
             else
@@ -282,6 +303,7 @@ class Lowerer {
     void ret_stmt(const Stmt& s) {
         ValueId v = !s.value ? 0 : ret_col_ >= 0 ? mexpr(*s.value).v[ret_col_] : expr(*s.value);
         if (simple_ && loop_depth_ == 0 && cur_ == &fn_->body) {
+            store_out_params(s.span);
             emit(Op::Ret, Type::Void, v ? std::vector<ValueId>{v} : std::vector<ValueId>{}, 0, s.span);
             return;
         }
@@ -308,6 +330,10 @@ class Lowerer {
         case StmtKind::Block: stmt_list(s.body, 0); break;
         case StmtKind::Var:
             for (const auto& v : s.vars) {
+                if (v->array_len) {
+                    array_var(*v);
+                    continue;
+                }
                 int var = new_var(v->name, v->type);
                 vars_[v.get()] = var;
                 if (is_matrix(v->type)) {
@@ -322,9 +348,10 @@ class Lowerer {
         case StmtKind::IncDec:
             assign(*s.target, s.op == Tok::PlusPlus ? Tok::PlusEq : Tok::MinusEq, nullptr, s.span);
             break;
-        case StmtKind::Expr: // pure, unless it calls a function that writes a global
-            if (s.value->kind == ExprKind::Call && s.value->ref == RefKind::UserFunc &&
-                s.value->func->writes_globals)
+        case StmtKind::Expr: // pure, unless it calls a function that writes a global or an argument
+            if ((s.value->kind == ExprKind::Call && s.value->ref == RefKind::UserFunc &&
+                 s.value->func->writes_globals) ||
+                call_copies_out(*s.value))
                 expr(*s.value);
             break;
         case StmtKind::If: {
@@ -395,8 +422,10 @@ class Lowerer {
             assign_matrix(target, root, op, value, loc);
             return;
         }
-        const Expr& base = target.kind == ExprKind::Name ? target : *target.args[0];
-        int var = var_of(base);
+        if (target.array_len) { // a whole array (sema: `=` only)
+            store_array(target, array_values(*value), loc);
+            return;
+        }
         ValueId v;
         if (op == Tok::Eq) {
             v = expr(*value);
@@ -408,10 +437,20 @@ class Lowerer {
             rhs = splat_to(rhs, t, loc);
             v = emit(binary_op(op), t, {cur, rhs}, 0, loc);
         }
-        write_back(target, var, v, loc);
+        store_place(target, v, loc);
+    }
+    // Stores v into an l-value: a variable, a swizzle or component of one, an array element (a dynamic
+    // index's value may be given: an out argument's is taken before the call).
+    void store_place(const Expr& target, ValueId v, Span loc, ValueId dyn_index = 0) {
+        const Expr& base = target.kind == ExprKind::Name ? target : *target.args[0];
+        if (base.array_len) {
+            store_element(target, v, loc, dyn_index);
+            return;
+        }
+        write_back(target, var_of(base), v, loc, dyn_index);
     }
     // Stores v into target, a variable `var` or a part of it (a swizzle, a component).
-    void write_back(const Expr& target, int var, ValueId v, Span loc) {
+    void write_back(const Expr& target, int var, ValueId v, Span loc, ValueId dyn_index = 0) {
         const Expr& base = target.kind == ExprKind::Name ? target : *target.args[0];
         if (target.kind == ExprKind::Name) {
             store_to(var, v, loc);
@@ -424,7 +463,9 @@ class Lowerer {
             int comp = static_cast<int>(idx.ival);
             store_to(var, emit(Op::Insert, base.type, {whole, v}, make_swizzle(&comp, 1), loc), loc);
         } else {
-            store_to(var, emit(Op::InsertDyn, base.type, {whole, expr(idx), v}, 0, loc), loc);
+            store_to(var,
+                     emit(Op::InsertDyn, base.type, {whole, dyn_index ? dyn_index : expr(idx), v}, 0, loc),
+                     loc);
         }
     }
     void store_to(int place, ValueId v, Span loc) {
@@ -612,8 +653,10 @@ class Lowerer {
         case ExprKind::Call: return call(e);
         case ExprKind::Member:
             if (e.ref == RefKind::LightField) return emit(Op::LightField, e.type, {}, e.index, e.span);
+            if (e.name == "length()") return konst(Constant::i(e.index), e.span);
             return emit(Op::Swizzle, e.type, {expr(*e.args[0])}, e.index, e.span);
         case ExprKind::Index: {
+            if (e.args[0]->array_len) return load_element(e);
             ValueId v = expr(*e.args[0]);
             const Expr& idx = *e.args[1];
             if (idx.kind == ExprKind::IntLit) {
@@ -647,6 +690,7 @@ class Lowerer {
     }
 
     ValueId call(const Expr& e) {
+        if (call_copies_out(e)) return call_with_out_args(e);
         std::vector<ValueId> args;
         for (const auto& a : e.args) {
             if (!is_matrix(a->type)) {
@@ -686,13 +730,116 @@ class Lowerer {
         return emit(Op::Call, e.type, args, func_index(e.func), e.span);
     }
 
+    // A call that writes arguments: `in` and `inout` arguments are evaluated (an `out` one passes 0,
+    // the value an out parameter starts from), then the call, then each out / inout argument gets its
+    // parameter's final value, in parameter order (GLSL's copy-out). modf and frexp: two pure ops, the
+    // value and the out argument's (builtins.def).
+    ValueId call_with_out_args(const Expr& e) {
+        const std::vector<ParamQual> quals = call_quals(e);
+        std::vector<ValueId> args, dyn(e.args.size(), 0);
+        for (size_t k = 0; k < e.args.size(); ++k) {
+            const Expr& a = *e.args[k];
+            if (copies_out(quals[k]) && a.kind == ExprKind::Index && a.args[1]->kind != ExprKind::IntLit)
+                dyn[k] = expr(*a.args[1]); // the place is decided before the call, as in GLSL
+            if (quals[k] == ParamQual::Out)
+                args.push_back(e.ref == RefKind::Builtin ? 0 : konst(Constant::zero(a.type), a.span));
+            else
+                args.push_back(expr(a));
+        }
+        if (e.ref == RefKind::Builtin) {
+            const BuiltinOverload& b = builtin(e.index);
+            args.pop_back(); // the out argument, last
+            ValueId part = emit(b.out_op, fn_->type_of(args[0]), args, 0, e.span);
+            if (fn_->type_of(part) != b.args.back())
+                part = emit(Op::Convert, b.args.back(), {part}, 0, e.span);
+            ValueId v = emit(b.op, b.ret, args, 0, e.span);
+            store_place(*e.args.back(), part, e.args.back()->span, dyn.back());
+            return v;
+        }
+        ValueId v = emit(Op::Call, e.type, args, func_index(e.func), e.span);
+        for (size_t k = 0; k < e.args.size(); ++k)
+            if (copies_out(quals[k])) {
+                const Expr& a = *e.args[k];
+                ValueId back = emit(Op::LoadGlobalVar, a.type, {}, out_slot(e.func, k), a.span);
+                store_place(a, back, a.span, dyn[k]);
+            }
+        return v;
+    }
+
+    // ---- fixed-size arrays: one variable per element, vars_ naming the first ----
+    void array_var(const VarDecl& v) {
+        const int base = new_var(v.name + "[0]", v.type);
+        for (int k = 1; k < v.array_len; ++k) new_var(v.name + "[" + std::to_string(k) + "]", v.type);
+        vars_[&v] = base;
+        std::vector<ValueId> init;
+        if (v.init) init = array_values(*v.init);
+        for (int k = 0; k < v.array_len; ++k)
+            store(base + k, v.init ? init[k] : konst(Constant::zero(v.type)), v.name_span);
+    }
+    // The elements of an array value: a local array or a constructor (sema allows no other).
+    std::vector<ValueId> array_values(const Expr& e) {
+        std::vector<ValueId> out;
+        if (e.kind == ExprKind::Call) {
+            for (const auto& a : e.args) out.push_back(expr(*a));
+            return out;
+        }
+        const int base = vars_.at(e.local);
+        for (int k = 0; k < e.array_len; ++k) out.push_back(load(base + k, e.span));
+        return out;
+    }
+    void store_array(const Expr& target, const std::vector<ValueId>& v, Span loc) {
+        const int base = vars_.at(target.local);
+        for (size_t k = 0; k < v.size(); ++k) store(base + static_cast<int>(k), v[k], loc);
+    }
+    // a[i]: a constant index reads its element; a dynamic one, clamped to [0, n-1], picks the element
+    // of the largest k <= i through a chain of selects (i < 1 gives a[0], i > n-1 gives a[n-1]).
+    ValueId load_element(const Expr& e) {
+        const Expr& a = *e.args[0];
+        const Expr& idx = *e.args[1];
+        if (idx.kind == ExprKind::IntLit && a.kind == ExprKind::Name)
+            return load(vars_.at(a.local) + static_cast<int>(idx.ival), e.span);
+        std::vector<ValueId> elems = array_values(a);
+        if (idx.kind == ExprKind::IntLit) return elems[static_cast<size_t>(idx.ival)];
+        ValueId i = expr(idx), r = elems[0];
+        for (size_t k = 1; k < elems.size(); ++k) {
+            ValueId reach =
+                emit(Op::Ge, Type::Bool, {i, konst(Constant::i(static_cast<long long>(k)))}, 0, e.span);
+            r = emit(Op::Select, e.type, {reach, elems[k], r}, 0, e.span);
+        }
+        return r;
+    }
+    // a[i] = v: a constant index stores its element; a dynamic one (clamped as above) stores every
+    // element, v where k is the clamped index and the element's own value elsewhere.
+    void store_element(const Expr& target, ValueId v, Span loc, ValueId dyn_index) {
+        const Expr& a = *target.args[0];
+        const Expr& idx = *target.args[1];
+        const int base = vars_.at(a.local);
+        if (idx.kind == ExprKind::IntLit) {
+            store(base + static_cast<int>(idx.ival), v, loc);
+            return;
+        }
+        ValueId i = dyn_index ? dyn_index : expr(idx);
+        const int n = a.array_len;
+        for (int k = 0; k < n; ++k) {
+            if (n == 1) {
+                store(base, v, loc);
+                break;
+            }
+            const Op cmp = k == 0 ? Op::Le : k == n - 1 ? Op::Ge : Op::Eq;
+            ValueId here = emit(cmp, Type::Bool, {i, konst(Constant::i(k))}, 0, loc);
+            store(base + k, emit(Op::Select, a.type, {here, v, load(base + k, loc)}, 0, loc), loc);
+        }
+    }
+
     const MaterialDecl& mat_;
     Module mod_;
     std::deque<Function> funcs_;
     std::map<std::pair<const FuncDecl*, int>, int> index_; // (function, column it returns if a matrix)
     std::vector<std::pair<const FuncDecl*, int>> pending_;
     std::map<const ConstDecl*, int> global_index_;
-    std::vector<const ConstDecl*> global_decls_; // Module::global_vars, in order
+    std::vector<const ConstDecl*> global_decls_; // Module::global_vars, in order (null: an out slot)
+    std::map<std::pair<const FuncDecl*, size_t>, int> out_slots_;
+    const FuncDecl* func_ = nullptr; // the function being lowered
     Function* fn_ = nullptr;
     Region* cur_ = nullptr;
     std::map<const VarDecl*, int> vars_;

@@ -43,7 +43,8 @@ static std::string func_signature(const SourceManager& sm, const FuncDecl& f) {
                 --b;
             ts = {a.span.file, b, e};
         }
-        out += (k ? ", " : "") + spelled(sm, ts, a.type);
+        out += (k ? ", " : "") + std::string(copies_out(a.qual) ? param_qual_name(a.qual) : "") +
+               (copies_out(a.qual) ? " " : "") + spelled(sm, ts, a.type);
     }
     return out + ")";
 }
@@ -272,7 +273,7 @@ void Sema::check_material(MaterialDecl& m) {
     for (auto& f : m.funcs) {
         if (f->name == "brdf") {
             bool ok = f->ret == Type::Vec3 && f->args.size() == 3;
-            for (auto& a : f->args) ok = ok && a.type == Type::Vec3;
+            for (auto& a : f->args) ok = ok && a.type == Type::Vec3 && a.qual == ParamQual::In;
             if (!ok) {
                 Diagnostic& d = diags_.error(
                     f->name_span, "'brdf' must have the signature 'color brdf(vec3 L, vec3 V, vec3 N)'");
@@ -332,7 +333,8 @@ void Sema::check_sampling(MaterialDecl& m, bool surface_form) {
         for (auto& f : m.funcs) {
             if (f->name != kSampling[i].name) continue;
             bool ok = f->ret == kSampling[i].ret && f->args.size() == 3;
-            for (size_t a = 0; ok && a < 3; ++a) ok = f->args[a].type == kSampling[i].args[a];
+            for (size_t a = 0; ok && a < 3; ++a)
+                ok = f->args[a].type == kSampling[i].args[a] && f->args[a].qual == ParamQual::In;
             if (!ok) {
                 Diagnostic& d = diags_.error(f->name_span, "'" + std::string(kSampling[i].name) +
                                                                "' must have the signature '" +
@@ -425,8 +427,10 @@ void Sema::check_stmt(StmtPtr& sp) {
     case StmtKind::Var:
         for (auto& v : s.vars) {
             // an unknown type (already reported) declares the name without checking the initializer's type
-            if (v->init && check_expr(v->init) != Type::Error && v->type != Type::Error &&
-                !coerce(v->init, v->type)) {
+            if (v->array_size) {
+                check_array_var(*v); // sema_array.cpp
+            } else if (v->init && check_expr(v->init) != Type::Error && v->type != Type::Error &&
+                       !coerce(v->init, v->type)) {
                 const std::string want = spelled(sm_, v->type_span, v->type);
                 Diagnostic& d = diags_.error(v->init->span, "cannot initialize '" + want + " " + v->name +
                                                                 "' with a value of type '" +
@@ -437,7 +441,7 @@ void Sema::check_stmt(StmtPtr& sp) {
                                           ") to give every component that value");
             }
             // (a const matrix is accepted with any initializer: matrices are no constant expressions yet)
-            if (v->is_const && !is_matrix(v->type) && v->init && v->init->type != Type::Error &&
+            if (v->is_const && !is_matrix(v->type) && !v->array_size && v->init && v->init->type != Type::Error &&
                 !eval_const(*v->init, false))
                 diags_.error(v->init->span,
                              "the initializer of const '" + v->name + "' is not a constant expression");
@@ -474,6 +478,8 @@ void Sema::check_stmt(StmtPtr& sp) {
                 diags_.warning(s.value->span, "comparison result unused; did you mean '='?");
             else if (s.value->kind == ExprKind::Call && s.value->ref == RefKind::UserFunc)
                 call_stmts_.push_back(&s); // decided once the call graph says whether it writes globals
+            else if (call_copies_out(*s.value))
+                ; // modf / frexp writing their out argument
             else
                 diags_.warning(s.value->span,
                                "expression result unused (lobe expressions have no side effects)");
@@ -574,7 +580,8 @@ void Sema::check_stmt(StmtPtr& sp) {
 }
 
 void Sema::check_assign(Stmt& s) {
-    Type lt = check_expr(s.target);
+    Type lt = check_array_value(s.target);
+    if (lt != Type::Error && s.target->array_len) return check_array_assign(s); // sema_array.cpp
     Type rt = check_expr(s.value);
     if (lt == Type::Error || rt == Type::Error) return;
     if (!check_lvalue(*s.target, "assign to")) return;
@@ -621,7 +628,7 @@ bool Sema::check_lvalue(Expr& e, const char* what) {
                 return false;
             }
     }
-    if (base->kind != ExprKind::Name) {
+    if (base->kind != ExprKind::Name || (e.kind == ExprKind::Member && e.name == "length()")) {
         diags_.error(e.span, std::string("cannot ") + what + " this expression");
         return false;
     }

@@ -105,6 +105,8 @@ bool Sema::coerce(ExprPtr& e, Type to, bool allow_splat) {
 Type Sema::check_expr(ExprPtr& ep) {
     Expr& e = *ep;
     Type t = Type::Error;
+    const bool allow_array = allow_array_;
+    allow_array_ = false;
     switch (e.kind) {
     case ExprKind::IntLit: t = Type::Int; break;
     case ExprKind::FloatLit: t = Type::Float; break;
@@ -119,6 +121,8 @@ Type Sema::check_expr(ExprPtr& ep) {
     case ExprKind::Convert: t = e.type; break;
     }
     ep->type = t;
+    if (e.kind == ExprKind::Name && e.ref == RefKind::Local) ep->array_len = e.local->array_len;
+    if (!allow_array && refuse_array_value(*ep)) return ep->type = Type::Error; // sema_array.cpp
     return t;
 }
 
@@ -383,6 +387,7 @@ Type Sema::check_constructor(Expr& e, Type t) {
 
 Type Sema::check_call(ExprPtr& ep) {
     Expr& e = *ep;
+    if (e.array_ctor) return check_array_ctor(e); // sema_array.cpp
     if (auto t = parse_type_name(e.name)) return check_constructor(e, *t);
     if (!find_user_funcs(e.name) && find_matrix_builtin(e.name)) return check_matrix_builtin(e);
     for (auto& a : e.args)
@@ -396,17 +401,18 @@ Type Sema::check_call(ExprPtr& ep) {
         FuncDecl* user;
         const BuiltinOverload* builtin;
         Span decl;
+        std::vector<ParamQual> quals;
     };
     std::vector<Cand> cands;
     if (const auto* user = find_user_funcs(e.name)) {
         for (FuncDecl* f : *user) {
-            Cand c{{}, f->ret, f, nullptr, f->name_span};
-            for (const auto& a : f->args) c.args.push_back(a.type);
+            Cand c{{}, f->ret, f, nullptr, f->name_span, {}};
+            for (const auto& a : f->args) c.args.push_back(a.type), c.quals.push_back(a.qual);
             cands.push_back(std::move(c));
         }
     } else {
         for (const BuiltinOverload* b : builtin_overloads(e.name))
-            cands.push_back({b->args, b->ret, nullptr, b, {}});
+            cands.push_back({b->args, b->ret, nullptr, b, {}, builtin_quals(*b)});
     }
     if (cands.empty()) {
         const std::string message = "unknown function '" + e.name + "'";
@@ -416,14 +422,16 @@ Type Sema::check_call(ExprPtr& ep) {
         if (!best.empty()) Diagnostics::note(d, e.name_span, "did you mean '" + best + "'?");
         return Type::Error;
     }
-    // cost: 0 per exact argument, 1 per int -> float conversion
+    // cost: 0 per exact argument, 1 per int -> float conversion (none for an out / inout argument)
     int best_cost = 1 << 30, best_count = 0;
     const Cand* best = nullptr;
     for (const auto& c : cands) {
         if (c.args.size() != got.size()) continue;
         int cost = 0;
         for (size_t i = 0; i < got.size() && cost < (1 << 30); ++i)
-            cost += got[i] == c.args[i] ? 0 : implicitly_converts(got[i], c.args[i]) ? 1 : (1 << 30);
+            cost += got[i] == c.args[i]                                                 ? 0
+                    : !copies_out(c.quals[i]) && implicitly_converts(got[i], c.args[i]) ? 1
+                                                                                        : (1 << 30);
         if (cost < best_cost)
             best_cost = cost, best = &c, best_count = 1;
         else if (cost == best_cost)
@@ -450,7 +458,7 @@ Type Sema::check_call(ExprPtr& ep) {
             if (arity_only && !c.user) continue;
             if (shown++ == 6) break;
             Diagnostics::note(*d, c.decl,
-                              "candidate: " + signature_text(e.name, c.ret, c.args) +
+                              "candidate: " + signature_text(e.name, c.ret, c.args, c.quals) +
                                   (c.user ? "" : " (builtin)"));
         }
         std::vector<std::pair<Type, std::vector<Type>>> sigs;
@@ -463,11 +471,13 @@ Type Sema::check_call(ExprPtr& ep) {
         for (const auto& c : cands)
             if (c.args.size() == got.size())
                 Diagnostics::note(d, c.decl,
-                                  "candidate: " + signature_text(e.name, c.ret, c.args) +
+                                  "candidate: " + signature_text(e.name, c.ret, c.args, c.quals) +
                                       (c.user ? "" : " (builtin)"));
         return Type::Error;
     }
-    for (size_t i = 0; i < e.args.size(); ++i) coerce(e.args[i], best->args[i]);
+    for (size_t i = 0; i < e.args.size(); ++i)
+        if (!copies_out(best->quals[i])) coerce(e.args[i], best->args[i]);
+    check_out_args(e, best->quals, best->user); // sema_out_params.cpp
     if (best->user) {
         e.ref = RefKind::UserFunc;
         e.func = best->user;
@@ -516,7 +526,16 @@ Type Sema::check_member(Expr& e) {
                               "loop over the lights with 'for light in lights { ... light.L ... }'");
         return Type::Error;
     }
-    Type t = check_expr(e.args[0]);
+    Type t = check_array_value(e.args[0]);
+    if (t != Type::Error && e.name == "length()") { // `a.length()`, `v.length()`: a constant int
+        if (!e.args[0]->array_len && !is_vector(t)) {
+            diags_.error(e.name_span, "'.length()' applies to arrays and vectors, not '" + tname(t) + "'");
+            return Type::Error;
+        }
+        e.index = e.args[0]->array_len ? e.args[0]->array_len : width(t);
+        return Type::Int;
+    }
+    if (t != Type::Error && refuse_array_value(*e.args[0])) return Type::Error;
     if (t == Type::Error) return t;
     if (!is_any_vector(t)) {
         diags_.error(e.name_span, "'" + tname(t) + "' has no components; swizzles apply to vectors");
@@ -561,9 +580,10 @@ Type Sema::check_member(Expr& e) {
 }
 
 Type Sema::check_index(Expr& e) {
-    Type t = check_expr(e.args[0]);
+    Type t = check_array_value(e.args[0]);
     Type it = check_expr(e.args[1]);
     if (t == Type::Error || it == Type::Error) return Type::Error;
+    if (e.args[0]->array_len) return check_array_index(e);
     if (!is_any_vector(t) && !is_matrix(t)) {
         diags_.error(e.args[0]->span, "cannot index a value of type '" + tname(t) + "'");
         return Type::Error;

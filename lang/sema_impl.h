@@ -27,6 +27,9 @@ struct FuncLevel { // one level of function lookup (material, user file scope, s
     std::map<std::string, std::vector<FuncDecl*>, std::less<>> funcs;
 };
 
+// `e` holds a call that writes local `v` through an out or inout argument.
+bool writes_through_out_arg(const Expr& e, const VarDecl* v);
+
 class Sema {
   public:
     Sema(AnalyzedProgram& p, const SourceManager& sm, Diagnostics& d) : prog_(p), sm_(sm), diags_(d) {}
@@ -65,6 +68,18 @@ class Sema {
     void check_block_list(std::vector<StmtPtr>& list);
     void check_assign(Stmt& s);
     bool check_lvalue(Expr& e, const char* what);
+    // fixed-size arrays (sema_array.cpp)
+    int array_length(ExprPtr& size);
+    Type check_array_value(ExprPtr& e); // check_expr, accepting an array value
+    void check_array_var(VarDecl& v);
+    Type check_array_ctor(Expr& e);
+    Type check_array_index(Expr& e);
+    void check_array_assign(Stmt& s);
+    bool refuse_array_value(Expr& e);
+    static const Expr* array_constant_init(const Expr& a); // a const local array's constructor
+    bool allow_array_ = false; // the next check_expr may yield an array (check_array_value)
+    // out / inout arguments are l-values (sema_out_params.cpp)
+    void check_out_args(Expr& call, const std::vector<ParamQual>& quals, const FuncDecl* user);
     void check_call_graph();
     void check_global_writes(); // sema_globals.cpp
     void check_function_count();

@@ -121,6 +121,9 @@ LOBE_CW(Trunc, Cw1, sem::trunc)
 LOBE_CW(Round, Cw1, sem::round)
 LOBE_CW(RoundEven, Cw1, sem::round_even)
 LOBE_CW(Fma, Cw3, sem::fma)
+LOBE_CW(Modf, Cw1, sem::modf_fract)
+LOBE_CW(FrexpMant, Cw1, sem::frexp_mant)
+LOBE_CW(FrexpExp, Cw1, sem::frexp_exp)
 #undef LOBE_CW
 #define LOBE_CWI(OPN, SHAPE, FN, IFN)                                                                        \
     template <> struct OpSem<Op::OPN> {                                                                      \
