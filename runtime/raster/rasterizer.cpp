@@ -8,7 +8,6 @@
 
 #include "runtime/raster/clip.h"
 #include "runtime/raster/parallel.h"
-#include "runtime/raster/planes.h"
 #include "runtime/raster/setup.h"
 #include "runtime/raster/tile.h"
 
@@ -96,7 +95,8 @@ void bin(Chunk& chunk, const Frame& f) {
     }
 }
 
-// Clips, sets up and bins input triangles [first, last) (global numbering over all draws).
+// Clips, sets up and bins input triangles [first, last) (global numbering over all draws). The
+// attribute planes are left to the tiles, for the triangles that turn out visible (tile.h).
 void process_chunk(Chunk& chunk, const Frame& f, std::span<const size_t> draw_start, size_t first,
                    size_t last) {
     chunk.tris.clear();
@@ -139,19 +139,6 @@ void process_chunk(Chunk& chunk, const Frame& f, std::span<const size_t> draw_st
             case SetupResult::Degenerate: ++chunk.degenerate; break;
             }
         }
-    }
-    size_t total = 0;
-    for (const SetupTri& t : chunk.tris) {
-        const DrawCall& dc = f.draws[t.draw];
-        total += plane_doubles(dc.nvary, dc.barycentrics);
-    }
-    chunk.planes.resize(total);
-    double* p = chunk.planes.data();
-    for (SetupTri& t : chunk.tris) {
-        const DrawCall& dc = f.draws[t.draw];
-        attribute_planes(t, dc, p);
-        t.planes = p;
-        p += plane_doubles(dc.nvary, dc.barycentrics);
     }
     bin(chunk, f);
 }

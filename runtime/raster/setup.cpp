@@ -97,7 +97,6 @@ SetupResult setup_triangle(const ClipVertex& c0, const ClipVertex& c1, const Cli
     t.draw = draw;
     t.prim = prim;
     t.front = front ? 1 : 0;
-    t.planes = nullptr;
     return SetupResult::Ok;
 }
 

@@ -33,7 +33,6 @@ struct SetupTri {
     glm::vec3 bary[3];        // weights of the source triangle's vertices at each setup vertex
     uint32_t draw, prim;
     uint8_t front;
-    const double* planes; // attribute planes (planes.h), filled after set-up by the geometry stage
 };
 
 enum class SetupResult { Ok, Culled, Degenerate };

@@ -70,6 +70,8 @@ void TileWorker::run(int tile, TileStats& stats) {
             rasterize(chunk.tris[i], uint32_t(tris_.size()), sx0, sy0, tw, th, stats);
         }
     stats.raster_ms += ms_since(t0);
+    plane_at_.assign(tris_.size(), kNoPlanes);
+    planes_used_ = 0;
 
     auto t1 = std::chrono::steady_clock::now();
     shade(sx0, sy0, tw, th, stats);
@@ -201,7 +203,7 @@ void TileWorker::shade(int sx0, int sy0, int tw, int th, TileStats& stats) {
                 const int sx = sx0 + int(order_[i] & 0xffff), sy = sy0 + int(order_[i] >> 16);
                 const double cx = double(sx) + 0.5, cy = double(sy) + 0.5; // the sample centre
                 // Interpolation (planes.h): each attribute's plane over the denominator's plane.
-                const double* P = t.planes;
+                const double* P = planes_of(vis_[s], t, draw);
                 const double den = P[0] * cx + P[1] * cy + P[2];
                 if (den > 0.0 && den <= std::numeric_limits<double>::max()) [[likely]] {
                     const double r = 1.0 / den;
@@ -236,6 +238,18 @@ void TileWorker::shade(int sx0, int sy0, int tw, int th, TileStats& stats) {
         default: run(std::integral_constant<int, -1>{}); break;
         }
     }
+}
+
+const double* TileWorker::planes_of(uint32_t vis, const SetupTri& t, const DrawCall& draw) {
+    uint32_t& at = plane_at_[vis - 1];
+    if (at == kNoPlanes) {
+        const size_t n = plane_doubles(draw.nvary, draw.barycentrics);
+        if (planes_.size() < planes_used_ + n) planes_.resize(std::max(2 * planes_.size(), planes_used_ + n));
+        attribute_planes(t, draw, planes_.data() + planes_used_);
+        at = uint32_t(planes_used_);
+        planes_used_ += n;
+    }
+    return planes_.data() + at;
 }
 
 void TileWorker::flush(const DrawCall& draw, int draw_index, int n, TileStats& stats) {

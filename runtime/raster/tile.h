@@ -13,8 +13,6 @@ namespace lobe::raster::detail {
 // The triangles set up by one chunk of the input, and for each tile the ones whose bounding box touches it.
 struct Chunk {
     std::vector<SetupTri> tris;
-    std::vector<double, UninitializedAllocator<double>> planes; // SetupTri::planes point into it; every
-                                                                // value is written by attribute_planes
     std::vector<std::vector<uint32_t>> bins; // per tile: indices into tris, in submission order
     uint64_t rejected = 0, clipped = 0, culled = 0, degenerate = 0;
 };
@@ -62,6 +60,15 @@ class TileWorker {
     std::vector<uint32_t> vis_;         // per sample: 1 + index into tris_ of the visible triangle, 0: none
     std::vector<const SetupTri*> tris_; // the triangles binned to the current tile, in submission order
     const SetupTri* tri_at(size_t sample) const { return tris_[vis_[sample] - 1]; }
+    // Attribute planes (planes.h) of the tile's visible triangles only, set up on first use: most
+    // triangles of a large mesh cover no sample or are hidden, and planes for all of them were
+    // hundreds of MB written once per frame. The same function on the same triangle gives the same
+    // doubles in every tile, so where they are computed changes no value.
+    const double* planes_of(uint32_t vis, const SetupTri& t, const DrawCall& draw);
+    static constexpr uint32_t kNoPlanes = UINT32_MAX;
+    std::vector<uint32_t> plane_at_; // per entry of tris_: its planes' offset in planes_, or kNoPlanes
+    std::vector<double, UninitializedAllocator<double>> planes_; // every value read is written first
+    size_t planes_used_ = 0;
     std::vector<float> color_;         // 3 floats per sample (supersampled frames only)
     std::vector<uint32_t> visible_;    // the visible samples in sample order
     std::vector<uint32_t> order_;      // the same grouped by draw call (stable)
