@@ -8,6 +8,7 @@ add_library(lobe_scene STATIC
   mesh.cpp
   normals.cpp
   obj_check.cpp
+  obj_chunks.cpp
   obj_loader.cpp
   primitives.cpp
   quality_preset.cpp
@@ -18,4 +19,4 @@ target_include_directories(lobe_scene PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_features(lobe_scene PUBLIC cxx_std_20)
 target_link_libraries(lobe_scene
   PUBLIC lobe_lang glm::glm nlohmann_json::nlohmann_json  # lobe_lang: the quality knobs' names
-  PRIVATE tinyobjloader::tinyobjloader)
+  PRIVATE tinyobjloader::tinyobjloader lobe_raster)  # lobe_raster: parallel_for for the OBJ chunks

@@ -1,12 +1,16 @@
 #include "runtime/scene/obj_loader.h"
 
 #include "runtime/scene/normals.h"
+#include "runtime/scene/obj_chunks.h"
 #include "runtime/scene/obj_check.h"
 #include "runtime/scene/scene_error.h"
 
 #include <cmath>
 #include <fstream>
+#include <initializer_list>
+#include <istream>
 #include <iterator>
+#include <span>
 #include <sstream>
 #include <streambuf>
 #include <tiny_obj_loader.h>
@@ -14,24 +18,25 @@
 
 namespace lobe {
 
-Mesh load_obj(const std::filesystem::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw SceneError(path.string() + ": error: cannot open the OBJ file");
-    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    if (in.bad()) throw SceneError(path.string() + ": error: cannot read the OBJ file");
-    return parse_obj(text, path);
-}
-
 namespace {
 
-// The text as a read-only stream buffer, without copying it (ObjReader::ParseFromString takes a
-// std::string and copies it into a stringbuf: two copies of a large file, and their page faults).
-struct ViewBuf : std::streambuf {
-    explicit ViewBuf(std::string_view text) {
-        char* p = const_cast<char*>(text.data()); // get area only: never written through
-        setg(p, p, p + text.size());
+// The whole file in one read where its size is known (reading it character by character through
+// an istreambuf_iterator cost as much as parsing it).
+std::string read_file(const std::filesystem::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw SceneError(path.string() + ": error: cannot open the OBJ file");
+    std::string text;
+    std::error_code ec;
+    const auto size = std::filesystem::is_regular_file(path, ec) ? std::filesystem::file_size(path, ec) : 0;
+    if (!ec && size > 0) {
+        text.resize(size);
+        in.read(text.data(), std::streamsize(size));
+        text.resize(size_t(in.gcount()));
     }
-};
+    if (!in.bad()) text.append(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    if (in.bad()) throw SceneError(path.string() + ": error: cannot read the OBJ file");
+    return text;
+}
 
 // The mesh's vertices are the distinct (position, uv, normal) triples of the faces, numbered in the
 // order of first use. Most positions are used with one uv and one normal only, so the vertices of
@@ -64,18 +69,100 @@ class VertexNumbering {
     std::vector<Entry> entries_;
 };
 
+// The mesh of the triangles' corners over the file's elements (3, 2 and 3 floats each), whichever
+// reader found them.
+class MeshBuilder {
+  public:
+    MeshBuilder(std::span<const float> vertices, std::span<const float> texcoords,
+                std::span<const float> normals, size_t corners)
+        : v_(vertices), vt_(texcoords), vn_(normals), npos_(vertices.size() / 3), nuv_(texcoords.size() / 2),
+          nnorm_(normals.size() / 3), vertex_of_(npos_) {
+        mesh_.indices.reserve(corners);
+    }
+    // False for an index out of range.
+    bool add(int position, int uv, int normal) {
+        if (position < 0 || size_t(position) >= npos_ || (normal >= 0 && size_t(normal) >= nnorm_) ||
+            (uv >= 0 && size_t(uv) >= nuv_))
+            return false;
+        const auto [vertex, inserted] = vertex_of_.find_or_add(position, uv, normal);
+        if (inserted) {
+            const float* p = &v_[3 * size_t(position)];
+            mesh_.positions.emplace_back(p[0], p[1], p[2]);
+            glm::vec3 n(0.0f);
+            if (normal >= 0) {
+                const float* q = &vn_[3 * size_t(normal)];
+                n = glm::vec3(q[0], q[1], q[2]);
+            }
+            float len = glm::length(n);
+            if (!(len > 0.0f) || !std::isfinite(len)) all_normals_ = false;
+            mesh_.normals.push_back(len > 0.0f ? n / len : n);
+            glm::vec2 t(0.0f);
+            if (uv >= 0) {
+                const float* q = &vt_[2 * size_t(uv)];
+                t = glm::vec2(q[0], q[1]);
+            } else {
+                all_uvs_ = false;
+            }
+            mesh_.uvs.push_back(t);
+        }
+        mesh_.indices.push_back(vertex);
+        return true;
+    }
+    bool empty() const { return mesh_.indices.empty(); }
+    Mesh finish() {
+        if (!all_normals_) generate_normals(mesh_);
+        if (all_uvs_)
+            generate_tangents(mesh_);
+        else
+            mesh_.uvs.clear();
+        return std::move(mesh_);
+    }
+
+  private:
+    std::span<const float> v_, vt_, vn_;
+    size_t npos_, nuv_, nnorm_;
+    VertexNumbering vertex_of_;
+    Mesh mesh_;
+    bool all_normals_ = true, all_uvs_ = true;
+};
+
+// check_obj_text read every number lobe uses; this is the net under it, should tinyobjloader
+// read a number otherwise
+bool all_finite(std::initializer_list<std::span<const float>> values) {
+    for (std::span<const float> v : values)
+        for (float x : v)
+            if (!std::isfinite(x)) return false;
+    return true;
+}
+
 } // namespace
 
-Mesh parse_obj(std::string_view text, const std::filesystem::path& path) {
+Mesh load_obj(const std::filesystem::path& path, int threads) {
+    return parse_obj(read_file(path), path, threads);
+}
+
+Mesh parse_obj(std::string_view text, const std::filesystem::path& path, int threads, ObjReader reader) {
     auto fail = [&](const std::string& what) -> SceneError {
         return SceneError(path.string() + ": error: " + what);
     };
-    check_obj_text(text, path); // what tinyobjloader would let through silently (obj_check.h)
+    // what tinyobjloader would let through silently (obj_check.h)
+    const ObjSummary summary = check_obj_text(text, path, threads);
+    if (summary.plain_triangles && reader == ObjReader::Chunks) {
+        if (const std::optional<ObjData> data = read_plain_triangles(summary, threads)) {
+            if (!all_finite({data->vertices, data->texcoords, data->normals}))
+                throw fail("vertex data that is not a finite float");
+            MeshBuilder mesh(data->vertices, data->texcoords, data->normals, data->corners.size());
+            for (const ObjCorner& c : data->corners)
+                if (!mesh.add(c.v, c.vt, c.vn)) throw fail("face index out of range");
+            if (mesh.empty()) throw fail("no faces");
+            return mesh.finish();
+        }
+    }
     tinyobj::attrib_t attrib;
     std::vector<tinyobj::shape_t> shapes;
     std::vector<tinyobj::material_t> materials;
     std::string warn, err;
-    ViewBuf buf(text);
+    TextStreamBuf buf(text);
     std::istream in(&buf);
     // materials are ignored: `mtllib` reads from an empty stream, never from a file
     std::istringstream no_mtl;
@@ -85,17 +172,11 @@ Mesh parse_obj(std::string_view text, const std::filesystem::path& path) {
         while (!err.empty() && (err.back() == '\n' || err.back() == '\r')) err.pop_back();
         throw fail(err.empty() ? "cannot read OBJ file" : err);
     }
-    // check_obj_text read every number lobe uses; this is the net under it, should tinyobjloader
-    // read a number otherwise
-    for (const auto* values : {&attrib.vertices, &attrib.texcoords, &attrib.normals})
-        for (float x : *values)
-            if (!std::isfinite(x)) throw fail("vertex data that is not a finite float");
-    size_t npos = attrib.vertices.size() / 3, nnorm = attrib.normals.size() / 3,
-           nuv = attrib.texcoords.size() / 2;
-
-    Mesh mesh;
-    bool all_normals = true, all_uvs = true;
-    VertexNumbering vertex_of(npos);
+    if (!all_finite({attrib.vertices, attrib.texcoords, attrib.normals}))
+        throw fail("vertex data that is not a finite float");
+    size_t corners = 0;
+    for (const tinyobj::shape_t& shape : shapes) corners += shape.mesh.indices.size();
+    MeshBuilder mesh(attrib.vertices, attrib.texcoords, attrib.normals, corners);
     for (const tinyobj::shape_t& shape : shapes) {
         const auto& face_sizes = shape.mesh.num_face_vertices;
         size_t offset = 0;
@@ -104,44 +185,14 @@ Mesh parse_obj(std::string_view text, const std::filesystem::path& path) {
                 throw fail("shape '" + shape.name + "': face that cannot be triangulated");
             for (size_t k = 0; k < 3; ++k) {
                 const tinyobj::index_t& ix = shape.mesh.indices[offset + k];
-                if (ix.vertex_index < 0 || size_t(ix.vertex_index) >= npos ||
-                    (ix.normal_index >= 0 && size_t(ix.normal_index) >= nnorm) ||
-                    (ix.texcoord_index >= 0 && size_t(ix.texcoord_index) >= nuv))
+                if (!mesh.add(ix.vertex_index, ix.texcoord_index, ix.normal_index))
                     throw fail("shape '" + shape.name + "': face index out of range");
-                const auto [vertex, inserted] =
-                    vertex_of.find_or_add(ix.vertex_index, ix.texcoord_index, ix.normal_index);
-                if (inserted) {
-                    const float* p = &attrib.vertices[3 * size_t(ix.vertex_index)];
-                    mesh.positions.emplace_back(p[0], p[1], p[2]);
-                    glm::vec3 n(0.0f);
-                    if (ix.normal_index >= 0) {
-                        const float* q = &attrib.normals[3 * size_t(ix.normal_index)];
-                        n = glm::vec3(q[0], q[1], q[2]);
-                    }
-                    float len = glm::length(n);
-                    if (!(len > 0.0f) || !std::isfinite(len)) all_normals = false;
-                    mesh.normals.push_back(len > 0.0f ? n / len : n);
-                    glm::vec2 uv(0.0f);
-                    if (ix.texcoord_index >= 0) {
-                        const float* t = &attrib.texcoords[2 * size_t(ix.texcoord_index)];
-                        uv = glm::vec2(t[0], t[1]);
-                    } else {
-                        all_uvs = false;
-                    }
-                    mesh.uvs.push_back(uv);
-                }
-                mesh.indices.push_back(vertex);
             }
             offset += 3;
         }
     }
-    if (mesh.indices.empty()) throw fail("no faces");
-    if (!all_normals) generate_normals(mesh);
-    if (all_uvs)
-        generate_tangents(mesh);
-    else
-        mesh.uvs.clear();
-    return mesh;
+    if (mesh.empty()) throw fail("no faces");
+    return mesh.finish();
 }
 
 } // namespace lobe

@@ -22,6 +22,7 @@ if(TARGET lobe_scene)
     camera_light_test.cpp
     mesh_test.cpp
     obj_test.cpp
+    obj_readers_test.cpp
     scene_errors_test.cpp
     scene_parse_test.cpp)
   target_link_libraries(lobe_scene_tests PRIVATE lobe_scene)
