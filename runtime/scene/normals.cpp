@@ -1,30 +1,49 @@
 #include "runtime/scene/normals.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
-#include <unordered_map>
+#include <thread>
+
+#include "runtime/raster/parallel.h"
 
 namespace lobe {
 
 namespace {
 
-struct PositionKey {
-    uint32_t bits[3];
-    bool operator==(const PositionKey&) const = default;
-};
-struct PositionHash {
-    size_t operator()(const PositionKey& k) const {
+// Vertices with bit-equal positions (-0 and +0 as one) get one group number, the same for any input
+// order: open addressing over the positions' bits (an unordered_map of them was a third of the time).
+std::vector<uint32_t> weld_positions(const std::vector<glm::vec3>& positions, uint32_t& groups) {
+    auto bits = [&](size_t v) {
+        glm::vec3 q = positions[v] + glm::vec3(0.0f); // -0 + 0 = +0: both zeros weld
+        std::array<uint32_t, 3> k;
+        std::memcpy(k.data(), &q, sizeof k);
+        return k;
+    };
+    size_t size = 16;
+    while (size < 2 * positions.size()) size *= 2;
+    constexpr uint32_t kEmpty = UINT32_MAX;
+    std::vector<uint32_t> slot(size, kEmpty); // a vertex of the group
+    std::vector<uint32_t> group(positions.size());
+    groups = 0;
+    for (size_t v = 0; v < positions.size(); ++v) {
+        const std::array<uint32_t, 3> k = bits(v);
         uint64_t h = 1469598103934665603ull;
-        for (uint32_t b : k.bits) h = (h ^ b) * 1099511628211ull;
-        return size_t(h);
+        for (uint32_t b : k) h = (h ^ b) * 1099511628211ull;
+        for (size_t i = size_t(h ^ (h >> 29)) & (size - 1);; i = (i + 1) & (size - 1)) {
+            if (slot[i] == kEmpty) {
+                slot[i] = uint32_t(v);
+                group[v] = groups++;
+                break;
+            }
+            if (bits(slot[i]) == k) {
+                group[v] = group[slot[i]];
+                break;
+            }
+        }
     }
-};
-
-PositionKey key_of(const glm::vec3& p) {
-    glm::vec3 q = p + glm::vec3(0.0f); // -0 + 0 = +0: both zeros weld
-    PositionKey k;
-    std::memcpy(k.bits, &q, sizeof k.bits);
-    return k;
+    return group;
 }
 
 // Angle between the edges a->b and a->c, robust for tiny angles (atan2 of |cross| and dot).
@@ -43,30 +62,56 @@ glm::vec3 perpendicular(const glm::vec3& n) {
 
 } // namespace
 
-void generate_normals(Mesh& mesh) {
-    size_t nv = mesh.positions.size();
-    std::unordered_map<PositionKey, uint32_t, PositionHash> ids;
-    std::vector<uint32_t> group(nv);
-    for (size_t v = 0; v < nv; ++v)
-        group[v] = ids.emplace(key_of(mesh.positions[v]), uint32_t(ids.size())).first->second;
+void generate_normals(Mesh& mesh, int threads) {
+    const size_t nv = mesh.positions.size(), nt = mesh.indices.size() / 3;
+    if (threads <= 0) threads = int(std::max(1u, std::thread::hardware_concurrency()));
+    uint32_t groups = 0;
+    const std::vector<uint32_t> group = weld_positions(mesh.positions, groups);
 
-    std::vector<glm::dvec3> sum(ids.size(), glm::dvec3(0.0));
-    std::vector<glm::vec3> fallback(ids.size(), glm::vec3(0.0f, 0.0f, 1.0f));
-    std::vector<float> fallback_area(ids.size(), 0.0f);
-    for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
-        uint32_t v[3] = {mesh.indices[t], mesh.indices[t + 1], mesh.indices[t + 2]};
-        const glm::vec3 p[3] = {mesh.positions[v[0]], mesh.positions[v[1]], mesh.positions[v[2]]};
-        glm::vec3 c = glm::cross(p[1] - p[0], p[2] - p[0]);
-        float len = glm::length(c);
-        if (!(len > 0.0f) || !std::isfinite(len)) continue; // degenerate: no direction to contribute
-        glm::vec3 n = c / len;
-        for (int k = 0; k < 3; ++k) {
-            uint32_t g = group[v[k]];
-            float angle = corner_angle(p[k], p[(k + 1) % 3], p[(k + 2) % 3]);
-            sum[g] += glm::dvec3(n) * double(angle);
-            if (len > fallback_area[g]) fallback_area[g] = len, fallback[g] = n;
+    // Per triangle, in parallel: its unit normal, twice its area and its corner angles (0 area: none).
+    struct Face {
+        glm::vec3 n;
+        float len;
+        float angle[3];
+    };
+    std::vector<Face> faces(nt);
+    constexpr size_t kBlock = 16384;
+    const int blocks = int((nt + kBlock - 1) / kBlock);
+    raster::detail::parallel_for(threads, blocks, [&](int b, int) {
+        for (size_t t = size_t(b) * kBlock; t < std::min(nt, size_t(b + 1) * kBlock); ++t) {
+            const uint32_t* v = &mesh.indices[3 * t];
+            const glm::vec3 p[3] = {mesh.positions[v[0]], mesh.positions[v[1]], mesh.positions[v[2]]};
+            glm::vec3 c = glm::cross(p[1] - p[0], p[2] - p[0]);
+            Face& f = faces[t];
+            f.len = glm::length(c);
+            if (!(f.len > 0.0f) || !std::isfinite(f.len)) { // degenerate: no direction to contribute
+                f.len = 0.0f;
+                continue;
+            }
+            f.n = c / f.len;
+            for (int k = 0; k < 3; ++k) f.angle[k] = corner_angle(p[k], p[(k + 1) % 3], p[(k + 2) % 3]);
         }
-    }
+    });
+    // The sums in triangle order, as ever (the same bits for any thread count): each thread adds the
+    // corners of its own share of the groups.
+    std::vector<glm::dvec3> sum(groups, glm::dvec3(0.0));
+    std::vector<glm::vec3> fallback(groups, glm::vec3(0.0f, 0.0f, 1.0f));
+    std::vector<float> fallback_area(groups, 0.0f);
+    const int parts = nt < kBlock ? 1 : std::clamp(threads, 1, 8); // small meshes: no threads started
+    raster::detail::parallel_for(parts, parts, [&](int part, int) {
+        const uint32_t lo = uint32_t(uint64_t(groups) * uint64_t(part) / uint64_t(parts));
+        const uint32_t hi = uint32_t(uint64_t(groups) * uint64_t(part + 1) / uint64_t(parts));
+        for (size_t t = 0; t < nt; ++t) {
+            const Face& f = faces[t];
+            if (f.len == 0.0f) continue;
+            for (int k = 0; k < 3; ++k) {
+                const uint32_t g = group[mesh.indices[3 * t + size_t(k)]];
+                if (g < lo || g >= hi) continue;
+                sum[g] += glm::dvec3(f.n) * double(f.angle[k]);
+                if (f.len > fallback_area[g]) fallback_area[g] = f.len, fallback[g] = f.n;
+            }
+        }
+    });
     mesh.normals.resize(nv);
     for (size_t v = 0; v < nv; ++v) {
         uint32_t g = group[v];

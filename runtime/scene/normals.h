@@ -9,7 +9,8 @@ namespace lobe {
 // positions are treated as one (so uv seams do not crease). Zero-area triangles contribute nothing; where
 // the weighted sum cancels (or only degenerate faces touch a vertex) the normal of the largest adjacent
 // face is used, and (0, 0, 1) if there is none, so no normal is ever NaN.
-void generate_normals(Mesh& mesh);
+// `threads` 0: all cores; the normals do not depend on it (the sums are taken in triangle order).
+void generate_normals(Mesh& mesh, int threads = 0);
 
 // Fills mesh.tangents from the uvs (per-triangle dP/du, area-weighted, orthogonalized against the normal).
 // Requires normals and uvs; where the uvs give no direction an arbitrary unit tangent is chosen.

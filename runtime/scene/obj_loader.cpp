@@ -109,8 +109,8 @@ class MeshBuilder {
         return true;
     }
     bool empty() const { return mesh_.indices.empty(); }
-    Mesh finish() {
-        if (!all_normals_) generate_normals(mesh_);
+    Mesh finish(int threads) {
+        if (!all_normals_) generate_normals(mesh_, threads);
         if (all_uvs_)
             generate_tangents(mesh_);
         else
@@ -155,7 +155,7 @@ Mesh parse_obj(std::string_view text, const std::filesystem::path& path, int thr
             for (const ObjCorner& c : data->corners)
                 if (!mesh.add(c.v, c.vt, c.vn)) throw fail("face index out of range");
             if (mesh.empty()) throw fail("no faces");
-            return mesh.finish();
+            return mesh.finish(threads);
         }
     }
     tinyobj::attrib_t attrib;
@@ -192,7 +192,7 @@ Mesh parse_obj(std::string_view text, const std::filesystem::path& path, int thr
         }
     }
     if (mesh.empty()) throw fail("no faces");
-    return mesh.finish();
+    return mesh.finish(threads);
 }
 
 } // namespace lobe
