@@ -1,5 +1,6 @@
 # lobe_raster: the CPU rasterizer (OpenGL conventions; see docs/rasterizer.md). Independent of lang/.
 add_library(lobe_raster STATIC
+  big_buffer.cpp
   clip.cpp
   parallel.cpp
   planes.cpp

@@ -2,6 +2,7 @@
 // samples in batches, and the box-filter resolve into the framebuffer.
 #pragma once
 
+#include "runtime/raster/big_buffer.h"
 #include "runtime/raster/setup.h"
 
 #include <memory>
@@ -12,7 +13,7 @@ namespace lobe::raster::detail {
 
 // The triangles set up by one chunk of the input, and for each tile the ones whose bounding box touches it.
 struct Chunk {
-    std::vector<SetupTri> tris;
+    std::vector<SetupTri, BigBufferAllocator<SetupTri>> tris;
     std::vector<std::vector<uint32_t>> bins; // per tile: indices into tris, in submission order
     uint64_t rejected = 0, clipped = 0, culled = 0, degenerate = 0;
 };

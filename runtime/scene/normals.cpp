@@ -6,6 +6,7 @@
 #include <cstring>
 #include <thread>
 
+#include "runtime/raster/big_buffer.h"
 #include "runtime/raster/parallel.h"
 
 namespace lobe {
@@ -74,7 +75,7 @@ void generate_normals(Mesh& mesh, int threads) {
         float len;
         float angle[3];
     };
-    std::vector<Face> faces(nt);
+    std::vector<Face, raster::BigBufferAllocator<Face>> faces(nt); // every one written below
     constexpr size_t kBlock = 16384;
     const int blocks = int((nt + kBlock - 1) / kBlock);
     raster::detail::parallel_for(threads, blocks, [&](int b, int) {

@@ -5,7 +5,7 @@
 // is what the loader falls back to for every other file.
 #pragma once
 
-#include "runtime/raster/raster.h" // UninitializedAllocator
+#include "runtime/raster/big_buffer.h"
 #include "runtime/scene/obj_check.h"
 
 #include <optional>

@@ -21,11 +21,12 @@ namespace lobe {
 namespace {
 
 // The whole file in one read where its size is known (reading it character by character through
-// an istreambuf_iterator cost as much as parsing it).
-std::string read_file(const std::filesystem::path& path) {
+// an istreambuf_iterator cost as much as parsing it), into memory that big_buffer.h maps.
+using FileText = std::vector<char, raster::BigBufferAllocator<char>>;
+FileText read_file(const std::filesystem::path& path) {
     std::ifstream in(path, std::ios::binary);
     if (!in) throw SceneError(path.string() + ": error: cannot open the OBJ file");
-    std::string text;
+    FileText text;
     std::error_code ec;
     const auto size = std::filesystem::is_regular_file(path, ec) ? std::filesystem::file_size(path, ec) : 0;
     if (!ec && size > 0) {
@@ -33,7 +34,8 @@ std::string read_file(const std::filesystem::path& path) {
         in.read(text.data(), std::streamsize(size));
         text.resize(size_t(in.gcount()));
     }
-    if (!in.bad()) text.append(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    if (!in.bad())
+        text.insert(text.end(), std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
     if (in.bad()) throw SceneError(path.string() + ": error: cannot read the OBJ file");
     return text;
 }
@@ -138,7 +140,8 @@ bool all_finite(std::initializer_list<std::span<const float>> values) {
 } // namespace
 
 Mesh load_obj(const std::filesystem::path& path, int threads) {
-    return parse_obj(read_file(path), path, threads);
+    const FileText text = read_file(path);
+    return parse_obj(std::string_view(text.data(), text.size()), path, threads);
 }
 
 Mesh parse_obj(std::string_view text, const std::filesystem::path& path, int threads, ObjReader reader) {
