@@ -75,7 +75,7 @@ bool touches_tile(const SetupTri& t, int sx0, int sy0, const Frame& f) {
         for (int x : {x0, x1})
             for (int y : {y0, y1})
                 best = std::max(best, t.a[e] * (int64_t(x) * kSubpixelOne) +
-                                          t.b[e] * (int64_t(y) * kSubpixelOne) + t.c[e] + t.bias[e]);
+                                          t.b[e] * (int64_t(y) * kSubpixelOne) + t.c[e] + t.bias(e));
         if (best < 0) return false;
     }
     return true;
@@ -100,6 +100,7 @@ void bin(Chunk& chunk, const Frame& f) {
 void process_chunk(Chunk& chunk, const Frame& f, std::span<const size_t> draw_start, size_t first,
                    size_t last) {
     chunk.tris.clear();
+    chunk.clip_weights.clear();
     chunk.tris.reserve(last - first);
     chunk.rejected = chunk.clipped = chunk.culled = chunk.degenerate = 0;
     size_t d = size_t(std::upper_bound(draw_start.begin(), draw_start.end(), first) - draw_start.begin()) - 1;
@@ -133,8 +134,17 @@ void process_chunk(Chunk& chunk, const Frame& f, std::span<const size_t> draw_st
         }
         for (int i = 1; i + 1 < n; ++i) {
             SetupTri t;
-            switch (setup_triangle(poly[0], poly[i], poly[i + 1], f.vp, dc.cull, uint32_t(d), prim, t)) {
-            case SetupResult::Ok: chunk.tris.push_back(t); break;
+            glm::vec3 w[3];
+            switch (setup_triangle(poly[0], poly[i], poly[i + 1], f.vp, dc.cull, uint32_t(d), prim, t, w)) {
+            case SetupResult::Ok:
+                if (any == 0) {
+                    t.bary = unclipped_weights(t.front);
+                } else {
+                    chunk.clip_weights.push_back({w[0], w[1], w[2]});
+                    t.bary = chunk.clip_weights.back().data();
+                }
+                chunk.tris.push_back(t);
+                break;
             case SetupResult::Culled: ++chunk.culled; break;
             case SetupResult::Degenerate: ++chunk.degenerate; break;
             }

@@ -52,8 +52,15 @@ int64_t ceil_div(int64_t a, int64_t b) {
 
 } // namespace
 
+const glm::vec3* unclipped_weights(bool front) {
+    static const glm::vec3 kWeights[2][3] = {{{1, 0, 0}, {0, 0, 1}, {0, 1, 0}},
+                                             {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
+    return kWeights[front ? 1 : 0];
+}
+
 SetupResult setup_triangle(const ClipVertex& c0, const ClipVertex& c1, const ClipVertex& c2,
-                           const Viewport& vp, Cull cull, uint32_t draw, uint32_t prim, SetupTri& t) {
+                           const Viewport& vp, Cull cull, uint32_t draw, uint32_t prim, SetupTri& t,
+                           glm::vec3 bary[3]) {
     WindowVertex v[3] = {to_window(c0, vp), to_window(c1, vp), to_window(c2, vp)};
     int64_t area = (v[1].x - v[0].x) * (v[2].y - v[0].y) - (v[2].x - v[0].x) * (v[1].y - v[0].y);
     if (area == 0) return SetupResult::Degenerate;
@@ -73,17 +80,18 @@ SetupResult setup_triangle(const ClipVertex& c0, const ClipVertex& c1, const Cli
         const WindowVertex& p = v[(i + 1) % 3];
         const WindowVertex& q = v[(i + 2) % 3];
         int64_t dx = q.x - p.x, dy = q.y - p.y;
-        t.a[i] = -dy;
-        t.b[i] = dx;
+        t.a[i] = int32_t(-dy);
+        t.b[i] = int32_t(dx);
         t.c[i] = dy * p.x - dx * p.y;
         // Fill rule: D3D's top-left rule applied to GL window coordinates, as llvmpipe does for FBOs. With
         // the interior on the left of each edge (CCW, y up), an edge owns the samples exactly on it if it
         // goes down (a left edge) or is horizontal going right (the edge with the interior above it).
         bool owns = dy < 0 || (dy == 0 && dx > 0);
-        t.bias[i] = owns ? 0 : -1;
+        if (i == 0) t.owns = 0;
+        t.owns = uint8_t(t.owns | (owns ? 1u << i : 0u));
         t.z[i] = v[i].z;
         t.inv_w[i] = v[i].inv_w;
-        t.bary[i] = v[i].bary;
+        bary[i] = v[i].bary;
     }
     glm::dvec2 exact[3], snapped[3];
     for (int i = 0; i < 3; ++i) {

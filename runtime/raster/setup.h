@@ -24,21 +24,35 @@ struct Viewport {
 // a covered sample just outside the exact triangle extrapolates. lambda_j = l[j-1] . (x, y, 1) for j = 1, 2
 // at the sample centre (x, y) in window coordinates; lambda_0 = 1 - lambda_1 - lambda_2.
 struct SetupTri {
-    int64_t a[3], b[3], c[3]; // |a|, |b| < 2^23 (the viewport is at most 2^14 samples wide), c < 2^46
-    int64_t bias[3];          // 0 for edges that own their samples (fill rule), -1 otherwise
-    int32_t x0, y0, x1, y1;   // inclusive sample bounding box, clamped to the viewport
-    double l[2][3];           // screen-space barycentric planes of vertices 1 and 2
-    float z[3];               // window depth
-    float inv_w[3];           // 1 / clip w
-    glm::vec3 bary[3];        // weights of the source triangle's vertices at each setup vertex
+    int32_t a[3], b[3];     // |a|, |b| < 2^23 (the viewport is at most 2^14 samples wide)
+    int64_t c[3];           // < 2^46
+    int32_t x0, y0, x1, y1; // inclusive sample bounding box, clamped to the viewport
+    double l[2][3];         // screen-space barycentric planes of vertices 1 and 2
+    float z[3];             // window depth
+    float inv_w[3];         // 1 / clip w
+    // Weights of the source triangle's vertices at each setup vertex (3): a static table for an
+    // unclipped triangle (a permutation of the identity), the chunk's for a clipped one.
+    const glm::vec3* bary;
     uint32_t draw, prim;
     uint8_t front;
+    uint8_t owns; // bit i: edge i owns the samples exactly on it (the fill rule)
+    // 0 for edges that own their samples, -1 otherwise: added to the edge function before its test
+    int64_t bias(int i) const { return (owns >> i) & 1 ? 0 : -1; }
 };
+// Kept small: a 1M-triangle mesh sets up most of its triangles, and every byte of them is written
+// once per frame (232 bytes before, of which the memory's first touch was most of the set-up's time).
+static_assert(sizeof(SetupTri) <= 160);
 
 enum class SetupResult { Ok, Culled, Degenerate };
 
-// Sets up the triangle (v0, v1, v2) of a clipped polygon (all w > 0, inside the view volume).
+// Sets up the triangle (v0, v1, v2) of a clipped polygon (all w > 0, inside the view volume). The
+// weights of the source vertices at out's vertices go to bary[0..2]; out.bary is left to the caller.
 SetupResult setup_triangle(const ClipVertex& v0, const ClipVertex& v1, const ClipVertex& v2,
-                           const Viewport& vp, Cull cull, uint32_t draw, uint32_t prim, SetupTri& out);
+                           const Viewport& vp, Cull cull, uint32_t draw, uint32_t prim, SetupTri& out,
+                           glm::vec3 bary[3]);
+
+// out.bary of an unclipped triangle: the identity, with vertices 1 and 2 swapped for a back face
+// (setup_triangle makes every triangle counter-clockwise).
+const glm::vec3* unclipped_weights(bool front);
 
 } // namespace lobe::raster::detail

@@ -96,9 +96,9 @@ void TileWorker::rasterize(const SetupTri& t, uint32_t id, int sx0, int sy0, int
     uint64_t covered = 0;
     for (int y = y0; y <= y1; ++y) {
         int64_t X = int64_t(x0) * kSubpixelOne, Y = int64_t(y) * kSubpixelOne;
-        const int64_t e0 = t.a[0] * X + t.b[0] * Y + t.c[0] + t.bias[0];
-        const int64_t e1 = t.a[1] * X + t.b[1] * Y + t.c[1] + t.bias[1];
-        const int64_t e2 = t.a[2] * X + t.b[2] * Y + t.c[2] + t.bias[2];
+        const int64_t e0 = t.a[0] * X + t.b[0] * Y + t.c[0] + t.bias(0);
+        const int64_t e1 = t.a[1] * X + t.b[1] * Y + t.c[1] + t.bias(1);
+        const int64_t e2 = t.a[2] * X + t.b[2] * Y + t.c[2] + t.bias(2);
         const double zrow = zy * (double(y) + 0.5);
         const size_t row = size_t(y - sy0) * size_t(tw) + size_t(x0 - sx0);
         float* depth = depth_.data() + row;

@@ -5,6 +5,8 @@
 #include "runtime/raster/big_buffer.h"
 #include "runtime/raster/setup.h"
 
+#include <array>
+#include <deque>
 #include <memory>
 #include <span>
 #include <vector>
@@ -14,7 +16,8 @@ namespace lobe::raster::detail {
 // The triangles set up by one chunk of the input, and for each tile the ones whose bounding box touches it.
 struct Chunk {
     std::vector<SetupTri, BigBufferAllocator<SetupTri>> tris;
-    std::vector<std::vector<uint32_t>> bins; // per tile: indices into tris, in submission order
+    std::deque<std::array<glm::vec3, 3>> clip_weights; // SetupTri::bary of the clipped triangles
+    std::vector<std::vector<uint32_t>> bins;           // per tile: indices into tris, in submission order
     uint64_t rejected = 0, clipped = 0, culled = 0, degenerate = 0;
 };
 
