@@ -50,7 +50,7 @@ Draw prepare_draw(const Object& obj, const Scene& scene, const CompiledMaterial&
             if (d.oT >= 0)
                 for (int c = 0; c < 4; ++c) p[d.oT + c] = mesh.tangents[v][c];
         }
-        d.indices = mesh.indices;
+        d.indices = std::move(mesh.indices); // the last use of them (a copy was 12 MB for 1M triangles)
     } else if (d.shading == Shading::Gouraud) {
         // the material at each vertex, N turned toward the viewer there; colours interpolated
         std::vector<glm::vec3> N(nv), Ng(nv), colors;
@@ -67,7 +67,7 @@ Draw prepare_draw(const Object& obj, const Scene& scene, const CompiledMaterial&
         d.vary.resize(nv * 3);
         for (size_t v = 0; v < nv; ++v)
             for (int c = 0; c < 3; ++c) d.vary[3 * v + c] = colors[v][c];
-        d.indices = mesh.indices;
+        d.indices = std::move(mesh.indices);
     } else {
         // flat: the material once per face, at the centroid, with the face normal (toward the viewer)
         std::vector<glm::vec3> P(nt), N(nt);
@@ -85,7 +85,7 @@ Draw prepare_draw(const Object& obj, const Scene& scene, const CompiledMaterial&
                      native, debug_nan ? &d.probe : nullptr);
         stats.faces_shaded += nt;
         d.nvary = 0;
-        d.indices = mesh.indices;
+        d.indices = std::move(mesh.indices);
     }
     d.clip.resize(nv);
     for (size_t v = 0; v < nv; ++v) d.clip[v] = view_proj * glm::vec4(mesh.positions[v], 1.0f);

@@ -79,7 +79,11 @@ class MeshBuilder {
                 std::span<const float> normals, size_t corners)
         : v_(vertices), vt_(texcoords), vn_(normals), npos_(vertices.size() / 3), nuv_(texcoords.size() / 2),
           nnorm_(normals.size() / 3), vertex_of_(npos_) {
+        // most files have about one vertex per position
         mesh_.indices.reserve(corners);
+        mesh_.positions.reserve(npos_);
+        if (nnorm_ > 0) mesh_.normals.reserve(npos_);
+        if (nuv_ > 0) mesh_.uvs.reserve(npos_);
     }
     // False for an index out of range.
     bool add(int position, int uv, int normal) {
@@ -90,22 +94,24 @@ class MeshBuilder {
         if (inserted) {
             const float* p = &v_[3 * size_t(position)];
             mesh_.positions.emplace_back(p[0], p[1], p[2]);
-            glm::vec3 n(0.0f);
-            if (normal >= 0) {
-                const float* q = &vn_[3 * size_t(normal)];
-                n = glm::vec3(q[0], q[1], q[2]);
+            // normals and uvs are kept only if every vertex has one: once one lacks it, none is stored
+            if (all_normals_) {
+                glm::vec3 n(0.0f);
+                if (normal >= 0) {
+                    const float* q = &vn_[3 * size_t(normal)];
+                    n = glm::vec3(q[0], q[1], q[2]);
+                }
+                float len = glm::length(n);
+                if (!(len > 0.0f) || !std::isfinite(len))
+                    all_normals_ = false, mesh_.normals.clear(); // generate_normals makes them all
+                else
+                    mesh_.normals.push_back(n / len);
             }
-            float len = glm::length(n);
-            if (!(len > 0.0f) || !std::isfinite(len)) all_normals_ = false;
-            mesh_.normals.push_back(len > 0.0f ? n / len : n);
-            glm::vec2 t(0.0f);
-            if (uv >= 0) {
+            if (all_uvs_ && uv < 0) all_uvs_ = false, mesh_.uvs.clear();
+            if (all_uvs_) {
                 const float* q = &vt_[2 * size_t(uv)];
-                t = glm::vec2(q[0], q[1]);
-            } else {
-                all_uvs_ = false;
+                mesh_.uvs.emplace_back(q[0], q[1]);
             }
-            mesh_.uvs.push_back(t);
         }
         mesh_.indices.push_back(vertex);
         return true;
@@ -113,10 +119,7 @@ class MeshBuilder {
     bool empty() const { return mesh_.indices.empty(); }
     Mesh finish(int threads) {
         if (!all_normals_) generate_normals(mesh_, threads);
-        if (all_uvs_)
-            generate_tangents(mesh_);
-        else
-            mesh_.uvs.clear();
+        if (all_uvs_) generate_tangents(mesh_);
         return std::move(mesh_);
     }
 
