@@ -9,6 +9,7 @@
 #include <cstddef>
 #include <new>
 #include <utility>
+#include <vector>
 
 namespace lobe::raster {
 
@@ -27,5 +28,7 @@ template <class T> struct BigBufferAllocator {
     }
     template <class U> bool operator==(const BigBufferAllocator<U>&) const noexcept { return true; }
 };
+
+template <class T> using BigVector = std::vector<T, BigBufferAllocator<T>>;
 
 } // namespace lobe::raster

@@ -10,6 +10,8 @@
 #include <cstdint>
 #include <functional>
 #include <glm/glm.hpp>
+
+#include "runtime/raster/big_buffer.h"
 #include <memory>
 #include <span>
 #include <vector>
@@ -64,19 +66,10 @@ struct RasterOptions {
     std::function<void(int tiles_done, int tiles_total)> progress;
 };
 
-// An allocator whose resize() leaves new floats uninitialized (default-initialized) instead of zeroing
-// them: the rasterizer writes every pixel of a frame, and zero-filling a 1600x1200 frame first cost
-// about a tenth of a whole-process render (the memset and its page faults).
-template <class T> struct UninitializedAllocator : std::allocator<T> {
-    template <class U> struct rebind { using other = UninitializedAllocator<U>; };
-    UninitializedAllocator() = default;
-    template <class U> UninitializedAllocator(const UninitializedAllocator<U>&) noexcept {}
-    template <class U> void construct(U* p) noexcept { ::new (static_cast<void*>(p)) U; }
-    template <class U, class... A> void construct(U* p, A&&... a) {
-        ::new (static_cast<void*>(p)) U(std::forward<A>(a)...);
-    }
-};
-using PixelBuffer = std::vector<float, UninitializedAllocator<float>>;
+// resize() leaves the floats uninitialized (the rasterizer writes every pixel of a frame, and
+// zero-filling a 1600x1200 frame first cost about a tenth of a whole-process render), on the
+// memory of big_buffer.h.
+using PixelBuffer = BigVector<float>;
 
 // Linear float RGB image, rows top to bottom, 3 floats per pixel.
 struct Framebuffer {

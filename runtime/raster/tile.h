@@ -15,7 +15,7 @@ namespace lobe::raster::detail {
 
 // The triangles set up by one chunk of the input, and for each tile the ones whose bounding box touches it.
 struct Chunk {
-    std::vector<SetupTri, BigBufferAllocator<SetupTri>> tris;
+    BigVector<SetupTri> tris;
     std::deque<std::array<glm::vec3, 3>> clip_weights; // SetupTri::bary of the clipped triangles
     std::vector<std::vector<uint32_t>> bins;           // per tile: indices into tris, in submission order
     uint64_t rejected = 0, clipped = 0, culled = 0, degenerate = 0;
@@ -71,7 +71,7 @@ class TileWorker {
     const double* planes_of(uint32_t vis, const SetupTri& t, const DrawCall& draw);
     static constexpr uint32_t kNoPlanes = UINT32_MAX;
     std::vector<uint32_t> plane_at_; // per entry of tris_: its planes' offset in planes_, or kNoPlanes
-    std::vector<double, UninitializedAllocator<double>> planes_; // every value read is written first
+    BigVector<double> planes_;       // every value read is written first
     size_t planes_used_ = 0;
     std::vector<float> color_;         // 3 floats per sample (supersampled frames only)
     std::vector<uint32_t> visible_;    // the visible samples in sample order

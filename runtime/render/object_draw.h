@@ -13,15 +13,16 @@ namespace lobe {
 struct Draw {
     const CompiledMaterial* mat = nullptr;
     Shading shading = Shading::Phong;
-    std::vector<glm::vec4> clip;
-    std::vector<float> vary;
+    // (resize() leaves them uninitialized: prepare_draw writes every element)
+    raster::BigVector<glm::vec4> clip;
+    raster::BigVector<float> vary;
     int nvary = 0;
     int oP = -1, oN = -1, oUV = -1, oT = -1, oC = -1; // varying offsets (-1: not interpolated)
     bool need_ng = false;                             // the program reads Ng
     std::vector<uint32_t> indices;
-    std::vector<glm::vec3> face_normal; // per triangle, unit (zero for degenerate triangles)
-    std::vector<glm::vec3> face_color;  // flat shading: per triangle
-    BadSample probe;                    // Gouraud/flat with --debug-nan: the first bad vertex/face
+    raster::BigVector<glm::vec3> face_normal; // per triangle, unit (zero for degenerate triangles)
+    std::vector<glm::vec3> face_color;        // flat shading: per triangle
+    BadSample probe;                          // Gouraud/flat with --debug-nan: the first bad vertex/face
 };
 
 // Builds the object's mesh and prepares it; Gouraud and flat draws are shaded here (counted in

@@ -15,7 +15,7 @@ namespace {
 
 // Vertices with bit-equal positions (-0 and +0 as one) get one group number, the same for any input
 // order: open addressing over the positions' bits (an unordered_map of them was a third of the time).
-std::vector<uint32_t> weld_positions(const std::vector<glm::vec3>& positions, uint32_t& groups) {
+raster::BigVector<uint32_t> weld_positions(const std::vector<glm::vec3>& positions, uint32_t& groups) {
     auto bits = [&](size_t v) {
         glm::vec3 q = positions[v] + glm::vec3(0.0f); // -0 + 0 = +0: both zeros weld
         std::array<uint32_t, 3> k;
@@ -25,8 +25,8 @@ std::vector<uint32_t> weld_positions(const std::vector<glm::vec3>& positions, ui
     size_t size = 16;
     while (size < 2 * positions.size()) size *= 2;
     constexpr uint32_t kEmpty = UINT32_MAX;
-    std::vector<uint32_t> slot(size, kEmpty); // a vertex of the group
-    std::vector<uint32_t> group(positions.size());
+    raster::BigVector<uint32_t> slot(size, kEmpty); // a vertex of the group
+    raster::BigVector<uint32_t> group(positions.size());
     groups = 0;
     for (size_t v = 0; v < positions.size(); ++v) {
         const std::array<uint32_t, 3> k = bits(v);
@@ -67,7 +67,7 @@ void generate_normals(Mesh& mesh, int threads) {
     const size_t nv = mesh.positions.size(), nt = mesh.indices.size() / 3;
     if (threads <= 0) threads = int(std::max(1u, std::thread::hardware_concurrency()));
     uint32_t groups = 0;
-    const std::vector<uint32_t> group = weld_positions(mesh.positions, groups);
+    const raster::BigVector<uint32_t> group = weld_positions(mesh.positions, groups);
 
     // Per triangle, in parallel: its unit normal, twice its area and its corner angles (0 area: none).
     struct Face {
@@ -75,7 +75,7 @@ void generate_normals(Mesh& mesh, int threads) {
         float len;
         float angle[3];
     };
-    std::vector<Face, raster::BigBufferAllocator<Face>> faces(nt); // every one written below
+    raster::BigVector<Face> faces(nt); // every one written below
     constexpr size_t kBlock = 16384;
     const int blocks = int((nt + kBlock - 1) / kBlock);
     raster::detail::parallel_for(threads, blocks, [&](int b, int) {
@@ -95,9 +95,9 @@ void generate_normals(Mesh& mesh, int threads) {
     });
     // The sums in triangle order, as ever (the same bits for any thread count): each thread adds the
     // corners of its own share of the groups.
-    std::vector<glm::dvec3> sum(groups, glm::dvec3(0.0));
-    std::vector<glm::vec3> fallback(groups, glm::vec3(0.0f, 0.0f, 1.0f));
-    std::vector<float> fallback_area(groups, 0.0f);
+    raster::BigVector<glm::dvec3> sum(groups, glm::dvec3(0.0));
+    raster::BigVector<glm::vec3> fallback(groups, glm::vec3(0.0f, 0.0f, 1.0f));
+    raster::BigVector<float> fallback_area(groups, 0.0f);
     const int parts = nt < kBlock ? 1 : std::clamp(threads, 1, 8); // small meshes: no threads started
     raster::detail::parallel_for(parts, parts, [&](int part, int) {
         const uint32_t lo = uint32_t(uint64_t(groups) * uint64_t(part) / uint64_t(parts));

@@ -22,7 +22,7 @@ namespace {
 
 // The whole file in one read where its size is known (reading it character by character through
 // an istreambuf_iterator cost as much as parsing it), into memory that big_buffer.h maps.
-using FileText = std::vector<char, raster::BigBufferAllocator<char>>;
+using FileText = raster::BigVector<char>;
 FileText read_file(const std::filesystem::path& path) {
     std::ifstream in(path, std::ios::binary);
     if (!in) throw SceneError(path.string() + ": error: cannot open the OBJ file");
