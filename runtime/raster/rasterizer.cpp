@@ -36,7 +36,9 @@ namespace {
 
 using namespace detail;
 
-constexpr size_t kChunkTriangles = 8192;
+// As many input triangles as set-up triangles fill one huge page (big_buffer.h): a chunk's SetupTri
+// array is its largest buffer, and a part-used huge page is cleared by the kernel all the same.
+constexpr size_t kChunkTriangles = (size_t(2) << 20) / sizeof(SetupTri);
 
 int samples_per_side(int samples) {
     int k = int(std::lround(std::sqrt(double(samples))));
