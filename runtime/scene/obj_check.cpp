@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -57,6 +58,30 @@ class CString {
     const char* p_;
     const char* end_;
 };
+
+// strtod's reading of the whole token: false where it stops early. std::from_chars (libstdc++'s
+// fast_float, several times faster) gives strtod's value wherever it reads the whole token; what it
+// reads otherwise or not at all ('+1', hexadecimal, overflow) goes to strtod itself.
+bool read_double(std::string_view t, double& x) {
+    const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), x);
+    if (ec == std::errc() && end == t.data() + t.size()) return true;
+    const CString token(t);
+    char* stop = nullptr;
+    x = std::strtod(token.c_str(), &stop);
+    return stop == token.end();
+}
+
+// strtoll's reading of the whole token in base 10, false where it stops early or overflows; the
+// same split between std::from_chars and strtoll.
+bool read_index(std::string_view t, long long& i) {
+    const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), i);
+    if (ec == std::errc() && end == t.data() + t.size()) return true;
+    const CString digits(t);
+    char* stop = nullptr;
+    errno = 0;
+    i = std::strtoll(digits.c_str(), &stop, 10);
+    return stop == digits.end() && errno != ERANGE;
+}
 
 // Calls f(line, line number) for each line of the chunk. The empty line after the text's final line
 // end is a line of its own (the file's last); a chunk other than the last ends after a '\n', and
@@ -129,12 +154,9 @@ std::optional<std::string> check_chunk(ObjChunk& chunk, bool last, const long lo
                 if (t[0] == '#')
                     return fail(t, "a comment where '" + std::string(kw) + "' needs coordinate " +
                                        std::to_string(read + 1) + " of " + std::to_string(needed));
-                const CString token(t);
-                char* stop = nullptr;
-                errno = 0;
-                const double x = std::strtod(token.c_str(), &stop);
+                double x;
                 // (strtod reads hexadecimal floats, which OBJ has not and tinyobjloader reads otherwise)
-                if (stop != token.end() || t.find_first_of("xX") != std::string_view::npos)
+                if (!read_double(t, x) || t.find_first_of("xX") != std::string_view::npos)
                     return fail(t, "'" + std::string(t) + "' is not a number (in '" + std::string(kw) + "')");
                 if (!std::isfinite(x) || !std::isfinite(static_cast<float>(x)))
                     return fail(t, "vertex data '" + std::string(t) + "' is not a finite float (in '" +
@@ -156,15 +178,12 @@ std::optional<std::string> check_chunk(ObjChunk& chunk, bool last, const long lo
                         if (field > 2)
                             return fail(t,
                                         "face vertex '" + std::string(t) + "' has more than three indices");
-                        const CString digits(part);
-                        char* stop = nullptr;
-                        errno = 0;
-                        const long long i = std::strtoll(digits.c_str(), &stop, 10);
+                        long long i;
+                        const bool read = read_index(part, i);
                         static const char* kWhat[] = {"vertex", "texture coordinate", "normal"};
                         static const char* kPlural[] = {"vertices", "texture coordinates", "normals"};
                         const std::string p(part);
-                        if (stop != digits.end() || errno == ERANGE)
-                            return fail(t, "'" + p + "' is not an index");
+                        if (!read) return fail(t, "'" + p + "' is not an index");
                         if (i == 0 || i > totals[field])
                             return fail(t, std::string(kWhat[field]) + " index " + p + " is outside 1.." +
                                                std::to_string(totals[field]) + " (the file defines " +

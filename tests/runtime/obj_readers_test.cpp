@@ -152,6 +152,9 @@ TEST(ObjReaders, EdgeCasesGiveTheSameMeshOrError) {
         "f 1 2 3\nf 1 1 1\n",
         "",
         "# only a comment\n",
+        "f +1 +2 +3\n",
+        "v +1 -0 1e-400\nf 5 2 3\n",
+        "v 1.5e+3 .5 -.25\nf -1 2 3\n",
     };
     for (const char* f : faces) {
         const std::string text = tri + f;
