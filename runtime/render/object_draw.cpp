@@ -1,28 +1,42 @@
 #include "runtime/render/object_draw.h"
 
+#include <algorithm>
 #include <chrono>
 
 #include "lang/ir/semantics.h"
+#include "runtime/raster/parallel.h"
 #include "runtime/render/face.h"
 
 namespace lobe {
 
+namespace {
+
+// fn(i) for i in [0, n), in blocks on `threads` threads (each i's result its own: no order to keep).
+template <class F> void in_blocks(int threads, size_t n, F&& fn) {
+    constexpr size_t kBlock = 32768;
+    raster::detail::parallel_for(threads, int((n + kBlock - 1) / kBlock), [&](int b, int) {
+        for (size_t i = size_t(b) * kBlock; i < std::min(n, size_t(b + 1) * kBlock); ++i) fn(i);
+    });
+}
+
+} // namespace
+
 Draw prepare_draw(const Object& obj, const Scene& scene, const CompiledMaterial& mat, Shading shading,
                   const FrameConsts& fc, const glm::mat4& view_proj, const NativeShader* native,
-                  RenderStats& stats, bool debug_nan) {
+                  RenderStats& stats, bool debug_nan, int threads) {
     Draw d;
     d.mat = &mat;
     d.shading = shading;
-    Mesh mesh = build_mesh(obj, scene);
+    Mesh mesh = build_mesh(obj, scene, threads);
     stats.triangles += mesh.triangle_count();
     const size_t nv = mesh.vertex_count(), nt = mesh.triangle_count();
     d.face_normal.resize(nt);
-    for (size_t t = 0; t < nt; ++t) {
+    in_blocks(threads, nt, [&](size_t t) {
         const glm::vec3& a = mesh.positions[mesh.indices[3 * t]];
         const glm::vec3& b = mesh.positions[mesh.indices[3 * t + 1]];
         const glm::vec3& c = mesh.positions[mesh.indices[3 * t + 2]];
         d.face_normal[t] = face_normal(a, b, c);
-    }
+    });
     const interp::Bytecode& prog = d.mat->program;
     auto needs = [&](GlobalId g) { return prog.globals_needed[static_cast<int>(g)]; };
     const bool has_uv = !mesh.uvs.empty(), has_tan = !mesh.tangents.empty();
@@ -40,7 +54,7 @@ Draw prepare_draw(const Object& obj, const Scene& scene, const CompiledMaterial&
         if (has_tan && need_t) d.oT = o, o += 4;
         d.nvary = o;
         d.vary.resize(nv * static_cast<size_t>(o));
-        for (size_t v = 0; o > 0 && v < nv; ++v) { // o = 0: the program reads no varying
+        in_blocks(threads, o > 0 ? nv : 0, [&](size_t v) { // o = 0: the program reads no varying
             float* p = d.vary.data() + v * static_cast<size_t>(o);
             for (int c = 0; c < 3; ++c) {
                 if (d.oP >= 0) p[d.oP + c] = mesh.positions[v][c];
@@ -49,7 +63,7 @@ Draw prepare_draw(const Object& obj, const Scene& scene, const CompiledMaterial&
             if (d.oUV >= 0) p[d.oUV] = mesh.uvs[v].x, p[d.oUV + 1] = mesh.uvs[v].y;
             if (d.oT >= 0)
                 for (int c = 0; c < 4; ++c) p[d.oT + c] = mesh.tangents[v][c];
-        }
+        });
         d.indices = std::move(mesh.indices); // the last use of them (a copy was 12 MB for 1M triangles)
     } else if (d.shading == Shading::Gouraud) {
         // the material at each vertex, N turned toward the viewer there; colours interpolated
@@ -88,7 +102,7 @@ Draw prepare_draw(const Object& obj, const Scene& scene, const CompiledMaterial&
         d.indices = std::move(mesh.indices);
     }
     d.clip.resize(nv);
-    for (size_t v = 0; v < nv; ++v) d.clip[v] = view_proj * glm::vec4(mesh.positions[v], 1.0f);
+    in_blocks(threads, nv, [&](size_t v) { d.clip[v] = view_proj * glm::vec4(mesh.positions[v], 1.0f); });
     return d;
 }
 

@@ -26,10 +26,11 @@ struct Draw {
 };
 
 // Builds the object's mesh and prepares it; Gouraud and flat draws are shaded here (counted in
-// stats.vertices_shaded / faces_shaded), stats.triangles counts the mesh.
+// stats.vertices_shaded / faces_shaded), stats.triangles counts the mesh. `threads` build the mesh
+// and its per-vertex and per-face arrays (the draw does not depend on it).
 Draw prepare_draw(const Object& obj, const Scene& scene, const CompiledMaterial& mat, Shading shading,
                   const FrameConsts& fc, const glm::mat4& view_proj, const NativeShader* native,
-                  RenderStats& stats, bool debug_nan = false);
+                  RenderStats& stats, bool debug_nan = false, int threads = 1);
 
 // Shades a batch of a Phong draw's fragments: N from the interpolated normal, Ng from the face,
 // both turned toward the viewer on back faces; then the material (or `native`). `probe` (--debug-nan)

@@ -108,7 +108,7 @@ SceneRenderer::SceneRenderer(const Scene& scene, const std::string& scene_name, 
     for (const Object& obj : scene.objects)
         S.draws.push_back(prepare_draw(obj, scene, S.mats.at(obj.material),
                                        opts.shading.value_or(scene.shading_of(obj)), S.fc, vp, nat, st,
-                                       opts.debug_nan));
+                                       opts.debug_nan, threads));
     st.mesh_ms = ms_since(t1);
 
     // per-thread interpreter frames and scratch, one frame per Phong draw

@@ -14,7 +14,7 @@ int tessellate(int n, double factor, int lo) {
 }
 } // namespace
 
-Mesh build_mesh(const Object& o, const Scene& scene) {
+Mesh build_mesh(const Object& o, const Scene& scene, int threads) {
     MeshParams p = o.params;
     const double t = scene.quality.tessellation;
     if (t != 1.0) {
@@ -28,7 +28,7 @@ Mesh build_mesh(const Object& o, const Scene& scene) {
     case MeshKind::Plane: mesh = make_plane(p.size, p.subdivisions); break;
     case MeshKind::Cube: mesh = make_cube(p.size, p.subdivisions); break;
     case MeshKind::Torus: mesh = make_torus(p.major_radius, p.minor_radius, p.segments, p.rings); break;
-    case MeshKind::Obj: mesh = load_obj(o.file.is_absolute() ? o.file : scene.dir / o.file); break;
+    case MeshKind::Obj: mesh = load_obj(o.file.is_absolute() ? o.file : scene.dir / o.file, threads); break;
     }
     transform_mesh(mesh, o.transform.matrix());
     return mesh;

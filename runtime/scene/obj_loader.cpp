@@ -46,7 +46,7 @@ FileText read_file(const std::filesystem::path& path) {
 // walk along the chain.
 class VertexNumbering {
   public:
-    explicit VertexNumbering(size_t positions) : first_(positions, kNone) {}
+    explicit VertexNumbering(size_t positions) : first_(positions, kNone) { entries_.reserve(positions); }
     // The vertex of the triple, and whether it is new (then it is numbered size() - 1).
     std::pair<uint32_t, bool> find_or_add(int position, int uv, int normal) {
         uint32_t* link = &first_[size_t(position)];

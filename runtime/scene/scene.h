@@ -97,7 +97,8 @@ Scene parse_scene(std::string_view json, std::filesystem::path dir, std::string_
 nlohmann::json scene_to_json(const Scene& scene);
 
 // The object's mesh in world space (built-in or OBJ, transform applied). Throws SceneError for a bad OBJ.
-Mesh build_mesh(const Object& object, const Scene& scene);
+Mesh build_mesh(const Object& object, const Scene& scene,
+                int threads = 0); // threads: OBJ files (0: all cores)
 
 const char* to_string(Shading s);
 const char* to_string(LightType t);
