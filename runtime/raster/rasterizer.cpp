@@ -8,7 +8,6 @@
 
 #include "runtime/raster/clip.h"
 #include "runtime/raster/parallel.h"
-#include "runtime/raster/planes.h"
 #include "runtime/raster/setup.h"
 #include "runtime/raster/tile.h"
 
@@ -37,7 +36,9 @@ namespace {
 
 using namespace detail;
 
-constexpr size_t kChunkTriangles = 8192;
+// As many input triangles as set-up triangles fill one huge page (big_buffer.h): a chunk's SetupTri
+// array is its largest buffer, and a part-used huge page is cleared by the kernel all the same.
+constexpr size_t kChunkTriangles = (size_t(2) << 20) / sizeof(SetupTri);
 
 int samples_per_side(int samples) {
     int k = int(std::lround(std::sqrt(double(samples))));
@@ -76,7 +77,7 @@ bool touches_tile(const SetupTri& t, int sx0, int sy0, const Frame& f) {
         for (int x : {x0, x1})
             for (int y : {y0, y1})
                 best = std::max(best, t.a[e] * (int64_t(x) * kSubpixelOne) +
-                                          t.b[e] * (int64_t(y) * kSubpixelOne) + t.c[e] + t.bias[e]);
+                                          t.b[e] * (int64_t(y) * kSubpixelOne) + t.c[e] + t.bias(e));
         if (best < 0) return false;
     }
     return true;
@@ -96,10 +97,12 @@ void bin(Chunk& chunk, const Frame& f) {
     }
 }
 
-// Clips, sets up and bins input triangles [first, last) (global numbering over all draws).
+// Clips, sets up and bins input triangles [first, last) (global numbering over all draws). The
+// attribute planes are left to the tiles, for the triangles that turn out visible (tile.h).
 void process_chunk(Chunk& chunk, const Frame& f, std::span<const size_t> draw_start, size_t first,
                    size_t last) {
     chunk.tris.clear();
+    chunk.clip_weights.clear();
     chunk.tris.reserve(last - first);
     chunk.rejected = chunk.clipped = chunk.culled = chunk.degenerate = 0;
     size_t d = size_t(std::upper_bound(draw_start.begin(), draw_start.end(), first) - draw_start.begin()) - 1;
@@ -133,25 +136,21 @@ void process_chunk(Chunk& chunk, const Frame& f, std::span<const size_t> draw_st
         }
         for (int i = 1; i + 1 < n; ++i) {
             SetupTri t;
-            switch (setup_triangle(poly[0], poly[i], poly[i + 1], f.vp, dc.cull, uint32_t(d), prim, t)) {
-            case SetupResult::Ok: chunk.tris.push_back(t); break;
+            glm::vec3 w[3];
+            switch (setup_triangle(poly[0], poly[i], poly[i + 1], f.vp, dc.cull, uint32_t(d), prim, t, w)) {
+            case SetupResult::Ok:
+                if (any == 0) {
+                    t.bary = unclipped_weights(t.front);
+                } else {
+                    chunk.clip_weights.push_back({w[0], w[1], w[2]});
+                    t.bary = chunk.clip_weights.back().data();
+                }
+                chunk.tris.push_back(t);
+                break;
             case SetupResult::Culled: ++chunk.culled; break;
             case SetupResult::Degenerate: ++chunk.degenerate; break;
             }
         }
-    }
-    size_t total = 0;
-    for (const SetupTri& t : chunk.tris) {
-        const DrawCall& dc = f.draws[t.draw];
-        total += plane_doubles(dc.nvary, dc.barycentrics);
-    }
-    chunk.planes.resize(total);
-    double* p = chunk.planes.data();
-    for (SetupTri& t : chunk.tris) {
-        const DrawCall& dc = f.draws[t.draw];
-        attribute_planes(t, dc, p);
-        t.planes = p;
-        p += plane_doubles(dc.nvary, dc.barycentrics);
     }
     bin(chunk, f);
 }
