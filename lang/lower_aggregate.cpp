@@ -136,10 +136,9 @@ void Lowerer::assign_matrix(const Expr& target, const Expr* root, Tok op, const 
     if (&col_expr != &target) { // m[i][j] or m[i].xy: replace a part of the column
         const Type col_t = vec_type(mat_dim(root->type));
         ValueId whole = mx(loc).column(m, i, constant);
-        const Expr& idx = *target.args[1];
-        if (target.kind == ExprKind::Member) {
+        if (target.kind == ExprKind::Member) { // a swizzle: one operand, no index
             col = emit(Op::Insert, col_t, {whole, col}, target.index, loc);
-        } else if (idx.kind == ExprKind::IntLit) {
+        } else if (const Expr& idx = *target.args[1]; idx.kind == ExprKind::IntLit) {
             int comp = static_cast<int>(idx.ival);
             col = emit(Op::Insert, col_t, {whole, col}, make_swizzle(&comp, 1), loc);
         } else {
