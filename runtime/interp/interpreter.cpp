@@ -181,9 +181,10 @@ template <class P> class LaneEngine final : public Engine {
         }
     }
 
-    // Geometric ops on N-component vectors, lane by lane. Absent operands read zeros and absent
-    // outputs go to a scratch lane array, so the loop has no branches and vectorizes.
-    template <int N, class F>
+    // Geometric ops on N-component vectors, lane by lane, with NA operands and NO result components
+    // (1 or N): only those are loaded and stored. Absent components of an operand read zeros, so the
+    // loop has no branches and vectorizes.
+    template <int N, int NA, int NO, class F>
     void lanes_vec(int count, const std::array<const T*, 4>& a, const std::array<const T*, 4>& b,
                    const std::array<const T*, 4>& c, const std::array<T*, 4>& o, F f) {
         alignas(64) static const T kZero[kLanes] = {};
@@ -199,9 +200,13 @@ template <class P> class LaneEngine final : public Engine {
         const int n = count; // a local copy: the stores below cannot alias it
         for (int i = 0; i < n; ++i) {
             T x[4] = {}, y[4] = {}, z[4] = {}, r[4] = {};
-            for (int k = 0; k < N; ++k) x[k] = A[k][i], y[k] = B[k][i], z[k] = C[k][i];
+            for (int k = 0; k < N; ++k) {
+                x[k] = A[k][i];
+                if constexpr (NA > 1) y[k] = B[k][i];
+                if constexpr (NA > 2) z[k] = C[k][i];
+            }
             f(x, y, z, r);
-            for (int k = 0; k < 4; ++k) O[k][i] = r[k];
+            for (int k = 0; k < NO; ++k) O[k][i] = r[k];
         }
     }
 
@@ -413,7 +418,19 @@ template <class P> class LaneEngine final : public Engine {
             }
             auto run_n = [&](auto width_tag) {
                 constexpr int N = decltype(width_tag)::value;
-                lanes_vec<N>(n, a, b, c, o, [](T* x, T* y, T* z, T* r) { S::template f<P>(x, y, z, r, N); });
+                auto f = [](T* x, T* y, T* z, T* r) { S::template f<P>(x, y, z, r, N); };
+                auto run_na = [&](auto na_tag) { // the result: a scalar (dot, length) or an N-vector
+                    constexpr int NA = decltype(na_tag)::value;
+                    if (w == 1)
+                        lanes_vec<N, NA, 1>(n, a, b, c, o, f);
+                    else
+                        lanes_vec<N, NA, N>(n, a, b, c, o, f);
+                };
+                switch (in.nargs) {
+                case 1: run_na(std::integral_constant<int, 1>{}); break;
+                case 2: run_na(std::integral_constant<int, 2>{}); break;
+                default: run_na(std::integral_constant<int, 3>{}); break;
+                }
             };
             switch (aw) {
             case 1: run_n(std::integral_constant<int, 1>{}); break;
