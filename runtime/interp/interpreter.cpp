@@ -197,16 +197,24 @@ template <class P> class LaneEngine final : public Engine {
             C[k] = c[k] ? c[k] : kZero;
             O[k] = o[k] ? o[k] : discard;
         }
-        const int n = count; // a local copy: the stores below cannot alias it
-        for (int i = 0; i < n; ++i) {
-            T x[4] = {}, y[4] = {}, z[4] = {}, r[4] = {};
-            for (int k = 0; k < N; ++k) {
-                x[k] = A[k][i];
-                if constexpr (NA > 1) y[k] = B[k][i];
-                if constexpr (NA > 2) z[k] = C[k][i];
+        // Blocks of kBlock lanes computed into a local array, then copied out: the compiler cannot
+        // prove that the result slots do not alias the operands' (they never do: a slot is reused only
+        // after its last use), and with up to 12 streams it gave up on versioning and ran the loop scalar.
+        constexpr int kBlock = 64;
+        alignas(64) T out[NO][kBlock];
+        for (int base = 0; base < count; base += kBlock) {
+            const int m = std::min(kBlock, count - base);
+            for (int i = 0; i < m; ++i) {
+                T x[4] = {}, y[4] = {}, z[4] = {}, r[4] = {};
+                for (int k = 0; k < N; ++k) {
+                    x[k] = A[k][base + i];
+                    if constexpr (NA > 1) y[k] = B[k][base + i];
+                    if constexpr (NA > 2) z[k] = C[k][base + i];
+                }
+                f(x, y, z, r);
+                for (int k = 0; k < NO; ++k) out[k][i] = r[k];
             }
-            f(x, y, z, r);
-            for (int k = 0; k < NO; ++k) O[k][i] = r[k];
+            for (int k = 0; k < NO; ++k) std::memcpy(O[k] + base, out[k], sizeof(T) * m);
         }
     }
 
