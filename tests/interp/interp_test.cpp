@@ -94,7 +94,8 @@ std::vector<float> check_module(const Module& m, const std::string& what,
     std::mt19937 rng(42);
     auto lights = make_lights();
     for (int round = 0; round < 4; ++round) {
-        const int count = round == 1 ? 37 : interp::kLanes;
+        // 37 and 200 lanes: partial batches (and a partial last block of the 64-lane geometric kernels)
+        const int count = round == 1 ? 37 : round == 3 ? 200 : interp::kLanes;
         auto pts = make_points(count, rng, round >= 2);
         for (int g = 0; g < kGlobalCount; ++g)
             for (int c = 0; c < 4; ++c)
