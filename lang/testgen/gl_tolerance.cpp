@@ -176,6 +176,19 @@ void Watch::on_inst(const Function&, const Inst& inst, std::span<const Constant>
                 else if (denormal(x * y) || (y != 0 && denormal(x / y)))
                     exempt = true, why = "denormal inside an op";
     }
+    if (inst.op == Op::Mul || inst.op == Op::Div || is_composite(inst.op)) {
+        auto extreme = [](const Constant& c) {
+            if (!is_float_based(c.type)) return false;
+            for (int k = 0; k < width(c.type); ++k) {
+                const double x = std::fabs(c.v[size_t(k)]);
+                if (std::isfinite(x) && (x >= kExtremeProduct || (x != 0 && x <= 1.0 / kExtremeProduct)))
+                    return true;
+            }
+            return false;
+        };
+        for (const Constant& a : args) extreme_product = extreme_product || extreme(a);
+        if (result) extreme_product = extreme_product || extreme(*result);
+    }
     if ((inst.op == Op::Sin || inst.op == Op::Cos || inst.op == Op::Tan) && !args.empty())
         for (int k = 0; k < width(args[0].type); ++k)
             if (std::fabs(args[0].v[size_t(k)]) >= kTrigExemptArg && !exempt)

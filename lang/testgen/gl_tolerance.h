@@ -18,6 +18,8 @@ inline constexpr double kAmplified = 16.0;  // the same for the amplification me
 inline constexpr double kTranscendentalAbs = 1e-5; // atan-based ≈ 2e-6 and log ≈ 3e-8 absolute, summed
 inline constexpr float kTrigExemptArg = 65536.0f;  // sin/cos/tan of |x| >= 2^16: exempt (argument reduction)
 inline constexpr double kIllConditioned = 1e-5;    // relative: see below
+inline constexpr double kExtremeProduct = 0x1p64;  // Watch::extreme_product
+inline constexpr const char* kRegroupedWhy = "regrouped without precise";
 // Also by rule (docs/glsl.md): a point where any executed op saw a denormal operand or result is exempt
 // (llvmpipe flushes them); so is one where an op made a NaN on the way (x * 0.0 -> 0 and x - x -> 0 may
 // give llvmpipe a number there, which later ops such as inversesqrt, min or a comparison turn into any
@@ -42,6 +44,11 @@ class Watch : public EvalObserver {
     int ulps = 0;        // the largest allowance of an executed op (0: none approximate)
     bool exempt = false; // the point is not compared (why says which rule)
     std::string why;
+    // An executed product or quotient saw a magnitude of 2^64 or more, or a non-zero one of 2^-64 or
+    // less: on a target without `precise` (glsl330, essl300) the driver may regroup constants around it
+    // into an overflow or underflow lobe's order avoids (docs/glsl.md, "precise"). Where such a point
+    // fails there, it is exempt (kRegroupedWhy); glsl450 keeps lobe's order and is compared.
+    bool extreme_product = false;
     void on_inst(const Function&, const Inst& inst, std::span<const Constant> args,
                  const Constant* result) override;
 };

@@ -7,11 +7,34 @@
 
 namespace lobe::testgen {
 
-enum class Ty { Void, Bool, Int, Float, Vec2, Vec3, Vec4 };
+enum class Ty {
+    Void,
+    Bool,
+    Int,
+    Float,
+    Vec2,
+    Vec3,
+    Vec4,
+    BVec2,
+    BVec3,
+    BVec4,
+    IVec2,
+    IVec3,
+    IVec4,
+    Mat2,
+    Mat3,
+    Mat4
+};
 
 const char* ty_name(Ty t);
-int ty_width(Ty t); // components of a float vector type (float 1); 0 for bool, int, void
+int ty_width(Ty t); // components of a float vector type (float 1); 0 for the others
 Ty vec_of(int n);   // 1 -> Float, 2..4 -> VecN
+// Any scalar or vector: its components (bool, int, float 1; bvecN, ivecN, vecN N), 0 for void and matrices.
+int ty_comps(Ty t);
+Ty ty_scalar(Ty t);             // Bool, Int or Float for a scalar or vector type; Void otherwise
+Ty ty_vector(Ty scalar, int n); // the scalar for n = 1, else its N-vector (bvecN, ivecN, vecN)
+int ty_mat(Ty t);               // N for matN, else 0
+Ty mat_of(int n);               // 2..4 -> MatN
 
 struct Node {
     enum Kind { Expr, Stmt, Block } kind = Expr;

@@ -28,8 +28,17 @@ bool gl_available() {
 }
 
 void run_gl(const Compiled& c, std::span<const Point> pts, Outcome& o, bool mask_llvmpipe_bugs) {
+    for (glsl::Target t : {glsl::Target::Glsl450, glsl::Target::Glsl330, glsl::Target::Essl300})
+        run_gl_target(c, pts, o, mask_llvmpipe_bugs, t);
+}
+
+void run_gl_target(const Compiled& c, std::span<const Point> pts, Outcome& o, bool mask_llvmpipe_bugs,
+                   glsl::Target target) {
+    // "gl glsl330 vs eval": the target in the check's name, so that the reducer keeps to it
+    const std::string gl = "gl " + std::string(glsl::target_name(target));
     auto fail = [&](const std::string& check, int point, const std::string& detail) {
-        o.findings.push_back({check, "exact", point, detail});
+        o.findings.push_back(
+            {check.starts_with("gl ") ? gl + check.substr(2) : check, "exact", point, detail});
     };
     std::string err;
     const Module lowered = c.comp->lower(*c.material);
@@ -39,12 +48,12 @@ void run_gl(const Compiled& c, std::span<const Point> pts, Outcome& o, bool mask
     dbl.math = MathPolicy::Double;
     glsl::LibraryShader lib;
     try {
-        lib = glsl::emit_library(m, {glsl::Target::Glsl450, {}});
+        lib = glsl::emit_library(m, {target, {}});
     } catch (const std::exception& e) {
         return fail("gl emit", -1, e.what());
     }
     std::string herr;
-    const Harness h = make_harness(lib, glsl::Target::Glsl450, kMaxHarnessPoints, &herr);
+    const Harness h = make_harness(lib, target, kMaxHarnessPoints, &herr);
     if (!herr.empty()) return fail("gl entry", -1, herr);
     const char* bug = known_llvmpipe_bug(m);
     constexpr size_t kBatch = kMaxHarnessPoints;
@@ -108,6 +117,11 @@ void run_gl(const Compiled& c, std::span<const Point> pts, Outcome& o, bool mask
             if (ill && bad) {
                 ++o.gl_exempt;
                 ++o.gl_exempt_why["ill-conditioned"];
+                continue;
+            }
+            if (bad && watch.extreme_product && target != glsl::Target::Glsl450) {
+                ++o.gl_exempt;
+                ++o.gl_exempt_why[kRegroupedWhy];
                 continue;
             }
             if (bad && mask_llvmpipe_bugs && bug) {

@@ -72,7 +72,10 @@ inline const std::vector<std::string>& hard_case_expressions() {
                                                    "hc_modf_whole($a)",
                                                    "hc_modf_whole3(vec3($c, $b, $a)).z",
                                                    "hc_frexp_mant($a)",
-                                                   "hc_frexp_exp($a)"};
+                                                   "hc_frexp_exp($a)",
+                                                   "hc_frexp_mant3(vec3($c, $a, $b)).y",
+                                                   "hc_frexp_exp3(vec3($b, $c, $a)).z",
+                                                   "hc_frexp_exp4(vec4($b, $a, $c, $a)).y"};
     return exprs;
 }
 
@@ -84,7 +87,11 @@ inline const std::string& hard_case_prelude() {
         "float hc_modf_whole(float x) { float i; modf(x, i); return i; }\n"
         "vec3 hc_modf_whole3(vec3 x) { vec3 i; modf(x, i); return i; }\n"
         "float hc_frexp_mant(float x) { int e; return frexp(x, e); }\n"
-        "float hc_frexp_exp(float x) { int e; frexp(x, e); return float(e); }\n";
+        "float hc_frexp_exp(float x) { int e; frexp(x, e); return float(e); }\n"
+        // vector frexp: the scalar's hard cases in every component position
+        "vec3 hc_frexp_mant3(vec3 x) { ivec3 e; return frexp(x, e); }\n"
+        "vec3 hc_frexp_exp3(vec3 x) { ivec3 e; frexp(x, e); return vec3(e); }\n"
+        "vec4 hc_frexp_exp4(vec4 x) { ivec4 e; frexp(x, e); return vec4(e); }\n";
     return prelude;
 }
 

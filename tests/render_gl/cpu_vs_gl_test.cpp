@@ -241,6 +241,11 @@ TEST(CpuVsGl, OutParameters) {
     expect_same_sphere("out_params");
 }
 
+// frexp on vectors: vec3 frexp(vec3, out ivec3), per component as the scalar (docs/language.md).
+TEST(CpuVsGl, VectorFrexp) {
+    expect_same_sphere("frexp_vectors");
+}
+
 // Fixed-size arrays with constant, dynamic and out-of-range (clamped) indices (docs/language.md).
 TEST(CpuVsGl, Arrays) {
     expect_same_sphere("arrays");
