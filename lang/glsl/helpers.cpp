@@ -396,8 +396,10 @@ std::vector<HelperDef> base_helpers() {
          Shape::Componentwise,
          2,
          R"(float lobe_atan2(float y, float x) {
-    // lobe: 0 when both are zero (llvmpipe gives 3pi/4); atan(+-0, x > 0) = +-0 as in C (llvmpipe: +0)
+    // lobe: 0 when both are zero (llvmpipe gives 3pi/4); atan(+-0, x > 0) = +-0 as in C (llvmpipe: +0);
+    // atan(+-0, x < 0) = +-pi as in C (llvmpipe: NaN for a literal -0.0)
     if (y == 0.0 && x >= 0.0) return x == 0.0 ? 0.0 : y;
+    if (y == 0.0 && x < 0.0) return (floatBitsToUint(y) & 0x80000000u) != 0u ? -3.14159274 : 3.14159274;
     return atan(y, x);
 }
 )",

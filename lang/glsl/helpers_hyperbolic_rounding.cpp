@@ -148,15 +148,24 @@ std::vector<HelperDef> hyperbolic_rounding_helpers() {
          2,
          R"(float lobe_ldexp(float x, int e) {
     // lobe: x * 2^e rounded once, +-inf on overflow (GLSL: undefined; ldexp() needs 4.00 or ES 3.10).
-    // Three exact powers of two of one direction, each a normal float; beyond +-300 every finite x
-    // gives 0 or +-inf anyway.
-    int k = clamp(e, -300, 300);
-    int m = abs(k);
-    int q = m / 3;
-    int s = k < 0 ? -1 : 1;
-    float p = intBitsToFloat((127 + s * q) << 23);
-    float p2 = intBitsToFloat((127 + s * (m - 2 * q)) << 23);
-    return x * p * p * p2;
+    // On the bits, so that a driver cannot regroup constant powers of two into 0 or inf (glsl330 and
+    // essl300 have no precise: ldexp(inf, -300) gave 0): 0, inf and NaN are their own result; a
+    // denormal x is normalized first; a result below the normal range is one multiplication by 2^-64,
+    // which rounds once.
+    uint b = floatBitsToUint(x);
+    int ex = int((b >> 23) & 0xFFu);
+    if (ex == 255 || (b & 0x7FFFFFFFu) == 0u) return x;
+    int n = clamp(e, -400, 400);
+    if (ex == 0) {
+        b = floatBitsToUint(x * 16777216.0);
+        ex = int((b >> 23) & 0xFFu);
+        n -= 24;
+    }
+    n += ex;
+    if (n >= 255) return uintBitsToFloat((b & 0x80000000u) | 0x7F800000u);
+    if (n >= 1) return uintBitsToFloat((b & 0x807FFFFFu) | (uint(n) << 23));
+    if (n < -63) return uintBitsToFloat(b & 0x80000000u);
+    return uintBitsToFloat((b & 0x807FFFFFu) | (uint(n + 64) << 23)) * 5.42101086e-20;
 }
 )",
          nullptr,

@@ -6,6 +6,7 @@
 //   difftest --print S          the program of seed S
 //   difftest --replay DIR
 #include "tests/difftest/backends.h"
+#include "tests/difftest/features.h"
 #include "lang/testgen/builtin_table.h"
 #include "lang/testgen/generator.h"
 #include "tests/difftest/gl_backend.h"
@@ -32,15 +33,16 @@ struct Args {
     int points = 16;
     int gl_every = 0; // 0: no GL; 1: every program; M: every M-th
     std::string keep, replay;
-    bool reduce = true, verbose = false, print = false;
+    bool reduce = true, verbose = false, print = false, require_features = false;
     double min_acceptance = 1.0;
 };
 
 void usage() {
-    std::fprintf(stderr,
-                 "usage: difftest [--seed S] [--count N] [--points K] [--gl | --gl-every M] [--keep DIR]\n"
-                 "                [--no-reduce] [--min-acceptance F] [--verbose] | --print S | "
-                 "--replay DIR\n");
+    std::fprintf(
+        stderr,
+        "usage: difftest [--seed S] [--count N] [--points K] [--gl | --gl-every M] [--keep DIR]\n"
+        "                [--no-reduce] [--min-acceptance F] [--require-features] [--verbose] | --print S | "
+        "--replay DIR\n");
     std::exit(2);
 }
 
@@ -70,6 +72,8 @@ Args parse(int argc, char** argv) {
             a.reduce = false;
         else if (k == "--min-acceptance")
             a.min_acceptance = std::atof(next());
+        else if (k == "--require-features")
+            a.require_features = true;
         else if (k == "--verbose")
             a.verbose = true;
         else if (k == "--print")
@@ -141,6 +145,7 @@ int main(int argc, char** argv) {
               bad = 0;
     std::set<std::string> covered;
     std::map<std::string, long long> exempt_why;
+    std::vector<long long> feature_programs(features().size(), 0);
     for (long long n = 0; n < a.count; ++n) {
         const uint64_t seed = a.seed + uint64_t(n);
         const Node tree = generate(seed);
@@ -156,6 +161,7 @@ int main(int argc, char** argv) {
         }
         ++accepted;
         for (const std::string& b : builtins_used(source)) covered.insert(b);
+        for (size_t k = 0; k < features().size(); ++k) feature_programs[k] += features()[k].used(source);
         points += o.points;
         comparisons += o.comparisons;
         gl_programs += checks.gl;
@@ -211,5 +217,15 @@ int main(int argc, char** argv) {
         for (const auto& [why, n] : exempt_why) std::printf(" %s %lld;", why.c_str(), n);
         std::printf("\n");
     }
-    return bad || rate < a.min_acceptance ? 1 : 0;
+    bool missing = false;
+    std::printf("difftest: programs using:");
+    for (size_t k = 0; k < features().size(); ++k) {
+        std::printf(" %s %.1f%%;", features()[k].name,
+                    accepted ? 100.0 * double(feature_programs[k]) / double(accepted) : 0.0);
+        missing = missing || feature_programs[k] == 0;
+    }
+    std::printf("\n");
+    if (missing && a.require_features)
+        std::printf("difftest: a feature was never generated (--require-features)\n");
+    return bad || rate < a.min_acceptance || (missing && a.require_features) ? 1 : 0;
 }
