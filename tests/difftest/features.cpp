@@ -1,10 +1,22 @@
 #include "tests/difftest/features.h"
 
+#include <cctype>
+
 namespace lobe::difftest {
 namespace {
 
 bool has(const std::string& s, const char* what) {
     return s.find(what) != std::string::npos;
+}
+
+// arrN[(int(...: an array read or written at a run-time index
+bool array_dynamic_index(const std::string& s) {
+    for (size_t at = s.find("arr"); at != std::string::npos; at = s.find("arr", at + 3)) {
+        size_t k = at + 3;
+        while (k < s.size() && std::isdigit(static_cast<unsigned char>(s[k]))) ++k;
+        if (k > at + 3 && s.compare(k, 6, "[(int(") == 0) return true;
+    }
+    return false;
 }
 
 } // namespace
@@ -26,9 +38,8 @@ const std::vector<Feature>& features() {
         {"out/inout parameters", [](const std::string& s) { return has(s, "out "); }},
         {"modf", [](const std::string& s) { return has(s, "modf("); }},
         {"frexp", [](const std::string& s) { return has(s, "frexp("); }},
-        {"frexp on vectors", [](const std::string& s) { return has(s, "= frexp(vec"); }},
         {"arrays", [](const std::string& s) { return has(s, " arr"); }},
-        {"array, run-time index", [](const std::string& s) { return has(s, "[(int("); }},
+        {"array, run-time index", array_dynamic_index},
         {".length()", [](const std::string& s) { return has(s, ".length()"); }},
     };
     return all;
