@@ -108,6 +108,12 @@ class Emitter {
             const Inst& user = r.insts[use_[v].index];
             // these write an operand more than once, or index it
             if (user.op == Op::Insert || user.op == Op::ExtractDyn) continue;
+            // `precise` reaches a float computation only through float values: one that feeds a bool
+            // or an int (a comparison, a conversion) keeps a precise temporary, or Mesa rewrites
+            // (p - 1.0 >= p) as (-1.0 >= 0.0) (difftest: regressions/precise_stops_at_a_comparison.lobe)
+            if (!env_.precise.empty() && i.op != Op::Load && is_float_based(i.type) &&
+                user.type != Type::Void && !is_float_based(user.type))
+                continue;
             std::set<int> deps;
             if (i.op == Op::Load) deps.insert(i.imm);
             for (ValueId a : i.args)

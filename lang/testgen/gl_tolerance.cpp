@@ -189,6 +189,21 @@ void Watch::on_inst(const Function&, const Inst& inst, std::span<const Constant>
         for (const Constant& a : args) extreme_product = extreme_product || extreme(a);
         if (result) extreme_product = extreme_product || extreme(*result);
     }
+    if (inst.op == Op::Pow && args.size() == 2)
+        for (int k = 0; k < width(args[0].type); ++k) {
+            const double x = args[0].v[size_t(k)], y = args[1].v[size_t(width(args[1].type) == 1 ? 0 : k)];
+            if (x >= 0.5 && x <= 2.0 && std::isfinite(y))
+                pow_rel = std::max(pow_rel, 0.6931471805599453 * std::fabs(y) * 0x1p-21);
+        }
+    if ((inst.op == Op::Add || inst.op == Op::Sub) && result && args.size() == 2 &&
+        is_float_based(result->type)) {
+        auto comp = [](const Constant& c, int k) { return c.v[size_t(width(c.type) == 1 ? 0 : k)]; };
+        for (int k = 0; k < width(result->type); ++k) {
+            const double x = comp(args[0], k), y = comp(args[1], k), r = result->v[size_t(k)];
+            if (std::isfinite(r) && ((y != 0 && r == x) || (x != 0 && r == (inst.op == Op::Sub ? -y : y))))
+                absorbed_sum = true;
+        }
+    }
     if ((inst.op == Op::Sin || inst.op == Op::Cos || inst.op == Op::Tan) && !args.empty())
         for (int k = 0; k < width(args[0].type); ++k)
             if (std::fabs(args[0].v[size_t(k)]) >= kTrigExemptArg && !exempt)
@@ -235,7 +250,7 @@ const char* known_llvmpipe_bug(const Module& m) {
 Allowance allowance_at(const Watch& w) {
     Allowance a;
     a.ulps = std::max(kBaseUlps, w.ulps);
-    a.rel = a.ulps * kPropagation * 0x1p-23;
+    a.rel = (a.ulps * 0x1p-23 + w.pow_rel) * kPropagation;
     a.abs = w.ulps > 0 ? kTranscendentalAbs : 0.0;
     return a;
 }

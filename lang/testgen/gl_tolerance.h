@@ -49,13 +49,21 @@ class Watch : public EvalObserver {
     // into an overflow or underflow lobe's order avoids (docs/glsl.md, "precise"). Where such a point
     // fails there, it is exempt (kRegroupedWhy); glsl450 keeps lobe's order and is compared.
     bool extreme_product = false;
+    // An executed + or - absorbed a non-zero operand (1e30 - 1.0 == 1e30): there, Mesa's rewrites that
+    // assume exact arithmetic ((p - 1.0 >= p) -> (-1.0 >= 0.0)) change the result on those targets too.
+    bool absorbed_sum = false;
+    bool regroup_risk() const { return extreme_product || absorbed_sum; }
+    // GLSL's pow is exp2(y * log2(x)) with log2's absolute error up to 2^-21 for x in [0.5, 2], so its
+    // relative error may reach ln 2 * |y| * 2^-21 there, far above its ulps for a large y
+    // (pow(1 - 2^-24, 65536.5): 0.3 % on llvmpipe; docs/glsl.md). The largest such bound executed.
+    double pow_rel = 0;
     void on_inst(const Function&, const Inst& inst, std::span<const Constant> args,
                  const Constant* result) override;
 };
 
 // The relative and absolute error llvmpipe may add at a point (before amplification), and the ulps
-// behind them: ulps = max(kBaseUlps, watch.ulps), rel = ulps · kPropagation · 2^-23, abs =
-// kTranscendentalAbs after an approximate op.
+// behind them: ulps = max(kBaseUlps, watch.ulps), rel = (ulps · 2^-23 + watch.pow_rel) · kPropagation,
+// abs = kTranscendentalAbs after an approximate op.
 struct Allowance {
     double ulps = 0, rel = 0, abs = 0;
 };

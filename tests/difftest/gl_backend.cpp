@@ -119,7 +119,7 @@ void run_gl_target(const Compiled& c, std::span<const Point> pts, Outcome& o, bo
                 ++o.gl_exempt_why["ill-conditioned"];
                 continue;
             }
-            if (bad && watch.extreme_product && target != glsl::Target::Glsl450) {
+            if (bad && watch.regroup_risk() && target != glsl::Target::Glsl450) {
                 ++o.gl_exempt;
                 ++o.gl_exempt_why[kRegroupedWhy];
                 continue;
