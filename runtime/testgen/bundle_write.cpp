@@ -12,6 +12,7 @@
 #include "runtime/testgen/harness.h"
 #include "runtime/testgen/json_text.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -105,12 +106,14 @@ struct Expected {
     std::string skip;
 };
 
-Expected expect(double f, double d, const Watch& w) {
+Expected expect(double f, double d, const Watch& w, bool without_precise) {
     Expected e;
     e.value = d;
     const double df = double(float(d));
     if (w.exempt) {
         e.skip = w.why;
+    } else if (without_precise && w.regroup_risk()) { // a glsl330 / essl300 driver may regroup there
+        e.skip = kRegroupedWhy;
     } else if (std::isnan(f)) {
         e.skip = "NaN (GLSL need not produce one)";
     } else if (ill_conditioned(f, df)) {
@@ -158,6 +161,8 @@ bool make_case(const std::string& name, uint64_t seed, const BundleOptions& o, C
     Module dbl = c.comp->lower(*c.material, MathPolicy::Double);
     dbl.math = MathPolicy::Double;
     const std::vector<Point> pts = make_points(seed, o.points);
+    const bool without_precise = std::any_of(o.targets.begin(), o.targets.end(),
+                                             [](glsl::Target t) { return t != glsl::Target::Glsl450; });
     out->files.push_back({"material.lobe", source});
 
     std::string shaders, uniforms;
@@ -217,7 +222,7 @@ bool make_case(const std::string& name, uint64_t seed, const BundleOptions& o, C
                 e.value = NAN;
                 e.skip = "evaluator error: " + (f.ok ? d.error : f.error);
             } else {
-                e = expect(f.value.v[size_t(ch)], d.value.v[size_t(ch)], watch);
+                e = expect(f.value.v[size_t(ch)], d.value.v[size_t(ch)], watch, without_precise);
             }
             ++(e.skip.empty() ? out->checked : out->skipped);
             expected += std::string(ch ? ", " : "") + expected_json(e);
