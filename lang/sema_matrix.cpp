@@ -26,7 +26,7 @@ Type matrix_result(Tok op, Type a, Type b, std::string& why) {
     if (is_numeric_scalar(a) || is_numeric_scalar(b)) return is_matrix(a) ? a : b; // spread over the matrix
     Type m = is_matrix(a) ? a : b, v = is_matrix(a) ? b : a;
     if (!is_vector(v)) {
-        if (is_any_vector(v)) // GLSL has no matN * ivecN (nor bvecN): say how to write it
+        if (is_any_vector(v)) // matN * ivecN or bvecN (none in GLSL ES): say how to write it
             why = "a matrix multiplies float vectors only: convert the " + tname(v) + " first (" +
                   tname(vec_type(width(v))) + "(v))";
         return Type::Error;
