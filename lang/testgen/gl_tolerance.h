@@ -18,6 +18,8 @@ inline constexpr double kAmplified = 16.0;  // the same for the amplification me
 inline constexpr double kTranscendentalAbs = 1e-5; // atan-based ≈ 2e-6 and log ≈ 3e-8 absolute, summed
 inline constexpr float kTrigExemptArg = 65536.0f;  // sin/cos/tan of |x| >= 2^16: exempt (argument reduction)
 inline constexpr double kIllConditioned = 1e-5;    // relative: see below
+inline constexpr double kExtremeProduct = 0x1p64;  // Watch::extreme_product
+inline constexpr const char* kRegroupedWhy = "regrouped without precise";
 // Also by rule (docs/glsl.md): a point where any executed op saw a denormal operand or result is exempt
 // (llvmpipe flushes them); so is one where an op made a NaN on the way (x * 0.0 -> 0 and x - x -> 0 may
 // give llvmpipe a number there, which later ops such as inversesqrt, min or a comparison turn into any
@@ -42,13 +44,26 @@ class Watch : public EvalObserver {
     int ulps = 0;        // the largest allowance of an executed op (0: none approximate)
     bool exempt = false; // the point is not compared (why says which rule)
     std::string why;
+    // An executed product or quotient saw a magnitude of 2^64 or more, or a non-zero one of 2^-64 or
+    // less: on a target without `precise` (glsl330, essl300) the driver may regroup constants around it
+    // into an overflow or underflow lobe's order avoids (docs/glsl.md, "precise"). Where such a point
+    // fails there, it is exempt (kRegroupedWhy); glsl450 keeps lobe's order and is compared.
+    bool extreme_product = false;
+    // An executed + or - absorbed a non-zero operand (1e30 - 1.0 == 1e30): there, Mesa's rewrites that
+    // assume exact arithmetic ((p - 1.0 >= p) -> (-1.0 >= 0.0)) change the result on those targets too.
+    bool absorbed_sum = false;
+    bool regroup_risk() const { return extreme_product || absorbed_sum; }
+    // GLSL's pow is exp2(y * log2(x)) with log2's absolute error up to 2^-21 for x in [0.5, 2], so its
+    // relative error may reach ln 2 * |y| * 2^-21 there, far above its ulps for a large y
+    // (pow(1 - 2^-24, 65536.5): 0.3 % on llvmpipe; docs/glsl.md). The largest such bound executed.
+    double pow_rel = 0;
     void on_inst(const Function&, const Inst& inst, std::span<const Constant> args,
                  const Constant* result) override;
 };
 
 // The relative and absolute error llvmpipe may add at a point (before amplification), and the ulps
-// behind them: ulps = max(kBaseUlps, watch.ulps), rel = ulps · kPropagation · 2^-23, abs =
-// kTranscendentalAbs after an approximate op.
+// behind them: ulps = max(kBaseUlps, watch.ulps), rel = (ulps · 2^-23 + watch.pow_rel) · kPropagation,
+// abs = kTranscendentalAbs after an approximate op.
 struct Allowance {
     double ulps = 0, rel = 0, abs = 0;
 };
