@@ -183,53 +183,54 @@ void TileWorker::shade(int sx0, int sy0, int tw, int th, TileStats& stats) {
     const bool direct = frame_->k == 1; // one sample per pixel: colours go straight to the framebuffer
     const float inv_k = 1.0f / float(frame_->k);
     const float height = float(frame_->vp.height);
-    auto sample = [&](uint32_t e) { return size_t(e >> 16) * size_t(tw) + (e & 0xffff); };
     size_t i = 0;
     while (i < order_.size()) {
-        const uint32_t d = tri_at(sample(order_[i]))->draw;
+        const uint32_t e0 = order_[i];
+        const uint32_t d = tri_at(size_t(e0 >> 16) * size_t(tw) + (e0 & 0xffff))->draw;
         const DrawCall& draw = frame_->draws[d];
-        float* const* bary = draw.barycentrics ? bary_ : nullptr;
-        float* const* vary = vary_.data();
         // The draw's fragments, with the varying count a compile-time constant for the usual counts.
         auto run = [&](auto nv_tag) {
             constexpr int kNv = decltype(nv_tag)::value; // < 0: not a constant
-            const int nv = kNv >= 0 ? kNv : draw.nvary;
-            const int nplanes = nv + (bary ? 3 : 0);
+            // Locals, not members: with -fno-strict-aliasing every store below could otherwise change them.
+            const uint32_t* const order = order_.data();
+            const size_t count = order_.size();
+            const uint32_t* const vis_at = vis_.data();
+            const float* const depth = depth_.data();
+            float* const out = frame_->out;
+            float* const color = color_.data();
+            const size_t width = size_t(frame_->width), top_row = size_t(frame_->height - 1);
             int f = 0;
-            for (; i < order_.size(); ++i) {
-                const size_t s = sample(order_[i]);
-                const SetupTri& t = *tri_at(s);
-                if (t.draw != d) break;
-                const int sx = sx0 + int(order_[i] & 0xffff), sy = sy0 + int(order_[i] >> 16);
-                const double cx = double(sx) + 0.5, cy = double(sy) + 0.5; // the sample centre
-                // Interpolation (planes.h): each attribute's plane over the denominator's plane.
-                const double* P = planes_of(vis_[s], t, draw);
-                const double den = P[0] * cx + P[1] * cy + P[2];
-                if (den > 0.0 && den <= std::numeric_limits<double>::max()) [[likely]] {
-                    const double r = 1.0 / den;
-                    for (int k = 0; k < nv; ++k) {
-                        const double* q = P + 3 * (1 + k);
-                        vary[k][f] = float((q[0] * cx + q[1] * cy + q[2]) * r);
-                    }
-                    for (int k = nv; k < nplanes; ++k) {
-                        const double* q = P + 3 * (1 + k);
-                        bary[k - nv][f] = float((q[0] * cx + q[1] * cy + q[2]) * r);
-                    }
-                } else {
-                    interpolate_exact(t, draw, sx, sy, vary, bary, f);
+            uint32_t last_vis = 0; // neighbouring samples mostly show the same triangle
+            uint32_t planes = 0, prim = 0;
+            uint8_t front = 0;
+            const SetupTri* t = nullptr;
+            for (; i < count; ++i) {
+                const uint32_t e = order[i];
+                const size_t s = size_t(e >> 16) * size_t(tw) + (e & 0xffff);
+                const uint32_t vis = vis_at[s];
+                if (vis != last_vis) { // a new run of one triangle's samples (every batch starts one)
+                    t = tris_[vis - 1];
+                    if (t->draw != d) break;
+                    planes = plane_offset(vis, *t, draw), prim = t->prim, front = t->front, last_vis = vis;
+                    run_start_[runs_++] = f;
                 }
-                prim_[f] = t.prim;
-                front_[f] = t.front;
-                x_[f] = float(cx) * inv_k;            // exact: cx = sx + 0.5 < 2^14
-                y_[f] = (height - float(cy)) * inv_k; // image rows go down
-                depth_b_[f] = depth_[s];
-                dst_[f] = direct
-                              ? frame_->out +
-                                    3 * (size_t(frame_->height - 1 - sy) * size_t(frame_->width) + size_t(sx))
-                              : &color_[3 * size_t(s)];
-                if (++f == kMaxBatch) flush(draw, int(d), f, stats), f = 0;
+                const int sx = sx0 + int(e & 0xffff), sy = sy0 + int(e >> 16);
+                cx_[f] = double(sx) + 0.5, cy_[f] = double(sy) + 0.5; // the sample centre
+                run_planes_[runs_ - 1] = planes;
+                tri_[f] = t;
+                prim_[f] = prim;
+                front_[f] = front;
+                x_[f] = float(cx_[f]) * inv_k;            // exact: cx = sx + 0.5 < 2^14
+                y_[f] = (height - float(cy_[f])) * inv_k; // image rows go down
+                depth_b_[f] = depth[s];
+                dst_[f] = direct ? out + 3 * ((top_row - size_t(sy)) * width + size_t(sx)) : color + 3 * s;
+                if (++f == kMaxBatch) {
+                    interpolate<kNv>(draw, f), flush(draw, int(d), f, stats), f = 0;
+                    last_vis = 0, runs_ = 0; // the next batch starts a run
+                }
             }
-            if (f > 0) flush(draw, int(d), f, stats);
+            if (f > 0) interpolate<kNv>(draw, f), flush(draw, int(d), f, stats);
+            runs_ = 0;
         };
         switch (draw.nvary) {
         case 0: run(std::integral_constant<int, 0>{}); break;
@@ -240,7 +241,44 @@ void TileWorker::shade(int sx0, int sy0, int tw, int th, TileStats& stats) {
     }
 }
 
-const double* TileWorker::planes_of(uint32_t vis, const SetupTri& t, const DrawCall& draw) {
+// Interpolation (planes.h) of the batch's n fragments: each attribute's plane over the denominator's
+// plane, one division per fragment. Fragments are taken in runs of the same triangle, whose planes are
+// then constants, so each loop vectorizes across fragments; every lane does the same double operations
+// in the same order as a scalar evaluation would, so the values are the same bits.
+template <int kNv> void TileWorker::interpolate(const DrawCall& draw, int n) {
+    const int nv = kNv >= 0 ? kNv : draw.nvary;
+    const int nplanes = nv + (draw.barycentrics ? 3 : 0);
+    const double* __restrict cx = cx_;
+    const double* __restrict cy = cy_;
+    double* __restrict den = den_;
+    double* __restrict rcp = rcp_;
+    run_start_[runs_] = n;
+    for (int r = 0; r < runs_; ++r) {
+        const double* P = planes_.data() + run_planes_[r];
+        const int a = run_start_[r], b = run_start_[r + 1];
+        const double p0 = P[0], p1 = P[1], p2 = P[2];
+        for (int f = a; f < b; ++f) {
+            den[f] = p0 * cx[f] + p1 * cy[f] + p2;
+            rcp[f] = 1.0 / den[f]; // not a number where den is not positive and finite: replaced below
+        }
+        for (int k = 0; k < nplanes; ++k) {
+            const double* q = P + 3 * (1 + k);
+            const double q0 = q[0], q1 = q[1], q2 = q[2];
+            float* __restrict out = k < nv ? vary_[size_t(k)] : bary_[k - nv];
+            for (int f = a; f < b; ++f) out[f] = float((q0 * cx[f] + q1 * cy[f] + q2) * rcp[f]);
+        }
+    }
+    int bad = 0; // counted in one vectorizable pass: there are none but at the edges of slivers
+    for (int f = 0; f < n; ++f) bad += !((den[f] > 0.0) & (den[f] <= std::numeric_limits<double>::max()));
+    if (bad == 0) [[likely]]
+        return;
+    float* const* bary = draw.barycentrics ? bary_ : nullptr;
+    for (int f = 0; f < n; ++f)
+        if (!(den[f] > 0.0 && den[f] <= std::numeric_limits<double>::max())) [[unlikely]]
+            interpolate_exact(*tri_[f], draw, int(cx[f]), int(cy[f]), vary_.data(), bary, f);
+}
+
+uint32_t TileWorker::plane_offset(uint32_t vis, const SetupTri& t, const DrawCall& draw) {
     uint32_t& at = plane_at_[vis - 1];
     if (at == kNoPlanes) {
         const size_t n = plane_doubles(draw.nvary, draw.barycentrics);
@@ -249,7 +287,7 @@ const double* TileWorker::planes_of(uint32_t vis, const SetupTri& t, const DrawC
         at = uint32_t(planes_used_);
         planes_used_ += n;
     }
-    return planes_.data() + at;
+    return at;
 }
 
 void TileWorker::flush(const DrawCall& draw, int draw_index, int n, TileStats& stats) {

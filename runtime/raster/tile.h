@@ -55,6 +55,7 @@ class TileWorker {
     void rasterize(const SetupTri& t, uint32_t id, int sx0, int sy0, int tw, int th, TileStats& stats);
     void group_by_draw(int sx0, int sy0, int tw, int th);
     void shade(int sx0, int sy0, int tw, int th, TileStats& stats);
+    template <int kNv> void interpolate(const DrawCall& draw, int n);
     void flush(const DrawCall& draw, int draw_index, int n, TileStats& stats);
     void resolve(int sx0, int sy0, int tw, int th);
 
@@ -68,7 +69,8 @@ class TileWorker {
     // triangles of a large mesh cover no sample or are hidden, and planes for all of them were
     // hundreds of MB written once per frame. The same function on the same triangle gives the same
     // doubles in every tile, so where they are computed changes no value.
-    const double* planes_of(uint32_t vis, const SetupTri& t, const DrawCall& draw);
+    // Returns the offset of the planes in planes_ (which may move when it grows: offsets stay valid).
+    uint32_t plane_offset(uint32_t vis, const SetupTri& t, const DrawCall& draw);
     static constexpr uint32_t kNoPlanes = UINT32_MAX;
     std::vector<uint32_t> plane_at_; // per entry of tris_: its planes' offset in planes_, or kNoPlanes
     BigVector<double> planes_;       // every value read is written first
@@ -84,6 +86,13 @@ class TileWorker {
     size_t arena_arrays_ = 0;
     std::vector<float*> vary_;
     float *bary_[3] = {}, *x_ = nullptr, *y_ = nullptr, *depth_b_ = nullptr, *rgb_[3] = {};
+    // Per batch fragment, for interpolate(): the sample centre and its triangle; the batch's runs of
+    // fragments of one triangle: where each starts, and its planes' offset in planes_.
+    alignas(64) double cx_[kMaxBatch], cy_[kMaxBatch], den_[kMaxBatch], rcp_[kMaxBatch];
+    int runs_ = 0;
+    int run_start_[kMaxBatch + 1];
+    uint32_t run_planes_[kMaxBatch];
+    const SetupTri* tri_[kMaxBatch];
     uint32_t prim_[kMaxBatch];
     uint8_t front_[kMaxBatch];
 };
