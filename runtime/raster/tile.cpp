@@ -82,6 +82,25 @@ void TileWorker::run(int tile, TileStats& stats) {
     stats.resolve_ms += ms_since(t2);
 }
 
+namespace {
+
+// Narrows [lo, hi] to the samples i of a row where the edge function e + i * step is not negative.
+inline void row_span(int64_t e, int64_t step, int& lo, int& hi) {
+    if (step > 0) {
+        if (e < 0)
+            lo = int(std::max<int64_t>(lo, (-e + step - 1) / step)); // the first i with e + i step >= 0
+    } else if (step < 0) {
+        if (e < 0)
+            hi = -1; // decreasing and already negative: no sample
+        else
+            hi = int(std::min<int64_t>(hi, e / -step)); // the last i with e + i step >= 0
+    } else if (e < 0) {
+        hi = -1;
+    }
+}
+
+} // namespace
+
 void TileWorker::rasterize(const SetupTri& t, uint32_t id, int sx0, int sy0, int tw, int th,
                            TileStats& stats) {
     int x0 = std::max(t.x0, sx0), x1 = std::min(t.x1, sx0 + tw - 1);
@@ -103,10 +122,14 @@ void TileWorker::rasterize(const SetupTri& t, uint32_t id, int sx0, int sy0, int
         const size_t row = size_t(y - sy0) * size_t(tw) + size_t(x0 - sx0);
         float* depth = depth_.data() + row;
         uint32_t* vis = vis_.data() + row;
+        // The samples [lo, hi] of the row where no edge function is negative, exactly (integer bounds);
+        // the samples outside it are outside the triangle, so their blocks are not scanned.
+        int lo = 0, hi = n - 1;
+        row_span(e0, step[0], lo, hi), row_span(e1, step[1], lo, hi), row_span(e2, step[2], lo, hi);
         // Branch-free blocks of 8 samples (one vector each way), so that short spans vectorize too: every
         // sample is tested, the buffers rewritten with their own value where the sample is outside the
         // triangle or the span, or hidden. The buffers have 8 samples of padding past the tile's end.
-        for (int b = 0; b < n; b += 8) {
+        for (int b = lo; b <= hi; b += 8) {
             for (int j = 0; j < 8; ++j) {
                 const int i = b + j;
                 const int64_t f0 = e0 + i * step[0], f1 = e1 + i * step[1], f2 = e2 + i * step[2];
