@@ -47,18 +47,18 @@ void on_write(png_structp png, png_bytep data, size_t n) {
 
 void on_flush(png_structp) {}
 
-} // namespace
-
-bool encode_png_srgb8(int width, int height, const uint8_t* rgb, std::vector<unsigned char>& out,
-                      std::string& error) {
-    if (width <= 0 || height <= 0 || !rgb) {
-        error = "empty image";
-        return false;
-    }
-    std::vector<png_bytep> rows(static_cast<size_t>(height));
-    for (size_t y = 0; y < rows.size(); ++y)
-        rows[y] = const_cast<png_bytep>(rgb + y * size_t(width) * 3); // libpng's API is not const
+// encode_png_srgb8 with row y's bytes given by row(y) when libpng asks for it, top to bottom. row must
+// not throw (a longjmp from libpng may skip its caller's frame, nothing else).
+template <class Row>
+bool encode_rows(int width, int height, Row&& row, std::vector<unsigned char>& out, std::string& error) {
     out.clear();
+    // the file's size is not known before, but rarely above the raw bytes: reserving them costs no
+    // page until it is written, and saves growing (and copying) the vector a dozen times. Only a
+    // saving: where it fails (absurd sizes that libpng refuses below) the vector grows as it must.
+    try {
+        out.reserve(size_t(width) * size_t(height) * 3 + size_t(height) + 4096);
+    } catch (...) {
+    }
     PngError e;
     png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &e, on_error, on_warning);
     if (!png) {
@@ -94,17 +94,38 @@ bool encode_png_srgb8(int width, int height, const uint8_t* rgb, std::vector<uns
     text.text = value;
     png_set_text(png, info, &text, 1);
     png_write_info(png, info);
-    png_write_image(png, rows.data());
+    for (int y = 0; y < height; ++y) // what png_write_image does for a non-interlaced image
+        png_write_row(png, const_cast<png_bytep>(row(y))); // libpng's API is not const
     png_write_end(png, info);
     png_destroy_write_struct(&png, &info);
     return true;
 }
 
+} // namespace
+
+bool encode_png_srgb8(int width, int height, const uint8_t* rgb, std::vector<unsigned char>& out,
+                      std::string& error) {
+    if (width <= 0 || height <= 0 || !rgb) {
+        error = "empty image";
+        return false;
+    }
+    auto row = [rgb, width](int y) { return rgb + size_t(y) * size_t(width) * 3; };
+    return encode_rows(width, height, row, out, error);
+}
+
 void write_png(const std::filesystem::path& path, int width, int height, const float* rgb_linear) {
-    const std::vector<uint8_t> bytes = to_srgb8(rgb_linear, size_t(width) * size_t(height) * 3);
+    if (width <= 0 || height <= 0 || !rgb_linear)
+        throw ImageError(path.string() + ": cannot write: empty image");
+    // each row converted when libpng takes it, into one reused row: no second image in memory
+    const size_t row_values = size_t(width) * 3;
+    std::vector<uint8_t> bytes(row_values);
+    auto row = [&bytes, rgb_linear, row_values](int y) {
+        to_srgb8(rgb_linear + size_t(y) * row_values, row_values, bytes.data());
+        return bytes.data();
+    };
     std::vector<unsigned char> file;
     std::string error;
-    if (!encode_png_srgb8(width, height, bytes.data(), file, error))
+    if (!encode_rows(width, height, row, file, error))
         throw ImageError(path.string() + ": cannot write: " + error);
     if (!write_bytes_atomic(path.string(), file, &error)) throw ImageError(error);
 }

@@ -72,10 +72,14 @@ uint8_t linear_to_srgb8_table(float linear) {
     return srgb8_table()(linear);
 }
 
-std::vector<uint8_t> to_srgb8(const float* linear, size_t n) {
+void to_srgb8(const float* linear, size_t n, uint8_t* out) noexcept {
     const Srgb8Table& table = srgb8_table();
+    for (size_t i = 0; i < n; ++i) out[i] = table(linear[i]);
+}
+
+std::vector<uint8_t> to_srgb8(const float* linear, size_t n) {
     std::vector<uint8_t> bytes(n);
-    for (size_t i = 0; i < n; ++i) bytes[i] = table(linear[i]);
+    to_srgb8(linear, n, bytes.data());
     return bytes;
 }
 

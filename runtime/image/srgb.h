@@ -18,6 +18,8 @@ uint8_t linear_to_srgb8(float linear);
 // bytes as calling linear_to_srgb8 on each value, from tables instead of a pow per value
 // (srgb8_table): tests/runtime/image_test.cpp checks it against linear_to_srgb8 on every float.
 std::vector<uint8_t> to_srgb8(const float* linear, size_t n);
+// The same into out[0..n).
+void to_srgb8(const float* linear, size_t n, uint8_t* out) noexcept;
 // to_srgb8 of one value.
 uint8_t linear_to_srgb8_table(float linear);
 
