@@ -10,6 +10,7 @@
 
 #include "runtime/cli/commands.h"
 #include "runtime/cli/report_errors.h"
+#include "runtime/cli/srgb8_tiles.h"
 #include "runtime/image/backend.h"
 #include "runtime/image/image_io.h"
 #include "runtime/image/image_path.h"
@@ -52,6 +53,13 @@ void warn_bad_lights(std::ostream& err, const std::string& scene_path, const Sce
     }
 }
 
+void warn_bad_pixels(std::ostream& err, const std::string& out, size_t nonfinite, size_t negative,
+                     size_t pixels) {
+    if (nonfinite + negative > 0)
+        err << "lobe: warning: " << out << ": " << nonfinite << " pixels NaN or Inf, " << negative
+            << " negative (of " << pixels << ")\n";
+}
+
 void warn_bad_pixels(std::ostream& err, const std::string& out, const raster::Framebuffer& image) {
     size_t nonfinite = 0, negative = 0;
     for (size_t i = 0; i + 2 < image.rgb.size(); i += 3) {
@@ -61,9 +69,7 @@ void warn_bad_pixels(std::ostream& err, const std::string& out, const raster::Fr
         else if (p[0] < 0 || p[1] < 0 || p[2] < 0)
             ++negative;
     }
-    if (nonfinite + negative > 0)
-        err << "lobe: warning: " << out << ": " << nonfinite << " pixels NaN or Inf, " << negative
-            << " negative (of " << image.rgb.size() / 3 << ")\n";
+    warn_bad_pixels(err, out, nonfinite, negative, image.rgb.size() / 3);
 }
 
 } // namespace
@@ -203,14 +209,29 @@ void add_render_command(CLI::App& app, const CommonOptions& common, int& exit_co
                                  g.stats.triangles, g.gl.context_ms, g.gl.compile_ms, g.gl.first_draw_ms);
                 return kExitOk;
             }
+            // A PNG (written in-process) gets its bytes tile by tile: no float image of the frame
+            // (docs/performance.md, "Whole-process specialization").
+            std::unique_ptr<Srgb8Tiles> png;
+            if (!needs_image_module(out_path)) {
+                png = std::make_unique<Srgb8Tiles>(opts.width.value_or(scene.image.width),
+                                                   opts.height.value_or(scene.image.height));
+                opts.tile_pixels = [p = png.get()](const raster::TilePixels& t) { p->take(t); };
+            }
             RenderResult r = render_scene(scene, scene_path, opts, std::cerr);
             const Clock::time_point t_write = Clock::now();
-            write_image(out_path, r.image.width, r.image.height, r.image.rgb.data());
+            if (png)
+                write_png_srgb8(out_path, png->width(), png->height(), png->bytes());
+            else
+                write_image(out_path, r.image.width, r.image.height, r.image.rgb.data());
             if (!aov_path.empty())
                 write_image(aov_path, r.nonfinite.width, r.nonfinite.height, r.nonfinite.rgb.data());
             const double write_ms = ms_since(t_write);
             warn_bad_samples(std::cerr, r.stats.numerics, debug_nan);
-            warn_bad_pixels(std::cerr, out_path, r.image);
+            if (png)
+                warn_bad_pixels(std::cerr, out_path, png->nonfinite(), png->negative(),
+                                size_t(png->width()) * size_t(png->height()));
+            else
+                warn_bad_pixels(std::cerr, out_path, r.image);
             for (const auto& report : r.stats.debug_nan) std::cerr << report;
             if (explain)
                 for (const auto& line : r.stats.explain) std::cout << line << "\n";

@@ -22,6 +22,13 @@ void write_image(const fs::path& path, int width, int height, const float* rgb_l
     if (!image_backend().write(path.string(), width, height, rgb_linear, error)) throw ImageError(error);
 }
 
+void write_png_srgb8(const fs::path& path, int width, int height, const uint8_t* srgb) {
+    encoding_for(path);
+    if (needs_image_module(path)) throw ImageError(path.string() + ": cannot write: not a .png file");
+    if (width <= 0 || height <= 0 || !srgb) throw ImageError(path.string() + ": cannot write: empty image");
+    write_png_bytes(path, width, height, srgb);
+}
+
 void write_image(const fs::path& path, const ImageData& image) {
     if (image.rgb.size() != size_t(image.width) * size_t(image.height) * 3)
         throw ImageError(path.string() + ": cannot write: pixel count does not match the size");

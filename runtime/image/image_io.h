@@ -2,6 +2,7 @@
 // (backend.h). Pixels in memory are linear float RGB, rows top to bottom.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
@@ -26,6 +27,9 @@ struct ImageData {
 // (nor replaces an existing one). Throws ImageError with the path and the reason.
 void write_image(const std::filesystem::path& path, int width, int height, const float* rgb_linear);
 void write_image(const std::filesystem::path& path, const ImageData& image);
+// A .png file from its 8-bit sRGB bytes (rows top to bottom, 3 a pixel), as write_image writes a .png
+// of the linear pixels those bytes are linear_to_srgb8 of: the same file.
+void write_png_srgb8(const std::filesystem::path& path, int width, int height, const uint8_t* srgb);
 
 // Throws the ImageError write_image would for an unknown extension or a missing folder, so a caller
 // can refuse before spending time on a render.

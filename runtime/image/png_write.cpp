@@ -130,4 +130,12 @@ void write_png(const std::filesystem::path& path, int width, int height, const f
     if (!write_bytes_atomic(path.string(), file, &error)) throw ImageError(error);
 }
 
+void write_png_bytes(const std::filesystem::path& path, int width, int height, const uint8_t* srgb) {
+    std::vector<unsigned char> file;
+    std::string error;
+    if (!encode_png_srgb8(width, height, srgb, file, error))
+        throw ImageError(path.string() + ": cannot write: " + error);
+    if (!write_bytes_atomic(path.string(), file, &error)) throw ImageError(error);
+}
+
 } // namespace lobe

@@ -22,5 +22,7 @@ bool encode_png_srgb8(int width, int height, const uint8_t* rgb, std::vector<uns
 // write_image for .png after its checks: linear_to_srgb8 per channel, encode_png_srgb8, then
 // write_bytes_atomic (complete file or none). Throws ImageError "PATH: cannot write: why".
 void write_png(const std::filesystem::path& path, int width, int height, const float* rgb_linear);
+// The same from bytes already converted (write_png_srgb8 in image_io.h, after its checks).
+void write_png_bytes(const std::filesystem::path& path, int width, int height, const uint8_t* srgb);
 
 } // namespace lobe

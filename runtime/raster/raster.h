@@ -55,6 +55,14 @@ struct DrawCall {
     ShadeFn shade;
 };
 
+// A finished tile's pixels, for RasterOptions::tile_pixels: the w x h pixels at image column x0, row
+// y0 (rows top to bottom), linear RGB, 3 * w floats a row, valid during the call only.
+struct TilePixels {
+    int x0 = 0, y0 = 0, w = 0, h = 0;
+    const float* rgb = nullptr;
+    int thread = 0; // the worker that finished the tile: 0 .. threads-1
+};
+
 struct RasterOptions {
     int width = 0;
     int height = 0;
@@ -64,6 +72,12 @@ struct RasterOptions {
     glm::vec3 background{0.0f}; // linear RGB of samples no triangle covers
     // Called after each tile, from the worker that finished it (so possibly concurrently).
     std::function<void(int tiles_done, int tiles_total)> progress;
+    // When set, each finished tile's pixels go to it instead of to the Framebuffer, which is sized but
+    // gets no pixels (its rgb is left empty): for a caller that turns them into 8-bit anyway, no float
+    // image of the whole frame exists (23 MB at 1600x1200, each page of it faulted in and zero-filled
+    // by the kernel first). Called from the worker that finished the tile, so possibly concurrently;
+    // tiles own disjoint pixels. The pixels are the same floats as the Framebuffer's would be.
+    std::function<void(const TilePixels&)> tile_pixels;
 };
 
 // resize() leaves the floats uninitialized (the rasterizer writes every pixel of a frame, and

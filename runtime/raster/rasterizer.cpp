@@ -191,8 +191,13 @@ FrameStats Rasterizer::render(Framebuffer& out, std::span<const DrawCall> draws,
     f.background = opt.background;
     out.width = opt.width;
     out.height = opt.height;
-    out.rgb.resize(size_t(opt.width) * size_t(opt.height) * 3); // every pixel is written by its tile
-    f.out = out.rgb.data();
+    if (opt.tile_pixels) {
+        out.rgb.clear(); // the pixels go to opt.tile_pixels
+        f.tile_pixels = &opt.tile_pixels;
+    } else {
+        out.rgb.resize(size_t(opt.width) * size_t(opt.height) * 3); // every pixel is written by its tile
+        f.out = out.rgb.data();
+    }
 
     // Geometry stage.
     std::vector<size_t>& draw_start = state_->draw_start;

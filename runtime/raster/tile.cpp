@@ -30,6 +30,8 @@ void TileWorker::prepare(const Frame& frame) {
     size_t n = size_t(frame.tile) * size_t(frame.tile);
     if (depth_.size() < n + 8) depth_.resize(n + 8), vis_.resize(n + 8); // + padding for rasterize()
     if (frame.k > 1 && color_.size() < 3 * n) color_.resize(3 * n);
+    const size_t tile_pixels = n / size_t(frame.k * frame.k);
+    if (frame.tile_pixels && tile_rgb_.size() < 3 * tile_pixels) tile_rgb_.resize(3 * tile_pixels);
     visible_.reserve(n), order_.reserve(n);
     int max_vary = 0;
     for (const DrawCall& d : frame.draws) max_vary = std::max(max_vary, d.nvary);
@@ -59,6 +61,13 @@ void TileWorker::run(int tile, TileStats& stats) {
     int tw = std::min(frame_->tile, frame_->vp.width - sx0),
         th = std::min(frame_->tile, frame_->vp.height - sy0);
     size_t n = size_t(tw) * size_t(th);
+    const int k = frame_->k;
+    if (frame_->tile_pixels) { // this tile's pixels only, top image row first
+        out_ = tile_rgb_.data(), out_stride_ = size_t(tw / k);
+        out_col0_ = sx0 / k, out_row0_ = frame_->height - (sy0 + th) / k;
+    } else {
+        out_ = frame_->out, out_stride_ = size_t(frame_->width), out_col0_ = 0, out_row0_ = 0;
+    }
 
     auto t0 = std::chrono::steady_clock::now();
     std::fill_n(depth_.begin(), n, 1.0f); // glClearDepth(1) with GL_LESS
@@ -79,6 +88,8 @@ void TileWorker::run(int tile, TileStats& stats) {
 
     auto t2 = std::chrono::steady_clock::now();
     resolve(sx0, sy0, tw, th);
+    if (frame_->tile_pixels)
+        (*frame_->tile_pixels)(TilePixels{out_col0_, out_row0_, tw / k, th / k, out_, thread_});
     stats.resolve_ms += ms_since(t2);
 }
 
@@ -160,10 +171,7 @@ void TileWorker::group_by_draw(int sx0, int sy0, int tw, int th) {
     uint32_t run_draw = 0, run = 0; // consecutive samples of one draw, counted locally
     for (int y = 0; y < th; ++y) {
         const uint32_t* row = vis_.data() + size_t(y) * size_t(tw);
-        float* out =
-            direct ? frame_->out +
-                         3 * (size_t(frame_->height - 1 - (sy0 + y)) * size_t(frame_->width) + size_t(sx0))
-                   : nullptr;
+        float* out = direct ? pixel(sx0, frame_->height - 1 - (sy0 + y)) : nullptr;
         for (int x = 0; x < tw; ++x) {
             if (!row[x]) {
                 if (direct) out[3 * x] = bg.r, out[3 * x + 1] = bg.g, out[3 * x + 2] = bg.b;
@@ -219,9 +227,10 @@ void TileWorker::shade(int sx0, int sy0, int tw, int th, TileStats& stats) {
             const size_t count = order_.size();
             const uint32_t* const vis_at = vis_.data();
             const float* const depth = depth_.data();
-            float* const out = frame_->out;
+            float* const out = out_;
             float* const color = color_.data();
-            const size_t width = size_t(frame_->width), top_row = size_t(frame_->height - 1);
+            const size_t width = out_stride_, top_row = size_t(frame_->height - 1 - out_row0_);
+            const int col0 = out_col0_;
             int f = 0;
             uint32_t last_vis = 0; // neighbouring samples mostly show the same triangle
             uint32_t planes = 0, prim = 0;
@@ -246,7 +255,8 @@ void TileWorker::shade(int sx0, int sy0, int tw, int th, TileStats& stats) {
                 x_[f] = float(cx_[f]) * inv_k;            // exact: cx = sx + 0.5 < 2^14
                 y_[f] = (height - float(cy_[f])) * inv_k; // image rows go down
                 depth_b_[f] = depth[s];
-                dst_[f] = direct ? out + 3 * ((top_row - size_t(sy)) * width + size_t(sx)) : color + 3 * s;
+                dst_[f] =
+                    direct ? out + 3 * ((top_row - size_t(sy)) * width + size_t(sx - col0)) : color + 3 * s;
                 if (++f == kMaxBatch) {
                     interpolate<kNv>(draw, f), flush(draw, int(d), f, stats), f = 0;
                     last_vis = 0, runs_ = 0; // the next batch starts a run
@@ -353,7 +363,7 @@ void TileWorker::resolve(int sx0, int sy0, int tw, int th) {
         // The tile stores rows bottom-up (GL window order); the pixel's top sample row is its last one.
         const float* top = color_.data() + (std::ptrdiff_t(py) * k + k - 1) * row;
         int image_row = frame_->height - 1 - (sy0 / k + py);
-        float* out = frame_->out + 3 * (size_t(image_row) * size_t(frame_->width) + size_t(sx0 / k));
+        float* out = pixel(sx0 / k, image_row);
         for (int px = 0; px < tw / k; ++px)
             resolve_pixel(top + std::ptrdiff_t(3) * px * k, -row, k, out + 3 * px);
     }

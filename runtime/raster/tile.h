@@ -7,6 +7,7 @@
 
 #include <array>
 #include <deque>
+#include <functional>
 #include <memory>
 #include <span>
 #include <vector>
@@ -32,7 +33,8 @@ struct Frame {
     int tiles_x = 0, tiles_y = 0;
     int width = 0, height = 0; // pixels
     glm::vec3 background{0.0f};
-    float* out = nullptr; // width * height * 3, rows top to bottom
+    float* out = nullptr; // width * height * 3, rows top to bottom; null when tile_pixels is set
+    const std::function<void(const TilePixels&)>* tile_pixels = nullptr; // RasterOptions::tile_pixels
 };
 
 struct TileStats {
@@ -61,6 +63,16 @@ class TileWorker {
 
     const Frame* frame_ = nullptr;
     int thread_;
+    // Where the current tile's pixels go: the framebuffer, or tile_rgb_ when they are handed to
+    // Frame::tile_pixels. Pixel (col, row) of the image is at out_ + 3 * ((row - row0) * stride + col -
+    // col0).
+    float* out_ = nullptr;
+    size_t out_stride_ = 0;
+    int out_col0_ = 0, out_row0_ = 0;
+    std::vector<float> tile_rgb_;
+    float* pixel(int col, int row) const {
+        return out_ + 3 * (size_t(row - out_row0_) * out_stride_ + size_t(col - out_col0_));
+    }
     std::vector<float> depth_;
     std::vector<uint32_t> vis_;         // per sample: 1 + index into tris_ of the visible triangle, 0: none
     std::vector<const SetupTri*> tris_; // the triangles binned to the current tile, in submission order

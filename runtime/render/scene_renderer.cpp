@@ -163,6 +163,7 @@ SceneRenderer::SceneRenderer(const Scene& scene, const std::string& scene_name, 
     S.ro.threads = threads;
     S.ro.background = scene.image.background;
     S.ro.progress = opts.progress;
+    S.ro.tile_pixels = opts.tile_pixels;
     st.total_ms = ms_since(t0);
 }
 

@@ -28,6 +28,9 @@ struct RenderOptions {
     bool debug_nan = false;
     bool nonfinite_aov = false;                        // fill RenderResult::nonfinite (--aov nonfinite)
     std::function<void(int done, int total)> progress; // tiles done (called from worker threads)
+    // raster::RasterOptions::tile_pixels: when set, the frame's pixels go to it tile by tile and
+    // RenderResult::image is sized but holds none
+    std::function<void(const raster::TilePixels&)> tile_pixels;
 };
 
 // Per material: the image samples it shaded whose colour had a NaN, an Inf or a negative component

@@ -119,6 +119,51 @@ TEST(RasterThreads, ReusedRasterizerMatchesFreshRenders) {
         }
 }
 
+TEST(RasterTilePixels, SamePixelsAsTheFramebufferEachOnce) {
+    // RasterOptions::tile_pixels hands each finished tile over instead of writing the framebuffer: the
+    // tiles put together are the framebuffer's floats, bit for bit, every pixel given exactly once
+    // (1 sample per pixel writes straight into the tile; 4 and 9 resolve into it), the framebuffer
+    // gets none, and a reused rasterizer goes back to the framebuffer when the option is unset.
+    static const test::Geometry g = random_scene(11, 400);
+    raster::Rasterizer rasterizer;
+    for (auto [tile, threads, samples] : {std::tuple{16, 3, 4}, {5, 2, 1}, {64, 1, 9}, {7, 2, 1}}) {
+        const Result want = render_random(threads, tile, samples);
+        raster::RasterOptions o = test::options(203, 151, samples, threads);
+        o.tile_size = tile;
+        o.background = {0.1f, 0.2f, 0.3f};
+        std::vector<float> got(want.fb.rgb.size(), -1.0f);
+        std::vector<std::atomic<int>> given(got.size() / 3);
+        std::atomic<int> bad{0};
+        o.tile_pixels = [&](const raster::TilePixels& t) {
+            if (t.thread < 0 || t.thread >= threads || t.x0 < 0 || t.y0 < 0 || t.x0 + t.w > 203 ||
+                t.y0 + t.h > 151)
+                return void(++bad);
+            for (int y = 0; y < t.h; ++y)
+                for (int x = 0; x < t.w; ++x) {
+                    const size_t p = size_t(t.y0 + y) * 203 + size_t(t.x0 + x);
+                    ++given[p];
+                    for (int c = 0; c < 3; ++c)
+                        got[3 * p + size_t(c)] = t.rgb[3 * (size_t(y) * size_t(t.w) + x) + c];
+                }
+        };
+        raster::Framebuffer fb;
+        const std::vector<raster::DrawCall> draws = {g.draw(busy_shader, raster::Cull::None),
+                                                     g.draw(busy_shader, raster::Cull::Back)};
+        rasterizer.render(fb, draws, o);
+        EXPECT_EQ(bad.load(), 0);
+        EXPECT_TRUE(fb.rgb.empty());
+        EXPECT_EQ(fb.width, 203);
+        EXPECT_EQ(fb.height, 151);
+        EXPECT_TRUE(
+            std::all_of(given.begin(), given.end(), [](const std::atomic<int>& n) { return n == 1; }));
+        EXPECT_TRUE(std::equal(got.begin(), got.end(), want.fb.rgb.begin(), want.fb.rgb.end()))
+            << tile << " " << threads << " " << samples;
+        o.tile_pixels = nullptr;
+        rasterizer.render(fb, draws, o);
+        EXPECT_TRUE(std::equal(fb.rgb.begin(), fb.rgb.end(), want.fb.rgb.begin(), want.fb.rgb.end()));
+    }
+}
+
 TEST(RasterStats, CountsAddUp) {
     Result r = render_random(2, 16, 1);
     const raster::FrameStats& s = r.stats;
