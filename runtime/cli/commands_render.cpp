@@ -62,13 +62,7 @@ void warn_bad_pixels(std::ostream& err, const std::string& out, size_t nonfinite
 
 void warn_bad_pixels(std::ostream& err, const std::string& out, const raster::Framebuffer& image) {
     size_t nonfinite = 0, negative = 0;
-    for (size_t i = 0; i + 2 < image.rgb.size(); i += 3) {
-        const float* p = &image.rgb[i];
-        if (!(std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2])))
-            ++nonfinite;
-        else if (p[0] < 0 || p[1] < 0 || p[2] < 0)
-            ++negative;
-    }
+    for (size_t i = 0; i + 2 < image.rgb.size(); i += 3) count_bad_pixel(&image.rgb[i], nonfinite, negative);
     warn_bad_pixels(err, out, nonfinite, negative, image.rgb.size() / 3);
 }
 

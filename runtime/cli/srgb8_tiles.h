@@ -15,6 +15,14 @@
 
 namespace lobe {
 
+// What `lobe render` warns about, per pixel: a NaN or Inf component (nonfinite), else a negative one.
+inline void count_bad_pixel(const float* p, size_t& nonfinite, size_t& negative) {
+    if (!(std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2])))
+        ++nonfinite;
+    else if (p[0] < 0 || p[1] < 0 || p[2] < 0)
+        ++negative;
+}
+
 class Srgb8Tiles {
   public:
     Srgb8Tiles(int width, int height)
@@ -26,13 +34,7 @@ class Srgb8Tiles {
             const float* row = t.rgb + 3 * size_t(y) * size_t(t.w);
             to_srgb8(row, 3 * size_t(t.w),
                      bytes_.get() + 3 * (size_t(t.y0 + y) * size_t(width_) + size_t(t.x0)));
-            for (int x = 0; x < t.w; ++x) {
-                const float* p = row + 3 * x;
-                if (!(std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2])))
-                    ++nonfinite;
-                else if (p[0] < 0 || p[1] < 0 || p[2] < 0)
-                    ++negative;
-            }
+            for (int x = 0; x < t.w; ++x) count_bad_pixel(row + 3 * x, nonfinite, negative);
         }
         nonfinite_ += nonfinite, negative_ += negative;
     }

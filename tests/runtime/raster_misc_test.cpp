@@ -126,7 +126,9 @@ TEST(RasterTilePixels, SamePixelsAsTheFramebufferEachOnce) {
     // gets none, and a reused rasterizer goes back to the framebuffer when the option is unset.
     static const test::Geometry g = random_scene(11, 400);
     raster::Rasterizer rasterizer;
-    for (auto [tile, threads, samples] : {std::tuple{16, 3, 4}, {5, 2, 1}, {64, 1, 9}, {7, 2, 1}}) {
+    for (auto [tile_, threads_, samples_] : {std::tuple{16, 3, 4}, {5, 2, 1}, {64, 1, 9}, {7, 2, 1}}) {
+        const int tile = tile_, threads = threads_,
+                  samples = samples_; // clang 14: lambdas capture no bindings
         const Result want = render_random(threads, tile, samples);
         raster::RasterOptions o = test::options(203, 151, samples, threads);
         o.tile_size = tile;
