@@ -7,6 +7,7 @@
 
 #include <array>
 #include <deque>
+#include <functional>
 #include <memory>
 #include <span>
 #include <vector>
@@ -32,7 +33,8 @@ struct Frame {
     int tiles_x = 0, tiles_y = 0;
     int width = 0, height = 0; // pixels
     glm::vec3 background{0.0f};
-    float* out = nullptr; // width * height * 3, rows top to bottom
+    float* out = nullptr; // width * height * 3, rows top to bottom; null when tile_pixels is set
+    const std::function<void(const TilePixels&)>* tile_pixels = nullptr; // RasterOptions::tile_pixels
 };
 
 struct TileStats {
@@ -55,11 +57,22 @@ class TileWorker {
     void rasterize(const SetupTri& t, uint32_t id, int sx0, int sy0, int tw, int th, TileStats& stats);
     void group_by_draw(int sx0, int sy0, int tw, int th);
     void shade(int sx0, int sy0, int tw, int th, TileStats& stats);
+    template <int kNv> void interpolate(const DrawCall& draw, int n);
     void flush(const DrawCall& draw, int draw_index, int n, TileStats& stats);
     void resolve(int sx0, int sy0, int tw, int th);
 
     const Frame* frame_ = nullptr;
     int thread_;
+    // Where the current tile's pixels go: the framebuffer, or tile_rgb_ when they are handed to
+    // Frame::tile_pixels. Pixel (col, row) of the image is at out_ + 3 * ((row - row0) * stride + col -
+    // col0).
+    float* out_ = nullptr;
+    size_t out_stride_ = 0;
+    int out_col0_ = 0, out_row0_ = 0;
+    std::vector<float> tile_rgb_;
+    float* pixel(int col, int row) const {
+        return out_ + 3 * (size_t(row - out_row0_) * out_stride_ + size_t(col - out_col0_));
+    }
     std::vector<float> depth_;
     std::vector<uint32_t> vis_;         // per sample: 1 + index into tris_ of the visible triangle, 0: none
     std::vector<const SetupTri*> tris_; // the triangles binned to the current tile, in submission order
@@ -68,7 +81,8 @@ class TileWorker {
     // triangles of a large mesh cover no sample or are hidden, and planes for all of them were
     // hundreds of MB written once per frame. The same function on the same triangle gives the same
     // doubles in every tile, so where they are computed changes no value.
-    const double* planes_of(uint32_t vis, const SetupTri& t, const DrawCall& draw);
+    // Returns the offset of the planes in planes_ (which may move when it grows: offsets stay valid).
+    uint32_t plane_offset(uint32_t vis, const SetupTri& t, const DrawCall& draw);
     static constexpr uint32_t kNoPlanes = UINT32_MAX;
     std::vector<uint32_t> plane_at_; // per entry of tris_: its planes' offset in planes_, or kNoPlanes
     BigVector<double> planes_;       // every value read is written first
@@ -84,6 +98,13 @@ class TileWorker {
     size_t arena_arrays_ = 0;
     std::vector<float*> vary_;
     float *bary_[3] = {}, *x_ = nullptr, *y_ = nullptr, *depth_b_ = nullptr, *rgb_[3] = {};
+    // Per batch fragment, for interpolate(): the sample centre and its triangle; the batch's runs of
+    // fragments of one triangle: where each starts, and its planes' offset in planes_.
+    alignas(64) double cx_[kMaxBatch], cy_[kMaxBatch], den_[kMaxBatch], rcp_[kMaxBatch];
+    int runs_ = 0;
+    int run_start_[kMaxBatch + 1];
+    uint32_t run_planes_[kMaxBatch];
+    const SetupTri* tri_[kMaxBatch];
     uint32_t prim_[kMaxBatch];
     uint8_t front_[kMaxBatch];
 };
