@@ -25,3 +25,9 @@ add_executable(bench_scaling scaling.cpp)
 target_link_libraries(bench_scaling PRIVATE lobe_render)
 target_compile_options(bench_scaling PRIVATE -O3)
 target_compile_definitions(bench_scaling PRIVATE LOBE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# pow per lane, exact (glibc) against fast (SLEEF), by input class (docs/performance.md, "The
+# arithmetic policies on the same scene").
+add_executable(bench_pow_cost pow_cost.cpp)
+target_link_libraries(bench_pow_cost PRIVATE lobe_lang)
+target_compile_options(bench_pow_cost PRIVATE -O3)
