@@ -84,6 +84,7 @@ STARTUP_BASELINE ?=
 bench: build
 	@MESA_SHADER_CACHE_DISABLE=true $(BUILD)/bench/bench_interp_vs_cpp --runs 7
 	@$(BUILD)/bench/bench_specialize --runs 21
+	@$(BUILD)/bench/bench_pow_cost
 	@$(BUILD)/bench/bench_cpu_vs_gl --runs 7
 	@$(BUILD)/bench/bench_startup --lobe $(LOBE) --runs 21 --source . \
 	  $(if $(STARTUP_BASELINE),--baseline $(STARTUP_BASELINE))
