@@ -7,8 +7,10 @@
 //   // <every line the command printed on stdout and stderr>
 //
 // The command runs in the file's folder with %s replaced by the file's name, so diagnostics read
-// `name.lobe:3:12: error: ...`. With --update the block is regenerated from the actual output
-// (never edit expectations by hand: rerun, then review the diff).
+// `name.lobe:3:12: error: ...`. `%t` is a fresh temporary folder for the files a command writes
+// (removed afterwards; printed back as `%t`, so expectations do not name it). With --update the block is
+// regenerated from the actual output (never edit expectations by hand: rerun, then review the diff).
+#include <stdlib.h>
 #include <sys/wait.h>
 
 #include <algorithm>
@@ -83,7 +85,23 @@ static int one(const std::string& lobe, const fs::path& file, bool update) {
     }
     for (size_t at; (at = args.find("%s")) != std::string::npos;)
         args.replace(at, 2, shell_quote(file.filename().string()));
+    std::string tmp;
+    if (args.find("%t") != std::string::npos) {
+        char templ[] = "/tmp/lobe_golden_XXXXXX";
+        if (!mkdtemp(templ)) {
+            std::cerr << file.string() << ": cannot create a temporary folder\n";
+            return 1;
+        }
+        tmp = templ;
+        for (size_t at; (at = args.find("%t")) != std::string::npos;) args.replace(at, 2, tmp);
+    }
     Result r = run(lobe, file, args);
+    if (!tmp.empty()) {
+        std::error_code ec;
+        fs::remove_all(tmp, ec);
+        for (std::string& l : r.lines)
+            for (size_t at; (at = l.find(tmp)) != std::string::npos;) l.replace(at, tmp.size(), "%t");
+    }
     std::vector<std::string> actual = {"// exit: " + std::to_string(r.exit)};
     for (const auto& l : r.lines) actual.push_back(rstrip(l.empty() ? "//" : "// " + l));
 
