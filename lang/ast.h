@@ -17,6 +17,8 @@ struct FuncDecl;
 struct VarDecl;
 struct ParamDecl;
 struct ConstDecl;
+struct StructDecl;
+struct MaterialDecl;
 
 enum class ExprKind {
     IntLit,
@@ -67,6 +69,9 @@ struct Expr {
     bool array_ctor = false;
     std::unique_ptr<Expr> array_size;
     int array_len = 0;
+    // A struct constructor `S(...)` (set by the parser) or, after sema, any struct-valued expression
+    // (its `type` is then Type::Struct).
+    const StructDecl* strct = nullptr;
 
     // ---- sema results ----
     Type type = Type::Error;
@@ -95,6 +100,7 @@ struct VarDecl {
     bool is_loop_counter = false; // set by sema for a bounded for-loop's counter
     ExprPtr array_size; // `T name[N]` / `T[N] name`: N (lang/sema_array.cpp); `T name[]`: kSizeFromInit
     int array_len = 0;  // sema: N, for an array
+    const StructDecl* strct = nullptr; // type Struct: which one
 };
 
 enum class StmtKind {
@@ -132,6 +138,7 @@ struct Stmt {
 
 struct FuncArg {
     Type type = Type::Error;
+    const StructDecl* strct = nullptr; // type Struct: which one
     std::string name;
     Span span;
     bool is_const = false; // declared `const` (GLSL: the function may not assign it)
@@ -141,10 +148,33 @@ struct FuncArg {
     Span qual_span;
 };
 
-struct MaterialDecl;
+// `struct S { vec3 a; float b; };` (lang/sema_struct.cpp). Lowering flattens a struct value into
+// its leaves: the scalars and vectors of its fields, nested structs expanded, in declaration order.
+struct StructField {
+    Type type = Type::Error;
+    const StructDecl* strct = nullptr; // a nested struct
+    Span type_span;
+    std::string name;
+    Span name_span;
+};
+struct StructDecl {
+    std::string name;
+    Span name_span;
+    std::vector<StructField> fields;
+    // sema: the flattened layout (ok false: refused, reported)
+    bool ok = false;
+    std::vector<Type> leaves;            // every leaf's type, in order
+    std::vector<std::string> leaf_names; // `a`, `inner.b`: for the IR's variable names
+    std::vector<int> offsets;            // fields[k]'s first leaf
+    int depth = 1;                       // nesting: 1 for a struct of scalars and vectors
+    int leaf_count(size_t field) const {
+        return fields[field].strct ? static_cast<int>(fields[field].strct->leaves.size()) : 1;
+    }
+};
 
 struct FuncDecl {
     Type ret = Type::Error;
+    const StructDecl* ret_strct = nullptr; // ret Struct: which one
     Span ret_span;
     std::string name;
     Span name_span;
@@ -194,6 +224,7 @@ struct MaterialDecl {
     std::vector<std::unique_ptr<ParamDecl>> params;
     std::vector<std::unique_ptr<ConstDecl>> consts;
     std::vector<std::unique_ptr<FuncDecl>> funcs;
+    std::vector<std::unique_ptr<StructDecl>> structs;
     uint32_t file = 0;
 };
 
@@ -204,6 +235,7 @@ struct Unit {
     std::vector<std::unique_ptr<ConstDecl>> consts;
     std::vector<std::unique_ptr<FuncDecl>> funcs;
     std::vector<std::unique_ptr<MaterialDecl>> materials;
+    std::vector<std::unique_ptr<StructDecl>> structs;
 };
 
 } // namespace lobe

@@ -216,4 +216,14 @@ void Lowerer::store_element(const Expr& target, ValueId v, Span loc, ValueId dyn
     }
 }
 
+// a[i].xy = v, a[i][j] = v: the element (a dynamic i: selected, clamped) into a variable of its own,
+// v written into that as into any vector, then the element stored back (promote forwards the copy).
+void Lowerer::store_into_element(const Expr& target, ValueId v, Span loc, ValueId dyn_index) {
+    const Expr& element = *target.args[0];
+    const int tmp = new_var("element", element.type);
+    store(tmp, load_element(element), loc);
+    write_back(target, tmp, v, loc, dyn_index);
+    store_element(element, load(tmp, loc), loc, 0);
+}
+
 } // namespace lobe::lowering

@@ -83,8 +83,12 @@ class Lowerer {
         if (fresh) {
             global_decls_.push_back(g);
             const int cols = is_matrix(g->var.type) ? mat_dim(g->var.type) : 1; // a matrix: its columns
-            for (int c = 0; c < cols; ++c)
-                mod_.global_vars.push_back({g->var.name, cols == 1 ? g->var.type : vec_type(cols)});
+            if (const StructDecl* s = g->var.strct)                             // a struct: its leaves
+                for (size_t i = 0; i < s->leaves.size(); ++i)
+                    mod_.global_vars.push_back({g->var.name + "." + s->leaf_names[i], s->leaves[i]});
+            else
+                for (int c = 0; c < cols; ++c)
+                    mod_.global_vars.push_back({g->var.name, cols == 1 ? g->var.type : vec_type(cols)});
         }
         return it->second;
     }
@@ -98,6 +102,12 @@ class Lowerer {
             if (!decl) continue; // an out parameter's slot: stored before it is read
             const ConstDecl& g = *decl;
             const int k = global_index_.at(decl);
+            if (g.var.strct) {
+                store_struct(-1 - k,
+                             g.var.init ? svalues(*g.var.init) : zero_leaves(*g.var.strct, g.var.name_span),
+                             g.var.name_span);
+                continue;
+            }
             if (is_matrix(g.var.type)) { // its constant initializer, lowered here
                 store_matrix(-1 - k, g.var.init ? mexpr(*g.var.init) : mx(g.var.name_span).zero(g.var.type),
                              g.var.name_span);
@@ -116,18 +126,35 @@ class Lowerer {
     // variable no entry initialises, stored by the callee just before its `ret` and loaded by the
     // caller just after the call (no recursion: one slot per parameter suffices). The inline pass
     // makes it a local like any global, and promote forwards the store to the load.
+    // A struct parameter has a slot per leaf, a matrix one per column; k = kReturnSlot: a struct
+    // result's slots.
+    static constexpr size_t kReturnSlot = ~size_t{0};
     int out_slot(const FuncDecl* f, size_t k) {
         auto [it, fresh] = out_slots_.emplace(std::pair{f, k}, static_cast<int>(mod_.global_vars.size()));
         if (fresh) {
-            global_decls_.push_back(nullptr);
-            mod_.global_vars.push_back({funcs_[func_index(f)].name + "." + f->args[k].name, f->args[k].type});
+            const bool ret = k == kReturnSlot;
+            const std::string name = funcs_[func_index(f)].name + "." + (ret ? "return" : f->args[k].name);
+            const StructDecl* s = ret ? f->ret_strct : f->args[k].strct;
+            const int cols = ret ? 0 : mat_dim(f->args[k].type);
+            for (size_t i = 0; i < (s ? s->leaves.size() : cols ? size_t(cols) : 1); ++i) {
+                global_decls_.push_back(nullptr);
+                mod_.global_vars.push_back(s      ? Var{name + "." + s->leaf_names[i], s->leaves[i]}
+                                           : cols ? Var{name + "." + std::to_string(i), vec_type(cols)}
+                                                  : Var{name, f->args[k].type});
+            }
         }
         return it->second;
     }
     void store_out_params(Span loc) {
         for (size_t k = 0; k < func_->args.size(); ++k)
             if (copies_out(func_->args[k].qual))
-                emit(Op::StoreGlobalVar, Type::Void, {load(arg_vars_[k], loc)}, out_slot(func_, k), loc);
+                for (int i = 0; i < leaf_count(func_->args[k]); ++i)
+                    emit(Op::StoreGlobalVar, Type::Void, {load(arg_vars_[k] + i, loc)},
+                         out_slot(func_, k) + i, loc);
+    }
+    // the IR values of a parameter: a struct's leaves, a matrix's columns, or one
+    static int leaf_count(const FuncArg& a) {
+        return a.strct ? static_cast<int>(a.strct->leaves.size()) : std::max(1, mat_dim(a.type));
     }
 
     // A function returning a matrix is lowered once per column `col`, each copy returning that column.
@@ -203,17 +230,21 @@ class Lowerer {
         Function& fn = funcs_[idx];
         fn_ = &fn;
         func_ = &f;
-        fn.ret = is_matrix(f.ret) ? vec_type(mat_dim(f.ret)) : f.ret;
+        fn.ret = f.ret_strct        ? Type::Void
+                 : is_matrix(f.ret) ? vec_type(mat_dim(f.ret))
+                                    : f.ret; // a struct: slots
         ret_col_ = is_matrix(f.ret) ? col : -1;
         fn.loc = f.name_span;
         fn.values.assign(1, Type::Void);
         arg_vars_.assign(f.args.size(), -1);
         arg_value_.clear();
-        for (const auto& a : f.args) { // a matrix argument is its columns
-            const int cols = is_matrix(a.type) ? mat_dim(a.type) : 1;
+        for (const auto& a : f.args) { // a matrix argument is its columns, a struct's its leaves
+            const int cols = is_matrix(a.type) ? mat_dim(a.type) : leaf_count(a);
             for (int c = 0; c < cols; ++c) {
-                fn.arg_names.push_back(cols == 1 ? a.name : a.name + "." + std::to_string(c));
-                ValueId v = fn.new_value(cols == 1 ? a.type : vec_type(cols));
+                fn.arg_names.push_back(a.strct     ? a.name + "." + a.strct->leaf_names[c]
+                                       : cols == 1 ? a.name
+                                                   : a.name + "." + std::to_string(c));
+                ValueId v = fn.new_value(a.strct ? a.strct->leaves[c] : cols == 1 ? a.type : vec_type(cols));
                 if (c == 0) arg_value_.push_back(v);
             }
         }
@@ -221,8 +252,9 @@ class Lowerer {
         cur_ = &fn.body;
         for (size_t k = 0; k < f.args.size(); ++k)
             if (f.args[k].assigned || is_matrix(f.args[k].type) || copies_out(f.args[k].qual)) {
-                arg_vars_[k] = new_var(f.args[k].name, f.args[k].type);
-                const int cols = is_matrix(f.args[k].type) ? mat_dim(f.args[k].type) : 1;
+                arg_vars_[k] = f.args[k].strct ? struct_var(f.args[k].name, *f.args[k].strct)
+                                               : new_var(f.args[k].name, f.args[k].type);
+                const int cols = is_matrix(f.args[k].type) ? mat_dim(f.args[k].type) : leaf_count(f.args[k]);
                 for (int c = 0; c < cols; ++c) store(arg_vars_[k] + c, arg_value_[k] + c);
             }
         simple_ = returns_only_at_top(*f.body);
@@ -230,7 +262,7 @@ class Lowerer {
         if (!simple_) {
             flag_var_ = new_var("returned", Type::Bool);
             store(flag_var_, konst(Constant::b(false)));
-            if (f.ret != Type::Void) {
+            if (fn.ret != Type::Void) {
                 ret_var_ = new_var("result", fn.ret);
                 store(ret_var_, konst(Constant::zero(fn.ret)));
             }
@@ -304,7 +336,15 @@ class Lowerer {
     }
 
     void ret_stmt(const Stmt& s) {
-        ValueId v = !s.value ? 0 : ret_col_ >= 0 ? mexpr(*s.value).v[ret_col_] : expr(*s.value);
+        if (func_->ret_strct) { // into the return slots; the IR function returns nothing
+            const std::vector<ValueId> leaves = svalues(*s.value);
+            for (size_t i = 0; i < leaves.size(); ++i)
+                emit(Op::StoreGlobalVar, Type::Void, {leaves[i]},
+                     out_slot(func_, kReturnSlot) + static_cast<int>(i), s.span);
+        }
+        ValueId v = !s.value || func_->ret_strct ? 0
+                    : ret_col_ >= 0              ? mexpr(*s.value).v[ret_col_]
+                                                 : expr(*s.value);
         if (simple_ && loop_depth_ == 0 && cur_ == &fn_->body) {
             store_out_params(s.span);
             emit(Op::Ret, Type::Void, v ? std::vector<ValueId>{v} : std::vector<ValueId>{}, 0, s.span);
@@ -335,6 +375,13 @@ class Lowerer {
             for (const auto& v : s.vars) {
                 if (v->array_len) {
                     array_var(*v);
+                    continue;
+                }
+                if (v->strct) {
+                    const int var = struct_var(v->name, *v->strct);
+                    vars_[v.get()] = var;
+                    store_struct(var, v->init ? svalues(*v->init) : zero_leaves(*v->strct, v->name_span),
+                                 v->name_span);
                     continue;
                 }
                 int var = new_var(v->name, v->type);
@@ -421,6 +468,10 @@ class Lowerer {
 
     // target op= value (value null: ++/--)
     void assign(const Expr& target, Tok op, const Expr* value, Span loc) {
+        if (target.type == Type::Struct) { // a whole struct or a struct field (sema: `=` only)
+            store_struct(*place_of(target), svalues(*value), loc);
+            return;
+        }
         if (const Expr* root = matrix_root(target); root || (value && is_matrix(value->type))) {
             assign_matrix(target, root, op, value, loc);
             return;
@@ -445,7 +496,19 @@ class Lowerer {
     // Stores v into an l-value: a variable, a swizzle or component of one, an array element (a dynamic
     // index's value may be given: an out argument's is taken before the call).
     void store_place(const Expr& target, ValueId v, Span loc, ValueId dyn_index = 0) {
+        if (is_field(target)) { // s.a = v
+            store_to(*place_of(target), v, loc);
+            return;
+        }
         const Expr& base = target.kind == ExprKind::Name ? target : *target.args[0];
+        if (is_field(base)) { // s.a.xy = v, s.a[i] = v
+            write_back(target, *place_of(base), v, loc, dyn_index);
+            return;
+        }
+        if (base.kind == ExprKind::Index && base.args[0]->array_len) { // a[i].xy = v, a[i][j] = v
+            store_into_element(target, v, loc, dyn_index);
+            return;
+        }
         if (base.array_len) {
             store_element(target, v, loc, dyn_index);
             return;
@@ -528,6 +591,7 @@ class Lowerer {
             return emit(e.op == Tok::Minus ? Op::Neg : Op::Not, e.type, {v}, 0, e.span);
         }
         case ExprKind::Binary: {
+            if (e.args[0]->type == Type::Struct) return struct_equal(e);
             ValueId a = expr(*e.args[0]);
             ValueId b = expr(*e.args[1]);
             return emit(binary_op(e.op), e.type, {a, b}, 0, e.name_span);
@@ -540,6 +604,7 @@ class Lowerer {
         }
         case ExprKind::Call: return call(e);
         case ExprKind::Member:
+            if (is_field(e)) return struct_field(e);
             if (e.ref == RefKind::LightField) return emit(Op::LightField, e.type, {}, e.index, e.span);
             if (e.name == "length()") return konst(Constant::i(e.index), e.span);
             return emit(Op::Swizzle, e.type, {expr(*e.args[0])}, e.index, e.span);
@@ -580,13 +645,7 @@ class Lowerer {
     ValueId call(const Expr& e) {
         if (call_copies_out(e)) return call_with_out_args(e);
         std::vector<ValueId> args;
-        for (const auto& a : e.args) {
-            if (!is_matrix(a->type)) {
-                args.push_back(expr(*a));
-                continue;
-            }
-            for (ValueId col : mexpr(*a).v) args.push_back(col); // a matrix argument is its columns
-        }
+        for (const auto& a : e.args) push_arg(args, *a);
         if (e.ref == RefKind::Constructor) {
             if (is_scalar(e.type)) {
                 if (fn_->type_of(args[0]) == e.type) return args[0];
@@ -615,7 +674,8 @@ class Lowerer {
             return emit(b.op, b.ret, args, 0, e.span);
         }
         assert(e.ref == RefKind::UserFunc);
-        return emit(Op::Call, e.type, args, func_index(e.func), e.span);
+        return emit(Op::Call, e.strct ? Type::Void : e.type, args, func_index(e.func),
+                    e.span); // a struct: slots
     }
 
     // A call that writes arguments: `in` and `inout` arguments are evaluated (an `out` one passes 0,
@@ -629,10 +689,14 @@ class Lowerer {
             const Expr& a = *e.args[k];
             if (copies_out(quals[k]) && a.kind == ExprKind::Index && a.args[1]->kind != ExprKind::IntLit)
                 dyn[k] = expr(*a.args[1]); // the place is decided before the call, as in GLSL
-            if (quals[k] == ParamQual::Out)
+            if (quals[k] == ParamQual::Out && a.strct)
+                for (ValueId z : zero_leaves(*a.strct, a.span)) args.push_back(z);
+            else if (quals[k] == ParamQual::Out && is_matrix(a.type))
+                for (ValueId z : mx(a.span).zero(a.type).v) args.push_back(z);
+            else if (quals[k] == ParamQual::Out)
                 args.push_back(e.ref == RefKind::Builtin ? 0 : konst(Constant::zero(a.type), a.span));
             else
-                args.push_back(expr(a));
+                push_arg(args, a);
         }
         if (e.ref == RefKind::Builtin) {
             const BuiltinOverload& b = builtin(e.index);
@@ -644,14 +708,41 @@ class Lowerer {
             store_place(*e.args.back(), part, e.args.back()->span, dyn.back());
             return v;
         }
-        ValueId v = emit(Op::Call, e.type, args, func_index(e.func), e.span);
+        ValueId v = emit(Op::Call, e.strct ? Type::Void : e.type, args, func_index(e.func), e.span);
         for (size_t k = 0; k < e.args.size(); ++k)
-            if (copies_out(quals[k])) {
+            if (copies_out(quals[k]) && e.args[k]->strct) { // a struct: its leaves, from its slots
+                const Expr& a = *e.args[k];
+                std::vector<ValueId> back;
+                for (size_t i = 0; i < a.strct->leaves.size(); ++i)
+                    back.push_back(emit(Op::LoadGlobalVar, a.strct->leaves[i], {},
+                                        out_slot(e.func, k) + static_cast<int>(i), a.span));
+                store_struct(*place_of(a), back, a.span);
+            } else if (copies_out(quals[k]) && is_matrix(e.args[k]->type)) { // its columns
+                const Expr& a = *e.args[k];
+                MatValue back{a.type, {}};
+                for (int c = 0; c < mat_dim(a.type); ++c)
+                    back.v.push_back(emit(Op::LoadGlobalVar, vec_type(mat_dim(a.type)), {},
+                                          out_slot(e.func, k) + c, a.span));
+                store_matrix(var_of(a), back, a.span);
+            } else if (copies_out(quals[k])) {
                 const Expr& a = *e.args[k];
                 ValueId back = emit(Op::LoadGlobalVar, a.type, {}, out_slot(e.func, k), a.span);
                 store_place(a, back, a.span, dyn[k]);
             }
         return v;
+    }
+
+    // ---- structs: one variable, argument or slot per leaf (lang/lower_struct.cpp) ----
+    int struct_var(const std::string& name, const StructDecl& s);
+    std::vector<ValueId> zero_leaves(const StructDecl& s, Span loc);
+    void store_struct(int place, const std::vector<ValueId>& v, Span loc);
+    std::optional<int> place_of(const Expr& e); // a struct's or a field's first variable / global
+    std::vector<ValueId> svalues(const Expr& e);
+    ValueId struct_field(const Expr& e);
+    ValueId struct_equal(const Expr& e);
+    void push_arg(std::vector<ValueId>& args, const Expr& a); // a matrix's columns, a struct's leaves
+    static bool is_field(const Expr& e) {
+        return e.kind == ExprKind::Member && e.args[0]->type == Type::Struct;
     }
 
     // ---- fixed-size arrays: one variable per element, vars_ naming the first ----
@@ -660,6 +751,7 @@ class Lowerer {
     void store_array(const Expr& target, const std::vector<ValueId>& v, Span loc);
     ValueId load_element(const Expr& e);
     void store_element(const Expr& target, ValueId v, Span loc, ValueId dyn_index);
+    void store_into_element(const Expr& target, ValueId v, Span loc, ValueId dyn_index);
 
     const MaterialDecl& mat_;
     Module mod_;

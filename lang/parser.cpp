@@ -48,6 +48,8 @@ void Parser::top_level() {
     if (at_interface_qualifier()) fail_interface_qualifier();
     if (at(Tok::KwMaterial)) {
         material();
+    } else if (at(Tok::KwStruct)) {
+        struct_decl(unit_.structs);
     } else if (at(Tok::KwConst)) {
         unit_.consts.push_back(const_decl());
     } else if (at_type() && (peek().kind == Tok::LBracket ||
@@ -77,12 +79,19 @@ void Parser::material() {
     expect(Tok::LBrace, "to open the material body");
     MaterialDecl* mp = m.get();
     unit_.materials.push_back(std::move(m));
+    struct_scopes_.emplace_back(); // the material's structs
+    struct ScopeExit {
+        std::vector<std::map<std::string, StructDecl*, std::less<>>>& s;
+        ~ScopeExit() { s.pop_back(); }
+    } scope_exit{struct_scopes_};
     while (!at(Tok::RBrace) && !at(Tok::Eof) && !at(Tok::KwMaterial) && !diags_.too_many()) {
         try {
             if (at_interface_qualifier())
                 fail_interface_qualifier();
             else if (at(Tok::KwParam))
                 mp->params.push_back(param());
+            else if (at(Tok::KwStruct))
+                struct_decl(mp->structs);
             else if (at(Tok::KwConst))
                 mp->consts.push_back(const_decl());
             else if (at_type() && peek().kind == Tok::Ident && peek(2).kind == Tok::LBracket)
@@ -125,6 +134,14 @@ std::unique_ptr<ParamDecl> Parser::param() {
     p->is_color = at(Tok::KwColor);
     p->type = parse_type(&p->type_span);
     if (p->type == Type::Void) fail(p->type_span, "a parameter cannot have type 'void'");
+    if (p->type == Type::Struct) {
+        Diagnostic& d = diags_.error(p->type_span, "a material parameter cannot be a struct ('" +
+                                                       parsed_struct_->name + "')");
+        Diagnostics::note(d, p->type_span,
+                          "a param is one value the scene sets: declare one param per field and build the "
+                          "struct from them inside the function");
+        throw ParseError{};
+    }
     const Token& name = expect_ident("a parameter name");
     p->name = std::string(text(name));
     p->name_span = name.span;
@@ -183,6 +200,7 @@ std::unique_ptr<ConstDecl> Parser::const_decl() {
     Span kw = advance().span;
     if (!at_type()) fail(cur().span, "expected a type after 'const', found " + describe(cur()));
     c->var.type = parse_type(&c->var.type_span);
+    c->var.strct = parsed_struct_;
     c->var.is_const = true;
     const Token& name = expect_ident("a constant name");
     c->var.name = std::string(text(name));
@@ -199,10 +217,12 @@ std::unique_ptr<ConstDecl> Parser::const_decl() {
 void Parser::global_vars(std::vector<std::unique_ptr<ConstDecl>>& out) {
     Span ts;
     const Type t = parse_type(&ts);
+    const StructDecl* strct = parsed_struct_;
     if (t == Type::Void) fail(ts, "a variable cannot have type 'void'");
     do {
         auto g = std::make_unique<ConstDecl>();
         g->var.type = t;
+        g->var.strct = strct;
         g->var.type_span = ts;
         const Token& name = expect_ident("a variable name");
         g->var.name = std::string(text(name));
@@ -220,6 +240,7 @@ std::unique_ptr<FuncDecl> Parser::function(MaterialDecl* m) {
     f->file = unit_.file;
     f->is_stdlib = unit_.is_stdlib;
     f->ret = parse_type(&f->ret_span);
+    f->ret_strct = parsed_struct_;
     const Token& name = expect_ident("a function name");
     f->name = std::string(text(name));
     f->name_span = name.span;
@@ -268,6 +289,7 @@ std::unique_ptr<FuncDecl> Parser::function(MaterialDecl* m) {
             a.qual_span = qual_span;
             Span ts;
             a.type = parse_type(&ts);
+            a.strct = parsed_struct_;
             if (a.type == Type::Void) fail(ts, "a function parameter cannot have type 'void'");
             const Token& an = expect_ident("a parameter name");
             a.name = std::string(text(an));
@@ -358,6 +380,7 @@ StmtPtr Parser::statement() {
     }
     case Tok::KwMaterial: fail(cur().span, "a material cannot be declared inside a function");
     case Tok::KwParam: fail(cur().span, "'param' is only allowed at material scope");
+    case Tok::KwStruct: fail(cur().span, "declare structs at file or material scope, not inside a function");
     default: break;
     }
     if (at_type() || at(Tok::KwConst) || at_unknown_type_decl()) {
@@ -376,7 +399,7 @@ StmtPtr Parser::var_decl() {
     bool is_const = accept(Tok::KwConst);
     Span ts;
     Type t = Type::Error;
-    if (at_unknown_type_decl()) {
+    if (!at_type() && at_unknown_type_decl()) {
         // `vec5 v = ...`: declare v with an error type so that its uses stay quiet
         report_unknown_type();
         ts = advance().span;
@@ -384,12 +407,14 @@ StmtPtr Parser::var_decl() {
         if (!at_type()) fail(cur().span, "expected a type, found " + describe(cur()));
         t = parse_type(&ts);
     }
+    const StructDecl* strct = t == Type::Struct ? parsed_struct_ : nullptr;
     if (t == Type::Void) fail(ts, "a variable cannot have type 'void'");
     ExprPtr type_size = at(Tok::LBracket) ? array_size() : nullptr; // `float[4] w`
     auto st = make(StmtKind::Var, begin);
     do {
         auto v = std::make_unique<VarDecl>();
         v->type = t;
+        v->strct = strct;
         v->type_span = ts;
         v->is_const = is_const;
         const Token& n = expect_ident("a variable name");

@@ -211,6 +211,7 @@ ExprPtr Parser::name_or_call() {
     }
     advance();
     auto e = make_expr(ExprKind::Call, t.span);
+    if (t.kind == Tok::Ident) e->strct = find_struct(name); // `S(...)`: a struct's constructor
     e->name = std::move(name);
     e->name_span = t.span;
     e->array_ctor = array_ctor;

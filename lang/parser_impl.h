@@ -3,6 +3,7 @@
 // lang/; the interface is lang/parser.h.
 #pragma once
 #include <algorithm>
+#include <map>
 #include <string>
 #include <string_view>
 
@@ -118,8 +119,11 @@ class Parser {
     void report_unknown_type() {
         std::string name(text(cur()));
         Diagnostic& d = diags_.error(cur().span, "unknown type '" + name + "'");
-        std::string best = closest_match(
-            name, {"bool", "int", "float", "vec2", "vec3", "vec4", "color", "void", "mat2", "mat3", "mat4"});
+        std::vector<std::string> types = {"bool",  "int",  "float", "vec2", "vec3", "vec4",
+                                          "color", "void", "mat2",  "mat3", "mat4"};
+        for (const auto& scope : struct_scopes_)
+            for (const auto& [n, decl] : scope) types.push_back(n);
+        std::string best = closest_match(name, types);
         if (name.rfind("mat", 0) == 0 || name.rfind("dmat", 0) == 0)
             Diagnostics::note(d, cur().span, "lobe's matrices are mat2, mat3 and mat4 (square, float)");
         else if (name.rfind("vec", 0) == 0)
@@ -178,12 +182,30 @@ class Parser {
     ExprPtr clone_size(const Expr& n);
 
     // ---- types ----
-    bool at_type() const { return is_type_keyword(cur().kind); }
+    // A type keyword, or a struct's name followed by a declarator's name (`S s`, `S f(`): a struct
+    // name alone begins an expression (its constructor `S(...)`).
+    bool at_type() const {
+        return is_type_keyword(cur().kind) ||
+               (at(Tok::Ident) && peek().kind == Tok::Ident && find_struct(text(cur())));
+    }
+    // The type; a struct's declaration is left in parsed_struct_ (null for the other types).
     Type parse_type(Span* span) {
         const Token& t = advance();
         if (span) *span = t.span;
+        parsed_struct_ = t.kind == Tok::Ident ? find_struct(text(t)) : nullptr;
+        if (parsed_struct_) return Type::Struct;
         return *parse_type_name(text(t));
     }
+    // ---- structs (lang/parser_struct.cpp): visible from their declaration on, a material's in it ----
+    StructDecl* find_struct(std::string_view name) const {
+        for (auto it = struct_scopes_.rbegin(); it != struct_scopes_.rend(); ++it)
+            if (auto f = it->find(name); f != it->end()) return f->second;
+        return nullptr;
+    }
+    void struct_decl(std::vector<std::unique_ptr<StructDecl>>& out);
+    void struct_fields(StructDecl& s);
+    std::vector<std::map<std::string, StructDecl*, std::less<>>> struct_scopes_{1};
+    const StructDecl* parsed_struct_ = nullptr;
     // `float g(` or `material`: the start of a definition, which no statement can be.
     bool at_next_definition() const {
         return at(Tok::KwMaterial) || (at_type() && peek().kind == Tok::Ident && peek(2).kind == Tok::LParen);

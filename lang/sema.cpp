@@ -139,6 +139,10 @@ void Sema::collect() {
 void Sema::run() {
     collect();
     check_function_count();
+    for (auto& u : prog_.units) { // layouts first: a struct is declared before any use
+        check_structs(u.structs);
+        for (auto& m : u.materials) check_structs(m->structs);
+    }
     for (auto& u : prog_.units) {
         material_ = nullptr;
         material_funcs_ = {};
@@ -429,6 +433,12 @@ void Sema::check_stmt(StmtPtr& sp) {
             // an unknown type (already reported) declares the name without checking the initializer's type
             if (v->array_size) {
                 check_array_var(*v); // sema_array.cpp
+            } else if (v->init && (v->type == Type::Struct || v->init->strct)) {
+                if (check_expr(v->init) != Type::Error && struct_ok(v->type, v->strct) &&
+                    !accepts(v->init, v->type, v->strct))
+                    diags_.error(v->init->span, "cannot initialize '" + type_text(v->type, v->strct) + " " +
+                                                    v->name + "' with a value of type '" +
+                                                    type_text(v->init->type, v->init->strct) + "'");
             } else if (v->init && check_expr(v->init) != Type::Error && v->type != Type::Error &&
                        !coerce(v->init, v->type)) {
                 const std::string want = spelled(sm_, v->type_span, v->type);
@@ -441,8 +451,8 @@ void Sema::check_stmt(StmtPtr& sp) {
                                           ") to give every component that value");
             }
             // (a const matrix is accepted with any initializer: matrices are no constant expressions yet)
-            if (v->is_const && !is_matrix(v->type) && !v->array_size && v->init && v->init->type != Type::Error &&
-                !eval_const(*v->init, false))
+            if (v->is_const && !is_matrix(v->type) && v->type != Type::Struct && !v->array_size && v->init &&
+                v->init->type != Type::Error && !eval_const(*v->init, false))
                 diags_.error(v->init->span,
                              "the initializer of const '" + v->name + "' is not a constant expression");
             auto& scope = scopes_.back();
@@ -567,11 +577,12 @@ void Sema::check_stmt(StmtPtr& sp) {
         if (check_expr(s.value) == Type::Error) break;
         if (want == Type::Void) {
             diags_.error(s.value->span, "void function '" + func_->name + "' cannot return a value");
-        } else if (!coerce(s.value, want)) {
-            Diagnostic& d =
-                diags_.error(s.value->span, "returning '" + std::string(type_name(s.value->type)) +
-                                                "' from '" + func_->name + "', which returns '" +
-                                                spelled(sm_, func_->ret_span, want) + "'");
+        } else if (struct_ok(want, func_->ret_strct) && !accepts(s.value, want, func_->ret_strct)) {
+            Diagnostic& d = diags_.error(
+                s.value->span,
+                "returning '" + type_text(s.value->type, s.value->strct) + "' from '" + func_->name +
+                    "', which returns '" +
+                    (func_->ret_strct ? func_->ret_strct->name : spelled(sm_, func_->ret_span, want)) + "'");
             Diagnostics::note(d, func_->ret_span, "return type declared here");
         }
         break;
@@ -585,6 +596,16 @@ void Sema::check_assign(Stmt& s) {
     Type rt = check_expr(s.value);
     if (lt == Type::Error || rt == Type::Error) return;
     if (!check_lvalue(*s.target, "assign to")) return;
+    if (lt == Type::Struct || rt == Type::Struct) {
+        if (s.op != Tok::Eq)
+            diags_.error(s.span, "'" + std::string(tok_spelling(s.op)) +
+                                     "' does not apply to a struct; assign its fields");
+        else if (!accepts(s.value, lt, s.target->strct))
+            diags_.error(s.value->span, "cannot assign a value of type '" + type_text(rt, s.value->strct) +
+                                            "' to '" + std::string(sm_.text(s.target->span)) + "' of type '" +
+                                            type_text(lt, s.target->strct) + "'");
+        return;
+    }
     if (s.op == Tok::Eq) {
         if (!coerce(s.value, lt))
             diags_.error(s.value->span, "cannot assign a value of type '" + std::string(type_name(rt)) +
@@ -618,6 +639,10 @@ bool Sema::check_lvalue(Expr& e, const char* what) {
     if (e.kind == ExprKind::Member || e.kind == ExprKind::Index) base = e.args[0].get();
     // m[i], m[i][j], m[i].xy: the matrix m is assigned
     if (base->kind == ExprKind::Index && is_matrix(base->args[0]->type)) base = base->args[0].get();
+    // a[i].xy, a[i][j]: the array a is assigned
+    if (base->kind == ExprKind::Index && base->args[0]->array_len) base = base->args[0].get();
+    // s.a, s.a.xy, s.inner.b[1]: the struct s is assigned
+    while (base->kind == ExprKind::Member && base->args[0]->type == Type::Struct) base = base->args[0].get();
     if (e.kind == ExprKind::Member && e.ref == RefKind::Swizzle) {
         int code = e.index;
         std::set<int> comps;

@@ -32,6 +32,10 @@ inline constexpr int kMaxParams = 96;
 // The most elements of an array: lowering gives each its own variable, and a dynamic index reads
 // through a select per element (docs/limits.md).
 inline constexpr int kMaxArrayLength = 256;
+// The most scalars and vectors a struct flattens into (lowering gives each a variable, an argument and
+// a slot), and the most levels of structs inside structs (docs/limits.md).
+inline constexpr int kMaxStructLeaves = 256;
+inline constexpr int kMaxStructNesting = 16;
 // The most functions in the user's files together (the stdlib's not counted).
 inline constexpr int kMaxFunctions = 4096;
 

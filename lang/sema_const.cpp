@@ -31,9 +31,12 @@ Constant Sema::const_value(ConstDecl& c) {
     func_ = nullptr;
     scopes_.clear();
     light_vars_.clear();
-    c.value = Constant::zero(c.var.type);
+    c.value = Constant::zero(c.var.type == Type::Struct ? Type::Float : c.var.type);
     if (is_matrix(c.var.type)) {
         check_matrix_global(c); // sema_matrix.cpp
+    } else if (c.var.type == Type::Struct) {
+        c.value = Constant::zero(Type::Float); // unused: lowering lowers the initializer itself
+        check_struct_global(c);                // sema_struct.cpp
     } else if (c.var.init && check_expr(c.var.init) != Type::Error) {
         if (!coerce(c.var.init, c.var.type)) {
             diags_.error(c.var.init->span,
@@ -69,6 +72,8 @@ std::optional<Constant> Sema::eval_const(const Expr& e, bool report) {
     };
     auto op_on = [&](Op op, int imm = 0) { return eval_pure_op(op, imm, e.type, args); };
     if (e.array_len) return fail(e, "an array is not a constant value; index it");
+    if (e.type == Type::Struct || (e.kind == ExprKind::Member && e.args[0]->type == Type::Struct))
+        return fail(e, "a struct is not a constant value");
     if (is_matrix(e.type) ||
         std::any_of(e.args.begin(), e.args.end(), [](auto& a) { return is_matrix(a->type); }))
         return fail(e, "a matrix expression is not a constant expression (yet)");

@@ -122,6 +122,10 @@ Type Sema::check_expr(ExprPtr& ep) {
     }
     ep->type = t;
     if (e.kind == ExprKind::Name && e.ref == RefKind::Local) ep->array_len = e.local->array_len;
+    if (t == Type::Struct && e.kind == ExprKind::Name) // which struct (sema_struct.cpp)
+        ep->strct = e.ref == RefKind::Local ? e.local->strct
+                    : e.ref == RefKind::Arg ? e.func->args[static_cast<size_t>(e.index)].strct
+                                            : e.konst->var.strct;
     if (!allow_array && refuse_array_value(*ep)) return ep->type = Type::Error; // sema_array.cpp
     return t;
 }
@@ -258,8 +262,9 @@ Type Sema::check_binary(ExprPtr& ep) {
     if (a == Type::Error || b == Type::Error) return Type::Error;
     const std::string op(tok_spelling(e.op));
     auto mismatch = [&](const std::string& why) {
-        Diagnostic& d = diags_.error(e.name_span, "invalid operands to '" + op + "': '" + tname(a) +
-                                                      "' and '" + tname(b) + "'");
+        Diagnostic& d =
+            diags_.error(e.name_span, "invalid operands to '" + op + "': '" + type_text(a, e.args[0]->strct) +
+                                          "' and '" + type_text(b, e.args[1]->strct) + "'");
         if (!why.empty()) Diagnostics::note(d, e.span, why);
         return Type::Error;
     };
@@ -295,6 +300,8 @@ Type Sema::check_binary(ExprPtr& ep) {
         return Type::Bool;
     case Tok::EqEq:
     case Tok::BangEq:
+        if (a == Type::Struct || b == Type::Struct) // a struct compares with its own type, field by field
+            return a == b && e.args[0]->strct == e.args[1]->strct ? Type::Bool : mismatch("");
         if (a != b) {
             if (!(coerce(e.args[0], b) || coerce(e.args[1], a))) return mismatch("");
         }
@@ -324,6 +331,7 @@ Type Sema::check_ternary(ExprPtr& ep) {
     Type a = check_expr(e.args[1]);
     Type b = check_expr(e.args[2]);
     if (c == Type::Error || a == Type::Error || b == Type::Error) return Type::Error;
+    if (refuse_struct_value(*e.args[1], "a branch of '?:'")) return Type::Error; // sema_struct.cpp
     if (c != Type::Bool) {
         Diagnostic& d =
             diags_.error(e.args[0]->span, "condition of '?:' must be 'bool', found '" + tname(c) + "'");
@@ -388,6 +396,7 @@ Type Sema::check_constructor(Expr& e, Type t) {
 Type Sema::check_call(ExprPtr& ep) {
     Expr& e = *ep;
     if (e.array_ctor) return check_array_ctor(e); // sema_array.cpp
+    if (e.strct && e.ref != RefKind::UserFunc) return check_struct_ctor(e); // S(...): sema_struct.cpp
     if (auto t = parse_type_name(e.name)) return check_constructor(e, *t);
     if (!find_user_funcs(e.name) && find_matrix_builtin(e.name)) return check_matrix_builtin(e);
     for (auto& a : e.args)
@@ -402,17 +411,19 @@ Type Sema::check_call(ExprPtr& ep) {
         const BuiltinOverload* builtin;
         Span decl;
         std::vector<ParamQual> quals;
+        std::vector<const StructDecl*> structs; // a struct argument's (a struct matches itself only)
     };
     std::vector<Cand> cands;
     if (const auto* user = find_user_funcs(e.name)) {
         for (FuncDecl* f : *user) {
-            Cand c{{}, f->ret, f, nullptr, f->name_span, {}};
-            for (const auto& a : f->args) c.args.push_back(a.type), c.quals.push_back(a.qual);
+            Cand c{{}, f->ret, f, nullptr, f->name_span, {}, {}};
+            for (const auto& a : f->args)
+                c.args.push_back(a.type), c.quals.push_back(a.qual), c.structs.push_back(a.strct);
             cands.push_back(std::move(c));
         }
     } else {
         for (const BuiltinOverload* b : builtin_overloads(e.name))
-            cands.push_back({b->args, b->ret, nullptr, b, {}, builtin_quals(*b)});
+            cands.push_back({b->args, b->ret, nullptr, b, {}, builtin_quals(*b), {}});
     }
     if (cands.empty()) {
         const std::string message = "unknown function '" + e.name + "'";
@@ -429,9 +440,10 @@ Type Sema::check_call(ExprPtr& ep) {
         if (c.args.size() != got.size()) continue;
         int cost = 0;
         for (size_t i = 0; i < got.size() && cost < (1 << 30); ++i)
-            cost += got[i] == c.args[i]                                                 ? 0
-                    : !copies_out(c.quals[i]) && implicitly_converts(got[i], c.args[i]) ? 1
-                                                                                        : (1 << 30);
+            cost += got[i] == c.args[i] && e.args[i]->strct == (c.user ? c.structs[i] : nullptr) ? 0
+                    : got[i] == Type::Struct || c.args[i] == Type::Struct                        ? (1 << 30)
+                    : !copies_out(c.quals[i]) && implicitly_converts(got[i], c.args[i])          ? 1
+                                                                                                 : (1 << 30);
         if (cost < best_cost)
             best_cost = cost, best = &c, best_count = 1;
         else if (cost == best_cost)
@@ -481,6 +493,7 @@ Type Sema::check_call(ExprPtr& ep) {
     if (best->user) {
         e.ref = RefKind::UserFunc;
         e.func = best->user;
+        e.strct = best->user->ret_strct;
         if (func_ &&
             std::find(func_->callees.begin(), func_->callees.end(), best->user) == func_->callees.end())
             func_->callees.push_back(best->user);
@@ -527,6 +540,7 @@ Type Sema::check_member(Expr& e) {
         return Type::Error;
     }
     Type t = check_array_value(e.args[0]);
+    if (t == Type::Struct) return check_struct_member(e); // sema_struct.cpp
     if (t != Type::Error && e.name == "length()") { // `a.length()`, `v.length()`: a constant int
         if (!e.args[0]->array_len && !is_vector(t)) {
             diags_.error(e.name_span, "'.length()' applies to arrays and vectors, not '" + tname(t) + "'");

@@ -78,6 +78,15 @@ class Sema {
     bool refuse_array_value(Expr& e);
     static const Expr* array_constant_init(const Expr& a); // a const local array's constructor
     bool allow_array_ = false; // the next check_expr may yield an array (check_array_value)
+    // structs (sema_struct.cpp)
+    void check_structs(std::vector<std::unique_ptr<StructDecl>>& list);
+    static bool struct_ok(Type t, const StructDecl* s);
+    static std::string type_text(Type t, const StructDecl* s); // the struct's name, or the type's
+    Type check_struct_ctor(Expr& e);
+    Type check_struct_member(Expr& e);
+    bool accepts(ExprPtr& value, Type t, const StructDecl* s); // coerce, a struct only to itself
+    bool refuse_struct_value(const Expr& e, const char* where);
+    void check_struct_global(ConstDecl& c);
     // out / inout arguments are l-values (sema_out_params.cpp)
     void check_out_args(Expr& call, const std::vector<ParamQual>& quals, const FuncDecl* user);
     void check_call_graph();

@@ -41,16 +41,14 @@ bool writes_through_out_arg(const Expr& e, const VarDecl* v) {
 }
 
 void Sema::check_out_args(Expr& call, const std::vector<ParamQual>& quals, const FuncDecl* user) {
-    // Lowering passes an out value back through one slot of the parameter's type and lowers a function
-    // returning a matrix once per column: neither holds a matrix (yet).
+    // Lowering lowers a function returning a matrix once per column: its out values would be copied
+    // back once per column, an inout one's copy read by the next (a matrix argument has a slot per
+    // column, as a struct one per leaf).
     const bool writes = std::any_of(quals.begin(), quals.end(), [](ParamQual q) { return copies_out(q); });
-    const bool matrix =
-        (user && is_matrix(user->ret)) ||
-        std::any_of(call.args.begin(), call.args.end(), [](auto& a) { return is_matrix(a->type); });
-    if (writes && matrix) {
-        diags_.error(call.span,
-                     "a call with an 'out' or 'inout' argument cannot pass or return a matrix (yet): "
-                     "pass the columns");
+    if (writes && user && is_matrix(user->ret)) {
+        diags_.error(call.span, "a function with an 'out' or 'inout' parameter cannot return a matrix (yet): "
+                                "lowering calls it once per column; pass the matrix back through an 'out' "
+                                "parameter");
         return;
     }
     for (size_t i = 0; i < call.args.size(); ++i) {
@@ -59,7 +57,15 @@ void Sema::check_out_args(Expr& call, const std::vector<ParamQual>& quals, const
         const std::string q(param_qual_name(quals[i]));
         const bool component =
             (a.kind == ExprKind::Member && a.ref == RefKind::Swizzle) || a.kind == ExprKind::Index;
-        if (a.kind != ExprKind::Name && !(component && a.args[0]->kind == ExprKind::Name)) {
+        if (a.kind == ExprKind::Index && is_matrix(a.args[0]->type)) {
+            diags_.error(a.span, "a matrix column cannot be passed to an '" + q +
+                                     "' parameter (yet): pass the whole matrix, or a vector variable");
+            continue;
+        }
+        const Expr* root = component ? a.args[0].get() : &a;
+        while (root->kind == ExprKind::Member && root->args[0]->type == Type::Struct) // s.a, s.inner.b
+            root = root->args[0].get();
+        if (root->kind != ExprKind::Name) {
             Diagnostic& d = diags_.error(a.span, "argument " + std::to_string(i + 1) + " of '" + call.name +
                                                      "' is passed to an '" + q +
                                                      "' parameter, which writes it: it must be a variable, "

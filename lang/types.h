@@ -27,7 +27,8 @@ enum class Type : uint8_t {
     IVec4,
     Mat2,
     Mat3,
-    Mat4
+    Mat4,
+    Struct // a user struct (lang/sema_struct.cpp): the declaration is beside the type (`strct`)
 };
 
 inline int width(Type t) {
@@ -125,6 +126,7 @@ inline std::string_view type_name(Type t) {
     case Type::Mat2: return "mat2";
     case Type::Mat3: return "mat3";
     case Type::Mat4: return "mat4";
+    case Type::Struct: return "struct";
     }
     return "?";
 }

@@ -329,6 +329,28 @@ material matrices {
     check_material(*c, *c->user_materials()[0], {MathPolicy::Exact, MathPolicy::Fast, MathPolicy::Double});
 }
 
+// Structs (lowered to their leaves): the interpreter = the evaluator, before and after folding, in
+// every policy, on the CPU = GL material (tests/render_gl/structs.lobe: nested structs, a struct
+// result through early returns, in / out / inout struct parameters, ==, globals) and on constant
+// structs the folder computes whole.
+TEST(Interpreter, StructsMatchTheReferenceEvaluatorInEveryPolicy) {
+    auto c =
+        test::compile_ok(test::read_text(std::string(LOBE_SOURCE_DIR) + "/tests/render_gl/structs.lobe") +
+                         R"(
+struct P2 { vec2 a; float w; };
+P2 mid(P2 x, P2 y) { return P2((x.a + y.a) * 0.5, x.w * y.w); }
+material folded {
+    color surface() {
+        P2 c = mid(P2(vec2(1.0, 2.0), 3), P2(vec2(0.5), 0.25));
+        P2 d = c;
+        d.a[int(uv.x * 2.0)] += N.x;
+        return vec3(c.a, c.w) + (d != c ? vec3(d.a, 1.0) : vec3(0.0));
+    }
+})");
+    for (const MaterialDecl* m : c->user_materials())
+        check_material(*c, *m, {MathPolicy::Exact, MathPolicy::Fast, MathPolicy::Double});
+}
+
 // bvecN and ivecN (issue 12): interpreter = reference evaluator, and folding = execution, in the exact,
 // fast and double policies, on a material that uses every new form, with constant operands (folded at
 // -O2) beside run-time ones, and NaN in the operand that mix with a bvec selector does not choose.

@@ -246,6 +246,11 @@ TEST(CpuVsGl, Arrays) {
     expect_same_sphere("arrays");
 }
 
+// Structs: nested, returned, in / out / inout parameters, field writes, ==, globals (docs/language.md).
+TEST(CpuVsGl, Structs) {
+    expect_same_sphere("structs");
+}
+
 // Specialization puts the bound parameter beside a literal; without `precise` Mesa regroups the
 // constants into an infinity (measured: 148 of 256 pixels Inf). Both back ends keep lobe's order.
 TEST(CpuVsGl, ConstantsAreNotRegroupedIntoAnOverflow) {
