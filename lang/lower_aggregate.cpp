@@ -165,14 +165,20 @@ std::vector<ValueId> Lowerer::array_values(const Expr& e) {
         for (const auto& a : e.args) out.push_back(expr(*a));
         return out;
     }
-    const int base = vars_.at(e.local);
-    for (int k = 0; k < e.array_len; ++k) out.push_back(load(base + k, e.span));
+    if (e.ref == RefKind::Const) return array_values(*e.konst->var.init); // a const global's constructor
+    const int base = array_place(e);
+    for (int k = 0; k < e.array_len; ++k) out.push_back(load_from(column_place(base, k), e.span));
     return out;
 }
 
+// A local array's first variable, or a global one's first global (-1 - k).
+int Lowerer::array_place(const Expr& a) {
+    return a.ref == RefKind::GlobalVar ? -1 - global_index(a.konst) : vars_.at(a.local);
+}
+
 void Lowerer::store_array(const Expr& target, const std::vector<ValueId>& v, Span loc) {
-    const int base = vars_.at(target.local);
-    for (size_t k = 0; k < v.size(); ++k) store(base + static_cast<int>(k), v[k], loc);
+    const int base = array_place(target);
+    for (size_t k = 0; k < v.size(); ++k) store_to(column_place(base, static_cast<int>(k)), v[k], loc);
 }
 
 // a[i]: a constant index reads its element; a dynamic one, clamped to [0, n-1], picks the element
@@ -180,8 +186,8 @@ void Lowerer::store_array(const Expr& target, const std::vector<ValueId>& v, Spa
 ValueId Lowerer::load_element(const Expr& e) {
     const Expr& a = *e.args[0];
     const Expr& idx = *e.args[1];
-    if (idx.kind == ExprKind::IntLit && a.kind == ExprKind::Name)
-        return load(vars_.at(a.local) + static_cast<int>(idx.ival), e.span);
+    if (idx.kind == ExprKind::IntLit && a.kind == ExprKind::Name && a.ref != RefKind::Const)
+        return load_from(column_place(array_place(a), static_cast<int>(idx.ival)), e.span);
     std::vector<ValueId> elems = array_values(a);
     if (idx.kind == ExprKind::IntLit) return elems[static_cast<size_t>(idx.ival)];
     ValueId i = expr(idx), r = elems[0];
@@ -198,21 +204,22 @@ ValueId Lowerer::load_element(const Expr& e) {
 void Lowerer::store_element(const Expr& target, ValueId v, Span loc, ValueId dyn_index) {
     const Expr& a = *target.args[0];
     const Expr& idx = *target.args[1];
-    const int base = vars_.at(a.local);
+    const int base = array_place(a);
     if (idx.kind == ExprKind::IntLit) {
-        store(base + static_cast<int>(idx.ival), v, loc);
+        store_to(column_place(base, static_cast<int>(idx.ival)), v, loc);
         return;
     }
     ValueId i = dyn_index ? dyn_index : expr(idx);
     const int n = a.array_len;
     for (int k = 0; k < n; ++k) {
         if (n == 1) {
-            store(base, v, loc);
+            store_to(base, v, loc);
             break;
         }
         const Op cmp = k == 0 ? Op::Le : k == n - 1 ? Op::Ge : Op::Eq;
         ValueId here = emit(cmp, Type::Bool, {i, konst(Constant::i(k))}, 0, loc);
-        store(base + k, emit(Op::Select, a.type, {here, v, load(base + k, loc)}, 0, loc), loc);
+        const int place = column_place(base, k);
+        store_to(place, emit(Op::Select, a.type, {here, v, load_from(place, loc)}, 0, loc), loc);
     }
 }
 

@@ -83,7 +83,10 @@ class Lowerer {
         if (fresh) {
             global_decls_.push_back(g);
             const int cols = is_matrix(g->var.type) ? mat_dim(g->var.type) : 1; // a matrix: its columns
-            if (const StructDecl* s = g->var.strct)                             // a struct: its leaves
+            if (g->var.array_len)                                               // an array: its elements
+                for (int k = 0; k < g->var.array_len; ++k)
+                    mod_.global_vars.push_back({g->var.name + "[" + std::to_string(k) + "]", g->var.type});
+            else if (const StructDecl* s = g->var.strct) // a struct: its leaves
                 for (size_t i = 0; i < s->leaves.size(); ++i)
                     mod_.global_vars.push_back({g->var.name + "." + s->leaf_names[i], s->leaves[i]});
             else
@@ -102,6 +105,13 @@ class Lowerer {
             if (!decl) continue; // an out parameter's slot: stored before it is read
             const ConstDecl& g = *decl;
             const int k = global_index_.at(decl);
+            if (g.var.array_len) { // its constructor of constants, or zeros
+                std::vector<ValueId> init = g.var.init ? array_values(*g.var.init) : std::vector<ValueId>{};
+                for (int e = 0; !g.var.init && e < g.var.array_len; ++e)
+                    init.push_back(konst(Constant::zero(g.var.type), g.var.name_span));
+                store_struct(-1 - k, init, g.var.name_span);
+                continue;
+            }
             if (g.var.strct) {
                 store_struct(-1 - k,
                              g.var.init ? svalues(*g.var.init) : zero_leaves(*g.var.strct, g.var.name_span),
@@ -749,6 +759,7 @@ class Lowerer {
     void array_var(const VarDecl& v);
     std::vector<ValueId> array_values(const Expr& e);
     void store_array(const Expr& target, const std::vector<ValueId>& v, Span loc);
+    int array_place(const Expr& a);
     ValueId load_element(const Expr& e);
     void store_element(const Expr& target, ValueId v, Span loc, ValueId dyn_index);
     void store_into_element(const Expr& target, ValueId v, Span loc, ValueId dyn_index);

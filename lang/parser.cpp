@@ -29,11 +29,6 @@ bool Parser::at_interface_qualifier() const {
            !(at(Tok::KwIn) && peek().kind == Tok::LBracket);
 }
 
-void Parser::fail_file_scope_array() {
-    fail(cur().span, "arrays at file or material scope are not supported yet: declare the array (a const one "
-                     "too) inside the function that uses it");
-}
-
 void Parser::fail_interface_qualifier() {
     const std::string q(text(cur()));
     if (q == "uniform")
@@ -52,9 +47,6 @@ void Parser::top_level() {
         struct_decl(unit_.structs);
     } else if (at(Tok::KwConst)) {
         unit_.consts.push_back(const_decl());
-    } else if (at_type() && (peek().kind == Tok::LBracket ||
-                             (peek().kind == Tok::Ident && peek(2).kind == Tok::LBracket))) {
-        fail_file_scope_array();
     } else if (at_global_var()) {
         global_vars(unit_.consts);
     } else if (at_type()) {
@@ -94,8 +86,6 @@ void Parser::material() {
                 struct_decl(mp->structs);
             else if (at(Tok::KwConst))
                 mp->consts.push_back(const_decl());
-            else if (at_type() && peek().kind == Tok::Ident && peek(2).kind == Tok::LBracket)
-                fail_file_scope_array();
             else if (at_global_var())
                 global_vars(mp->consts);
             else if (at_type())
@@ -201,11 +191,13 @@ std::unique_ptr<ConstDecl> Parser::const_decl() {
     if (!at_type()) fail(cur().span, "expected a type after 'const', found " + describe(cur()));
     c->var.type = parse_type(&c->var.type_span);
     c->var.strct = parsed_struct_;
+    ExprPtr type_size = at(Tok::LBracket) ? array_size() : nullptr; // `const float[2] W`
     c->var.is_const = true;
     const Token& name = expect_ident("a constant name");
     c->var.name = std::string(text(name));
     c->var.name_span = name.span;
-    if (at(Tok::LBracket)) fail_file_scope_array();
+    if (at(Tok::LBracket) || type_size)
+        c->var.array_size = at(Tok::LBracket) ? array_size() : std::move(type_size);
     if (!at(Tok::Eq)) fail(after_prev(), "constant '" + c->var.name + "' needs an initializer");
     advance();
     c->var.init = expression();
@@ -219,6 +211,7 @@ void Parser::global_vars(std::vector<std::unique_ptr<ConstDecl>>& out) {
     const Type t = parse_type(&ts);
     const StructDecl* strct = parsed_struct_;
     if (t == Type::Void) fail(ts, "a variable cannot have type 'void'");
+    ExprPtr type_size = at(Tok::LBracket) ? array_size() : nullptr; // `float[2] g`
     do {
         auto g = std::make_unique<ConstDecl>();
         g->var.type = t;
@@ -227,6 +220,11 @@ void Parser::global_vars(std::vector<std::unique_ptr<ConstDecl>>& out) {
         const Token& name = expect_ident("a variable name");
         g->var.name = std::string(text(name));
         g->var.name_span = name.span;
+        if (type_size && at(Tok::LParen))
+            fail(cur().span,
+                 "functions cannot return arrays yet: pass the elements back through 'out' parameters");
+        if (at(Tok::LBracket) || type_size) // `float g[2]`: an array (lang/sema_array.cpp)
+            g->var.array_size = at(Tok::LBracket) ? array_size() : clone_size(*type_size);
         if (accept(Tok::Eq)) g->var.init = expression();
         g->span = Span::join(ts, toks_[pos_ - 1].span);
         out.push_back(std::move(g));

@@ -218,7 +218,6 @@ class Parser {
     // `uniform`, `in`, `out`, `varying`, `attribute` (GLSL's interface qualifiers): an error that says
     // what a material uses instead
     [[noreturn]] void fail_interface_qualifier();
-    [[noreturn]] void fail_file_scope_array();
     bool at_interface_qualifier() const;
     void material();
     std::unique_ptr<ParamDecl> param();
@@ -227,8 +226,10 @@ class Parser {
     std::unique_ptr<ConstDecl> const_decl();
     // `float g = 1.0;` (not followed by '('): a non-const global, one per declarator
     bool at_global_var() const {
-        return at_type() && peek().kind == Tok::Ident &&
-               (peek(2).kind == Tok::Eq || peek(2).kind == Tok::Semi || peek(2).kind == Tok::Comma);
+        return at_type() && ((peek().kind == Tok::Ident &&
+                              (peek(2).kind == Tok::Eq || peek(2).kind == Tok::Semi ||
+                               peek(2).kind == Tok::Comma || peek(2).kind == Tok::LBracket)) ||
+                             peek().kind == Tok::LBracket); // `float g[2]`, `float[2] g`
     }
     void global_vars(std::vector<std::unique_ptr<ConstDecl>>& out);
     std::unique_ptr<FuncDecl> function(MaterialDecl* m);

@@ -147,7 +147,30 @@ void Sema::check_array_assign(Stmt& s) {
                                         array_text(t.type, t.array_len) + "'");
 }
 
+// A global array: its initializer a constructor of constants (none: zeros), as any global's.
+void Sema::check_global_array(ConstDecl& c) {
+    VarDecl& v = c.var;
+    if (v.init && v.init->kind != ExprKind::Call) {
+        diags_.error(v.init->span, "the initializer of the global array '" + v.name +
+                                       "' is an array constructor ('" + std::string(type_name(v.type)) +
+                                       "[](...)') of constants");
+        v.type = Type::Error;
+        return;
+    }
+    check_array_var(v);
+    if (v.is_const || !v.init || v.type == Type::Error || v.init->type == Type::Error) return;
+    for (const auto& a : v.init->args) // a non-const global's initializer is constant too
+        if (!eval_const(*a, false)) {
+            diags_.error(a->span,
+                         "the initializer of global array '" + v.name + "' is not a constant expression");
+            return;
+        }
+}
+
 const Expr* Sema::array_constant_init(const Expr& a) {
+    if (a.kind == ExprKind::Name && a.ref == RefKind::Const && a.konst->var.init &&
+        a.konst->var.init->kind == ExprKind::Call)
+        return a.konst->var.init.get(); // a const global array's constructor
     if (a.kind != ExprKind::Name || a.ref != RefKind::Local || !a.local->is_const || !a.local->init)
         return nullptr;
     const Expr& init = *a.local->init;

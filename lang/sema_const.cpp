@@ -32,7 +32,9 @@ Constant Sema::const_value(ConstDecl& c) {
     scopes_.clear();
     light_vars_.clear();
     c.value = Constant::zero(c.var.type == Type::Struct ? Type::Float : c.var.type);
-    if (is_matrix(c.var.type)) {
+    if (c.var.array_size) {
+        check_global_array(c); // sema_array.cpp
+    } else if (is_matrix(c.var.type)) {
         check_matrix_global(c); // sema_matrix.cpp
     } else if (c.var.type == Type::Struct) {
         c.value = Constant::zero(Type::Float); // unused: lowering lowers the initializer itself

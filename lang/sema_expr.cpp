@@ -122,6 +122,8 @@ Type Sema::check_expr(ExprPtr& ep) {
     }
     ep->type = t;
     if (e.kind == ExprKind::Name && e.ref == RefKind::Local) ep->array_len = e.local->array_len;
+    if (e.kind == ExprKind::Name && (e.ref == RefKind::Const || e.ref == RefKind::GlobalVar))
+        ep->array_len = e.konst->var.array_len;        // a file- or material-scope array
     if (t == Type::Struct && e.kind == ExprKind::Name) // which struct (sema_struct.cpp)
         ep->strct = e.ref == RefKind::Local ? e.local->strct
                     : e.ref == RefKind::Arg ? e.func->args[static_cast<size_t>(e.index)].strct

@@ -75,6 +75,7 @@ class Sema {
     Type check_array_ctor(Expr& e);
     Type check_array_index(Expr& e);
     void check_array_assign(Stmt& s);
+    void check_global_array(ConstDecl& c); // a file- or material-scope array
     bool refuse_array_value(Expr& e);
     static const Expr* array_constant_init(const Expr& a); // a const local array's constructor
     bool allow_array_ = false; // the next check_expr may yield an array (check_array_value)

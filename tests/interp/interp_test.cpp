@@ -332,7 +332,8 @@ material matrices {
 // Structs (lowered to their leaves): the interpreter = the evaluator, before and after folding, in
 // every policy, on the CPU = GL material (tests/render_gl/structs.lobe: nested structs, a struct
 // result through early returns, in / out / inout struct parameters, ==, globals) and on constant
-// structs the folder computes whole.
+// structs the folder computes whole; and the arrays at file and material scope of
+// tests/render_gl/global_arrays.lobe.
 TEST(Interpreter, StructsMatchTheReferenceEvaluatorInEveryPolicy) {
     auto c =
         test::compile_ok(test::read_text(std::string(LOBE_SOURCE_DIR) + "/tests/render_gl/structs.lobe") +
@@ -349,6 +350,10 @@ material folded {
 })");
     for (const MaterialDecl* m : c->user_materials())
         check_material(*c, *m, {MathPolicy::Exact, MathPolicy::Fast, MathPolicy::Double});
+    // arrays at file and material scope (tests/render_gl/global_arrays.lobe)
+    auto g = test::compile_ok(
+        test::read_text(std::string(LOBE_SOURCE_DIR) + "/tests/render_gl/global_arrays.lobe"));
+    check_material(*g, *g->user_materials()[0], {MathPolicy::Exact, MathPolicy::Fast, MathPolicy::Double});
 }
 
 // bvecN and ivecN (issue 12): interpreter = reference evaluator, and folding = execution, in the exact,

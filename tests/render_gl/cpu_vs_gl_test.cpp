@@ -246,6 +246,11 @@ TEST(CpuVsGl, Arrays) {
     expect_same_sphere("arrays");
 }
 
+// Arrays at file and material scope, const and not (docs/language.md).
+TEST(CpuVsGl, GlobalArrays) {
+    expect_same_sphere("global_arrays");
+}
+
 // Structs: nested, returned, in / out / inout parameters, field writes, ==, globals (docs/language.md).
 TEST(CpuVsGl, Structs) {
     expect_same_sphere("structs");
