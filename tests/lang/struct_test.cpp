@@ -1,5 +1,6 @@
 // Structs (docs/language.md, "Structs"): the limits on their size and nesting are clear errors, fast,
-// and a struct never reaches the IR (lowering flattens it into its leaves).
+// a struct never reaches the IR (lowering flattens it into its leaves), and struct code (and arrays at
+// file and material scope) compute what the source says.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -14,6 +15,23 @@ namespace {
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// The first user material's surface at shading point P, unoptimized and at -O2: both must be `want`.
+void expect_surface(const Compilation& c, const float (&p)[3], const float (&want)[3]) {
+    Module m = test::lower_first(c);
+    EvalInputs in;
+    in.globals[static_cast<int>(GlobalId::P)] = {Type::Vec3, {p[0], p[1], p[2], 0}};
+    for (bool optimized : {false, true}) {
+        Module run = m;
+        if (optimized) {
+            ASSERT_EQ(run_passes(run, optimization_pipeline(2), true), "");
+        }
+        EvalResult r = evaluate(run, in);
+        ASSERT_TRUE(r.ok);
+        for (int k = 0; k < 3; ++k)
+            EXPECT_EQ(r.value.v[k], want[k]) << "component " << k << ", -O2 " << optimized;
+    }
 }
 
 // 10^5 nested declarations and a struct of 10^6 floats: one error each, in well under the time a
@@ -105,20 +123,26 @@ material m {
         return vec3(o.a.n.y + o.a.n.z * 0.5 + o.a.k, p.b.x + g.a.k, eq + taps[1].y * taps[1].z);
     }
 })");
-    Module m = test::lower_first(*c);
-    EvalInputs in;
-    in.globals[static_cast<int>(GlobalId::P)] = {Type::Vec3, {2, 0, 0, 0}};
-    for (bool optimized : {false, true}) {
-        Module run = m;
-        if (optimized) {
-            ASSERT_EQ(run_passes(run, optimization_pipeline(2), true), "");
-        }
-        EvalResult r = evaluate(run, in);
-        ASSERT_TRUE(r.ok);
-        EXPECT_EQ(r.value.v[0], 21.0f + 4.0f + 8.0f) << optimized;
-        EXPECT_EQ(r.value.v[1], 0.25f + 2.0f) << optimized;
-        EXPECT_EQ(r.value.v[2], 11.0f + 30.0f) << optimized;
+    expect_surface(*c, {2, 0, 0}, {21.0f + 4.0f + 8.0f, 0.25f + 2.0f, 11.0f + 30.0f});
+}
+
+// Arrays at file and material scope (docs/language.md, "Arrays"), by hand likewise.
+TEST(GlobalArrays, ComputeWhatTheSourceSays) {
+    auto c = test::compile_ok(R"(
+const float kW[3] = float[3](0.25, 0.5, 1.0);
+float g[2];
+vec2 h[2] = vec2[](vec2(1, 2), vec2(3, 4));
+void bump(int i) { g[i] += 1.0; h[i].y *= 10.0; }
+material m {
+    const int kN[2] = int[2](7, 9);
+    color surface() {
+        bump(int(P.x));       // P.x = 1: g = (0, 1), h[1] = (3, 40)
+        bump(int(P.x) + 5);   // clamped to 1: g = (0, 2), h[1] = (3, 400)
+        g[0] = kW[int(P.y)];  // P.y = -3: clamped to kW[0]
+        return vec3(g[0] + g[1], h[1].y + h[0].x, float(kN[1]) + float(kW.length()));
     }
+})");
+    expect_surface(*c, {1, -3, 0}, {0.25f + 2.0f, 400.0f + 1.0f, 9.0f + 3.0f});
 }
 
 } // namespace
