@@ -251,6 +251,16 @@ TEST(CpuVsGl, Arrays) {
     expect_same_sphere("arrays");
 }
 
+// Arrays at file and material scope, const and not (docs/language.md).
+TEST(CpuVsGl, GlobalArrays) {
+    expect_same_sphere("global_arrays");
+}
+
+// Structs: nested, returned, in / out / inout parameters, field writes, ==, globals (docs/language.md).
+TEST(CpuVsGl, Structs) {
+    expect_same_sphere("structs");
+}
+
 // Specialization puts the bound parameter beside a literal; without `precise` Mesa regroups the
 // constants into an infinity (measured: 148 of 256 pixels Inf). Both back ends keep lobe's order.
 TEST(CpuVsGl, ConstantsAreNotRegroupedIntoAnOverflow) {
