@@ -394,6 +394,15 @@ Scene parse_scene(std::string_view text, fs::path dir, std::string_view name_vie
 }
 
 Scene load_scene(const fs::path& path) {
+    // A material source given where a scene belongs is the likeliest slip; JSON's "invalid literal"
+    // at 1:1 would not say what to do instead.
+    const std::string ext = path.extension().string();
+    if (ext == ".lobe" || ext == ".brdf")
+        throw SceneError(path.string() +
+                         ": error: this is a material source, not a scene (a JSON file, "
+                         "docs/scene.md); to see it on a lit sphere: `lobe plot " +
+                         path.string() +
+                         " --sphere -o OUT.png`, or name it as a material's \"shader\" in a scene");
     std::ifstream in(path, std::ios::binary);
     if (!in) throw SceneError(path.string() + ": error: cannot open scene file");
     std::ostringstream text;
