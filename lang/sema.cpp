@@ -23,7 +23,7 @@ static bool is_global_name(std::string_view n) {
 static std::string spelled(const SourceManager& sm, Span type_span, Type t) {
     if (type_span.valid()) {
         std::string_view text = sm.text(type_span);
-        if (parse_type_name(text) == t) return std::string(text);
+        if (parse_type_name(text) == t || t == Type::Struct) return std::string(text); // a struct: its name
     }
     return std::string(type_name(t));
 }
@@ -143,6 +143,7 @@ void Sema::run() {
         check_structs(u.structs);
         for (auto& m : u.materials) check_structs(m->structs);
     }
+    check_struct_function_names();
     for (auto& u : prog_.units) {
         material_ = nullptr;
         material_funcs_ = {};

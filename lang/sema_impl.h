@@ -81,6 +81,7 @@ class Sema {
     bool allow_array_ = false; // the next check_expr may yield an array (check_array_value)
     // structs (sema_struct.cpp)
     void check_structs(std::vector<std::unique_ptr<StructDecl>>& list);
+    void check_struct_function_names();
     static bool struct_ok(Type t, const StructDecl* s);
     static std::string type_text(Type t, const StructDecl* s); // the struct's name, or the type's
     Type check_struct_ctor(Expr& e);

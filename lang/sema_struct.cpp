@@ -58,6 +58,29 @@ void Sema::check_structs(std::vector<std::unique_ptr<StructDecl>>& list) {
     }
 }
 
+// A struct's name is its constructor, so a function of that name in the struct's scope could never be
+// called (`S(x)` always constructs): refused, as GLSL refuses the redefinition.
+void Sema::check_struct_function_names() {
+    auto clash = [&](const StructDecl& s, const std::vector<std::unique_ptr<FuncDecl>>& funcs) {
+        for (const auto& f : funcs)
+            if (f->name == s.name) {
+                Diagnostic& d = diags_.error(
+                    f->name_span,
+                    "function '" + f->name + "' has the name of struct '" + s.name + "': a call `" + s.name +
+                        "(...)` always constructs the struct, so the function could never be called");
+                Diagnostics::note(d, s.name_span, "struct '" + s.name + "' declared here");
+            }
+    };
+    for (auto& u : prog_.units) {
+        for (auto& s : u.structs) {
+            clash(*s, u.funcs);
+            for (auto& m : u.materials) clash(*s, m->funcs);
+        }
+        for (auto& m : u.materials)
+            for (auto& s : m->structs) clash(*s, m->funcs);
+    }
+}
+
 // A declared variable, parameter or function of a refused struct type: quiet from then on.
 bool Sema::struct_ok(Type t, const StructDecl* s) {
     return t != Type::Struct || (s && s->ok);
