@@ -54,8 +54,10 @@ MatValue Lowerer::mexpr(const Expr& e) {
         return load_matrix(matrix_var(e), e.type, e.span);
     case ExprKind::Unary:
         return e.op == Tok::Minus ? mx(e.span).negate(mexpr(*e.args[0])) : mexpr(*e.args[0]);
-    case ExprKind::Binary:
-        return mx(e.name_span).binary(binary_op(e.op), operand(*e.args[0]), operand(*e.args[1]));
+    case ExprKind::Binary: { // operands lowered left to right (a call's arguments have no order)
+        MatValue a = operand(*e.args[0]);
+        return mx(e.name_span).binary(binary_op(e.op), a, operand(*e.args[1]));
+    }
     case ExprKind::Ternary: {
         ValueId c = expr(*e.args[0]);
         MatValue a = mexpr(*e.args[1]);
