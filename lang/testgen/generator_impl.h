@@ -369,11 +369,16 @@ class Gen {
             if (h.ret == t && !h.has_out()) hs.push_back(&h); // calls with out arguments: statements
         if (hs.empty()) return leaf(t);
         const Helper& h = *hs[size_t(r_.below(int(hs.size())))];
-        std::string f = h.name + "(";
+        return call_of(t, h.name, h.args, depth);
+    }
+
+    // `name($0, $1, ...)` with a generated argument of each type, in order.
+    Node call_of(Ty t, const std::string& name, const std::vector<Ty>& args, int depth) {
+        std::string f = name + "(";
         std::vector<Node> kids;
-        for (size_t a = 0; a < h.args.size(); ++a) {
+        for (size_t a = 0; a < args.size(); ++a) {
             f += std::string(a ? ", $" : "$") + char('0' + a);
-            kids.push_back(gen(h.args[a], depth));
+            kids.push_back(gen(args[a], depth));
         }
         return expr(t, f + ")", kids);
     }
@@ -433,13 +438,7 @@ class Gen {
         for (const Callable& c : builtin_table())
             if (c.ret == t) cs.push_back(&c);
         const Callable& c = *cs[size_t(r_.below(int(cs.size())))];
-        std::string f = c.name + "(";
-        std::vector<Node> kids;
-        for (size_t a = 0; a < c.args.size(); ++a) {
-            f += std::string(a ? ", $" : "$") + char('0' + a);
-            kids.push_back(gen(c.args[a], d));
-        }
-        return expr(t, f + ")", kids);
+        return call_of(t, c.name, c.args, d);
     }
 
     Node swizzle(Ty t, int d) {

@@ -2,83 +2,40 @@
 
 namespace lobe::testgen {
 
+// Over lang/types.h, with the generator's conventions: ty_width counts float components only, and
+// ty_scalar is Void (not Error) for a type without components.
 const char* ty_name(Ty t) {
-    switch (t) {
-    case Ty::Void: return "void";
-    case Ty::Bool: return "bool";
-    case Ty::Int: return "int";
-    case Ty::Float: return "float";
-    case Ty::Vec2: return "vec2";
-    case Ty::Vec3: return "vec3";
-    case Ty::Vec4: return "vec4";
-    case Ty::BVec2: return "bvec2";
-    case Ty::BVec3: return "bvec3";
-    case Ty::BVec4: return "bvec4";
-    case Ty::IVec2: return "ivec2";
-    case Ty::IVec3: return "ivec3";
-    case Ty::IVec4: return "ivec4";
-    case Ty::Mat2: return "mat2";
-    case Ty::Mat3: return "mat3";
-    case Ty::Mat4: return "mat4";
-    }
-    return "?";
+    return type_name(t).data(); // string literals: NUL-terminated
 }
 
 int ty_width(Ty t) {
-    switch (t) {
-    case Ty::Float: return 1;
-    case Ty::Vec2: return 2;
-    case Ty::Vec3: return 3;
-    case Ty::Vec4: return 4;
-    default: return 0;
-    }
+    return is_float_based(t) ? width(t) : 0;
 }
 
 Ty vec_of(int n) {
-    return n == 1 ? Ty::Float : n == 2 ? Ty::Vec2 : n == 3 ? Ty::Vec3 : Ty::Vec4;
+    return vec_type(n == 1 || n == 2 || n == 3 ? n : 4);
 }
 
 int ty_comps(Ty t) {
-    switch (t) {
-    case Ty::Bool:
-    case Ty::Int: return 1;
-    case Ty::BVec2:
-    case Ty::IVec2: return 2;
-    case Ty::BVec3:
-    case Ty::IVec3: return 3;
-    case Ty::BVec4:
-    case Ty::IVec4: return 4;
-    default: return ty_width(t);
-    }
+    return width(t);
 }
 
 Ty ty_scalar(Ty t) {
-    switch (t) {
-    case Ty::Bool:
-    case Ty::BVec2:
-    case Ty::BVec3:
-    case Ty::BVec4: return Ty::Bool;
-    case Ty::Int:
-    case Ty::IVec2:
-    case Ty::IVec3:
-    case Ty::IVec4: return Ty::Int;
-    default: return ty_width(t) ? Ty::Float : Ty::Void;
-    }
+    const Ty s = scalar_of(t);
+    return s == Ty::Error ? Ty::Void : s;
 }
 
 Ty ty_vector(Ty scalar, int n) {
     if (n <= 1) return scalar;
-    if (scalar == Ty::Bool) return n == 2 ? Ty::BVec2 : n == 3 ? Ty::BVec3 : Ty::BVec4;
-    if (scalar == Ty::Int) return n == 2 ? Ty::IVec2 : n == 3 ? Ty::IVec3 : Ty::IVec4;
-    return vec_of(n);
+    return vector_of(scalar == Ty::Bool || scalar == Ty::Int ? scalar : Ty::Float, n > 4 ? 4 : n);
 }
 
 int ty_mat(Ty t) {
-    return t == Ty::Mat2 ? 2 : t == Ty::Mat3 ? 3 : t == Ty::Mat4 ? 4 : 0;
+    return mat_dim(t);
 }
 
 Ty mat_of(int n) {
-    return n == 2 ? Ty::Mat2 : n == 3 ? Ty::Mat3 : Ty::Mat4;
+    return mat_type(n == 2 || n == 3 ? n : 4);
 }
 
 Node expr(Ty t, std::string fmt, std::vector<Node> kids) {

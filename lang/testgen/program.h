@@ -5,26 +5,12 @@
 #include <string>
 #include <vector>
 
+#include "lang/types.h"
+
 namespace lobe::testgen {
 
-enum class Ty {
-    Void,
-    Bool,
-    Int,
-    Float,
-    Vec2,
-    Vec3,
-    Vec4,
-    BVec2,
-    BVec3,
-    BVec4,
-    IVec2,
-    IVec3,
-    IVec4,
-    Mat2,
-    Mat3,
-    Mat4
-};
+// The generator's types are lobe's own (lang/types.h): one closed list of types.
+using Ty = ::lobe::Type;
 
 const char* ty_name(Ty t);
 int ty_width(Ty t); // components of a float vector type (float 1); 0 for the others
