@@ -122,25 +122,32 @@ std::string Diagnostics::render_to_string() const {
 }
 
 // Optimal string alignment distance: insertions, deletions, substitutions and adjacent transpositions
-// ("nromalize" is one edit from "normalize").
+// ("nromalize" is one edit from "normalize"), in three rolling rows.
 static size_t edit_distance(std::string_view a, std::string_view b) {
-    std::vector<std::vector<size_t>> d(a.size() + 1, std::vector<size_t>(b.size() + 1));
-    for (size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
-    for (size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
-    for (size_t i = 1; i <= a.size(); ++i)
+    std::vector<size_t> rows(3 * (b.size() + 1));
+    size_t* prev2 = rows.data();
+    size_t* prev = prev2 + b.size() + 1;
+    size_t* cur = prev + b.size() + 1;
+    for (size_t j = 0; j <= b.size(); ++j) prev[j] = j;
+    for (size_t i = 1; i <= a.size(); ++i) {
+        cur[0] = i;
         for (size_t j = 1; j <= b.size(); ++j) {
-            d[i][j] = std::min(
-                {d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
+            cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
             if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
-                d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+                cur[j] = std::min(cur[j], prev2[j - 2] + 1);
         }
-    return d[a.size()][b.size()];
+        std::swap(prev2, prev);
+        std::swap(prev, cur);
+    }
+    return prev[b.size()];
 }
 
-static std::string lower(std::string_view s) {
-    std::string out(s);
-    for (char& c : out) c = static_cast<char>(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c);
-    return out;
+static bool same_ignoring_case(std::string_view a, std::string_view b) {
+    auto low = [](char c) { return c >= 'A' && c <= 'Z' ? char(c - 'A' + 'a') : c; };
+    if (a.size() != b.size()) return false;
+    for (size_t k = 0; k < a.size(); ++k)
+        if (low(a[k]) != low(b[k])) return false;
+    return true;
 }
 
 std::string closest_match(std::string_view word, const std::vector<std::string>& candidates) {
@@ -148,8 +155,11 @@ std::string closest_match(std::string_view word, const std::vector<std::string>&
     std::string best;
     size_t best_d = limit + 1;
     for (const auto& c : candidates) {
+        // the distance is at least the difference in length: such a candidate cannot be chosen
+        // (a case slip has the same length)
+        if ((c.size() > word.size() ? c.size() - word.size() : word.size() - c.size()) > limit) continue;
         if (c == word) continue;
-        if (lower(c) == lower(word)) return c; // a case slip ('n' for 'N') beats any typo
+        if (same_ignoring_case(c, word)) return c; // a case slip ('n' for 'N') beats any typo
         size_t d = edit_distance(word, c);
         // a candidate sharing no character position with the word is no suggestion ('k' -> 'B')
         if (d >= word.size() || d >= c.size()) continue;

@@ -11,6 +11,7 @@
 #include <sstream>
 #include <string>
 #include <string_view>
+#include <unordered_map>
 #include <vector>
 
 #include "lang/driver.h"
@@ -72,6 +73,19 @@ inline const std::vector<StdlibFile>& stdlib_files() {
     return files;
 }
 
+// Each name the stdlib declares -> the files declaring it (built once: a hash look-up per word of
+// an input, not a set look-up per word and file).
+inline const std::unordered_map<std::string_view, std::vector<size_t>>& stdlib_declarers() {
+    static const auto index = [] {
+        std::unordered_map<std::string_view, std::vector<size_t>> out;
+        const std::vector<StdlibFile>& files = stdlib_files();
+        for (size_t j = 0; j < files.size(); ++j)
+            for (const std::string& name : files[j].names) out[name].push_back(j);
+        return out;
+    }();
+    return index;
+}
+
 // The stdlib files that can change whether or how `text` compiles: those declaring a word of the
 // text, and the files they need, in the stdlib's order. A file that declares nothing the text or
 // those files name cannot change it (only the "did you mean" suggestions of its diagnostics), so
@@ -79,11 +93,14 @@ inline const std::vector<StdlibFile>& stdlib_files() {
 // input, 20 times the rest of a small one.
 inline std::vector<SourceInput> stdlib_for(std::string_view text) {
     const std::vector<StdlibFile>& files = stdlib_files();
+    const auto& declarers = stdlib_declarers();
     std::vector<bool> take(files.size(), false);
     std::vector<size_t> todo;
     for_each_word(text, [&](std::string_view w) {
-        for (size_t j = 0; j < files.size(); ++j)
-            if (!take[j] && files[j].names.count(w)) take[j] = true, todo.push_back(j);
+        const auto it = declarers.find(w);
+        if (it == declarers.end()) return;
+        for (size_t j : it->second)
+            if (!take[j]) take[j] = true, todo.push_back(j);
     });
     while (!todo.empty()) {
         const size_t j = todo.back();
