@@ -106,13 +106,16 @@ Node Gen::gen_mat(Ty t, int d) {
     }
     case 4: {
         const char* ops[] = {"*", "+", "-", "/"};
-        return expr(t, std::string("($0 ") + ops[r_.below(4)] + " $1)", {gen(t, d), gen(t, d)});
+        return expr_then(t, {gen(t, d), gen(t, d)},
+                         [&] { return std::string("($0 ") + ops[r_.below(4)] + " $1)"; });
     }
     case 5: {
         const char* forms[] = {"($0 * $1)", "($1 * $0)", "($0 + $1)", "($0 / $1)", "($1 - $0)"};
-        return expr(t, forms[r_.below(5)], {gen(t, d), gen(Ty::Float, d)});
+        return expr_then(t, {gen(t, d), gen(Ty::Float, d)}, [&] { return std::string(forms[r_.below(5)]); });
     }
-    case 6: return expr(t, r_.chance(0.5) ? "(-$0)" : "transpose($0)", {gen(t, d)});
+    case 6:
+        return expr_then(t, {gen(t, d)},
+                         [&] { return std::string(r_.chance(0.5) ? "(-$0)" : "transpose($0)"); });
     case 7: // inverse, of a singular matrix one time in three: rank one, or zero
         if (r_.chance(0.33))
             return r_.chance(0.7)
@@ -137,7 +140,8 @@ Node Gen::gen_bivec(Ty t, int d) {
         if (s == Ty::Int) {
             const char* ops[] = {"+", "-", "*", "/", "%"};
             const Ty rhs = r_.chance(0.3) ? Ty::Int : t;
-            return expr(t, std::string("($0 ") + ops[r_.below(5)] + " $1)", {gen(t, d), gen(rhs, d)});
+            return expr_then(t, {gen(t, d), gen(rhs, d)},
+                             [&] { return std::string("($0 ") + ops[r_.below(5)] + " $1)"; });
         }
         return builtin_call(t, d); // lessThan & co., isnan, isinf, not
     case 2:
@@ -178,7 +182,8 @@ Node Gen::glsl_scalar(Ty t, int d) {
     if (t == Ty::Bool && k == 1) return builtin_call(t, d); // any, all, isnan, isinf
     if (t == Ty::Bool && k == 2) {
         const Ty m = mat_of(2 + r_.below(3));
-        return expr(t, std::string("($0 ") + (r_.chance(0.5) ? "==" : "!=") + " $1)", {gen(m, d), gen(m, d)});
+        return expr_then(t, {gen(m, d), gen(m, d)},
+                         [&] { return std::string("($0 ") + (r_.chance(0.5) ? "==" : "!=") + " $1)"; });
     }
     // a component of a bvecN, ivecN or a matrix's column
     const int n = 2 + r_.below(3);
@@ -330,7 +335,7 @@ bool Gen::glsl_assignment(const Var& v, Node* out) {
         }
         Node idx = index_of(v.len, 1);
         if ((s == Ty::Int || v.type == Ty::Float) && r_.chance(0.2)) {
-            *out = stmt(v.name + "[$0]" + (r_.chance(0.5) ? "++;" : "--;"), {idx});
+            *out = stmt_then({idx}, [&] { return v.name + "[$0]" + (r_.chance(0.5) ? "++;" : "--;"); });
             return true;
         }
         const char* ops[] = {"=", "+=", "-=", "*="};
@@ -343,11 +348,12 @@ bool Gen::glsl_assignment(const Var& v, Node* out) {
         case 0: *out = stmt(v.name + " = $0;", {gen(v.type, 3)}); return true;
         case 1: {
             const char* ops[] = {"*=", "+=", "-=", "/="};
-            *out = stmt(v.name + " " + ops[r_.below(4)] + " $0;", {gen(v.type, 2)});
+            *out = stmt_then({gen(v.type, 2)}, [&] { return v.name + " " + ops[r_.below(4)] + " $0;"; });
             return true;
         }
         case 2:
-            *out = stmt(v.name + (r_.chance(0.5) ? " *= $0;" : " /= $0;"), {gen(Ty::Float, 2)});
+            *out = stmt_then({gen(Ty::Float, 2)},
+                             [&] { return v.name + (r_.chance(0.5) ? " *= $0;" : " /= $0;"); });
             return true;
         case 3: *out = stmt(v.name + "[$0] = $1;", {index_of(n, 1), gen(vec_of(n), 3)}); return true;
         case 4:
@@ -372,7 +378,8 @@ bool Gen::glsl_assignment(const Var& v, Node* out) {
         *out = stmt(v.name + "." + comps.substr(0, size_t(m)) + " = $0;", {gen(ty_vector(s, m), 3)});
     } else if (k == 2 && s == Ty::Int) {
         const char* ops[] = {"+=", "-=", "*=", "/=", "%="};
-        *out = stmt(v.name + " " + ops[r_.below(5)] + " $0;", {gen(r_.chance(0.3) ? Ty::Int : v.type, 3)});
+        *out = stmt_then({gen(r_.chance(0.3) ? Ty::Int : v.type, 3)},
+                         [&] { return v.name + " " + ops[r_.below(5)] + " $0;"; });
     } else {
         *out = stmt(v.name + " = $0;", {gen(v.type, 3)});
     }

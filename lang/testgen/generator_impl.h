@@ -58,6 +58,19 @@ class Gen {
     }
 
   private:
+    // A node whose text draws too (an operator, a form): its kids are drawn first, then `text` is
+    // called. Written as one call, `expr(t, ops[r_.below(4)] ..., {gen(...), gen(...)})`, the order of
+    // the draws would be the compiler's (C++ leaves the order of arguments open): g++ and clang gave a
+    // seed different programs. This is the order g++ used, so its programs stayed the same.
+    template <class Text> Node expr_then(Ty t, std::vector<Node> kids, Text text) {
+        std::string fmt = text();
+        return expr(t, std::move(fmt), std::move(kids));
+    }
+    template <class Text> Node stmt_then(std::vector<Node> kids, Text text) {
+        std::string fmt = text();
+        return stmt(std::move(fmt), std::move(kids));
+    }
+
     Rng r_;
     GenOptions o_;
     std::vector<std::vector<Var>> scopes_;
@@ -161,8 +174,9 @@ class Gen {
                 return light_loop();
             case 9:
                 if (loop_depth_ == 0 || in_light_loop_only()) continue;
-                return stmt(std::string("if ($0) ") + (r_.chance(0.5) ? "break;" : "continue;"),
-                            {gen(Ty::Bool, 2)});
+                return stmt_then({gen(Ty::Bool, 2)}, [&] {
+                    return std::string("if ($0) ") + (r_.chance(0.5) ? "break;" : "continue;");
+                });
             case 10:
                 if (!r_.chance(0.3)) continue;
                 return stmt("if ($0) return $1;", {gen(Ty::Bool, 2), gen(ret_, 3)});
@@ -389,17 +403,18 @@ class Gen {
         case 1: {
             const char* ops[] = {"<", "<=", ">", ">="};
             const Ty ot = r_.chance(0.75) ? Ty::Float : Ty::Int;
-            return expr(Ty::Bool, std::string("($0 ") + ops[r_.below(4)] + " $1)", {gen(ot, d), gen(ot, d)});
+            return expr_then(Ty::Bool, {gen(ot, d), gen(ot, d)},
+                             [&] { return std::string("($0 ") + ops[r_.below(4)] + " $1)"; });
         }
         case 2: {
             const Ty ot = any_value_type();
-            return expr(Ty::Bool, std::string("($0 ") + (r_.chance(0.5) ? "==" : "!=") + " $1)",
-                        {gen(ot, d), gen(ot, d)});
+            return expr_then(Ty::Bool, {gen(ot, d), gen(ot, d)},
+                             [&] { return std::string("($0 ") + (r_.chance(0.5) ? "==" : "!=") + " $1)"; });
         }
         case 3: {
             const char* ops[] = {"&&", "||", "^^"};
-            return expr(Ty::Bool, std::string("($0 ") + ops[r_.below(3)] + " $1)",
-                        {gen(Ty::Bool, d), gen(Ty::Bool, d)});
+            return expr_then(Ty::Bool, {gen(Ty::Bool, d), gen(Ty::Bool, d)},
+                             [&] { return std::string("($0 ") + ops[r_.below(3)] + " $1)"; });
         }
         case 4: return expr(Ty::Bool, "(!$0)", {gen(Ty::Bool, d)});
         case 5:
@@ -415,8 +430,8 @@ class Gen {
         case 0:
         case 1: {
             const char* ops[] = {"+", "-", "*", "/", "%"};
-            return expr(Ty::Int, std::string("($0 ") + ops[r_.below(5)] + " $1)",
-                        {gen(Ty::Int, d), gen(Ty::Int, d)});
+            return expr_then(Ty::Int, {gen(Ty::Int, d), gen(Ty::Int, d)},
+                             [&] { return std::string("($0 ") + ops[r_.below(5)] + " $1)"; });
         }
         case 2: return expr(Ty::Int, "(-$0)", {gen(Ty::Int, d)});
         case 3: return expr(Ty::Int, "int($0)", {gen(Ty::Float, d)});
@@ -473,7 +488,8 @@ class Gen {
         case 1: {
             const char* ops[] = {"+", "-", "*", "/"};
             const Ty rhs = w > 1 && r_.chance(0.3) ? Ty::Float : t;
-            return expr(t, std::string("($0 ") + ops[r_.below(4)] + " $1)", {gen(t, d), gen(rhs, d)});
+            return expr_then(t, {gen(t, d), gen(rhs, d)},
+                             [&] { return std::string("($0 ") + ops[r_.below(4)] + " $1)"; });
         }
         case 2: return expr(t, "(-$0)", {gen(t, d)});
         case 3:

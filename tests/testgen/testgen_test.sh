@@ -3,7 +3,8 @@
 #   passes         a 20-program bundle passes on this GL (llvmpipe) for every target, via its run.sh
 #   corrupted      one checked expected value changed: run.sh fails and names case, target, point, values;
 #                  marked as a known issue of the case, it is reported and not counted (but with --strict)
-#   deterministic  the same seed and count write byte-identical bundles; another seed does not
+#   deterministic  the same seed and count write byte-identical bundles; another seed does not; seed 7's
+#                  programs are the pinned ones (the same whichever compiler built lobe)
 set -u
 mode=$1 lobe=$2 work=$3
 rm -rf "$work" && mkdir -p "$work" || exit 1
@@ -47,6 +48,13 @@ deterministic)
     diff -r "$work/b" "$work/again" || fail "the same seed wrote different bundles"
     "$lobe" testgen --seed 8 --count 20 -o "$work/other" >/dev/null || fail "third testgen"
     if diff -r -q "$work/b" "$work/other" >/dev/null; then fail "another seed wrote the same bundle"; fi
+    # The programs themselves are pinned, so that a seed names the same materials whichever compiler
+    # built lobe (the sanitized suite is clang's, `make test` g++'s; the generator once drew in call
+    # arguments, whose order C++ leaves open). A change to the generator moves this sum on purpose:
+    # update it and say so (docs/testing.md, "Test bundles").
+    sum=$(cat "$work"/b/*/material.lobe | sha256sum | cut -d' ' -f1)
+    [ "$sum" = 71846bf5e758f6f04707f63eaac53215bafdc636645505a55b88be04ad046224 ] ||
+        fail "seed 7's 20 programs changed (sha256 of their material.lobe files: $sum)"
     ;;
 *) fail "unknown mode" ;;
 esac
