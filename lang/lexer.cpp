@@ -89,10 +89,11 @@ struct Lexer {
                 uint32_t b = i;
                 i += 2;
                 while (i < n && src[i] != '\n' && src[i] != '\r') ++i; // CR-only files too
-                std::string text = src.substr(b + 2, i - b - 2);
-                size_t s = text.find_first_not_of(" \t/");
-                size_t e = text.find_last_not_of(" \t\r");
-                out.comments.push_back({b, s == std::string::npos ? "" : text.substr(s, e - s + 1)});
+                // trimmed in place: a span of the file, no copy (the stdlib has hundreds of comments)
+                uint32_t s = b + 2, e = i;
+                while (s < e && (src[s] == ' ' || src[s] == '\t' || src[s] == '/')) ++s;
+                while (e > s && (src[e - 1] == ' ' || src[e - 1] == '\t' || src[e - 1] == '\r')) --e;
+                out.comments.push_back({b, {file, s, e}});
             } else if (c == '/' && peek(1) == '*') {
                 uint32_t b = i;
                 i += 2;
@@ -194,6 +195,7 @@ struct Lexer {
             {"^", Tok::Caret},       {"~", Tok::Tilde},
         };
         for (const auto& p : table) {
+            if (p.s[0] != src[i]) continue; // most entries differ in the first character
             std::string_view s(p.s);
             if (std::string_view(src).substr(i, std::min<size_t>(s.size(), n - i)) == s) {
                 uint32_t b = i;

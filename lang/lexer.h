@@ -24,8 +24,8 @@ struct Token {
 };
 
 struct LineComment {
-    uint32_t offset;  // of the `//`
-    std::string text; // trimmed, without the slashes
+    uint32_t offset; // of the `//`
+    Span text;       // trimmed, without the slashes (empty for a blank comment)
 };
 
 struct LexResult {

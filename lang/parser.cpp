@@ -181,7 +181,8 @@ std::unique_ptr<ParamDecl> Parser::param() {
 std::string Parser::trailing_comment(uint32_t offset) const {
     uint32_t line = sm_.line_col(unit_.file, offset).line;
     for (const auto& c : lexed_.comments)
-        if (c.offset >= offset && sm_.line_col(unit_.file, c.offset).line == line) return c.text;
+        if (c.offset >= offset && sm_.line_col(unit_.file, c.offset).line == line)
+            return std::string(sm_.text(c.text));
     return "";
 }
 

@@ -48,8 +48,8 @@ TEST(Lexer, CommentsAreSkippedAndLineCommentsKept) {
     Lexed l("a // first\n/* block\n comment */ b // second");
     ASSERT_EQ(l.kinds(), (std::vector<Tok>{Tok::Ident, Tok::Ident, Tok::Eof}));
     ASSERT_EQ(l.result.comments.size(), 2u);
-    EXPECT_EQ(l.result.comments[0].text, "first");
-    EXPECT_EQ(l.result.comments[1].text, "second");
+    EXPECT_EQ(l.sm.text(l.result.comments[0].text), "first");
+    EXPECT_EQ(l.sm.text(l.result.comments[1].text), "second");
 }
 
 TEST(Lexer, ErrorsHaveLocations) {
