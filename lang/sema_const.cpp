@@ -73,6 +73,8 @@ std::optional<Constant> Sema::eval_const(const Expr& e, bool report) {
         return true;
     };
     auto op_on = [&](Op op, int imm = 0) { return eval_pure_op(op, imm, e.type, args); };
+    // a placeholder for what failed to parse (or an operand already reported): reported, no value
+    if (e.type == Type::Error) return std::nullopt;
     if (e.array_len) return fail(e, "an array is not a constant value; index it");
     if (e.type == Type::Struct || (e.kind == ExprKind::Member && e.args[0]->type == Type::Struct))
         return fail(e, "a struct is not a constant value");
@@ -167,6 +169,20 @@ std::optional<Constant> Sema::eval_const(const Expr& e, bool report) {
     return fail(e, "not a constant expression");
 }
 
+bool Sema::depends_on_error(const Expr& e, int depth) const {
+    if (e.type == Type::Error) return true;
+    if (depth > 64) return false; // a long chain of constants: at worst one more error is printed
+    if (e.kind == ExprKind::Name) {
+        const Expr* init = e.ref == RefKind::Local && e.local && e.local->is_const ? e.local->init.get()
+                           : e.ref == RefKind::Const && e.konst                    ? e.konst->var.init.get()
+                                                                                   : nullptr;
+        if (init && depends_on_error(*init, depth + 1)) return true;
+    }
+    for (const auto& a : e.args)
+        if (a && depends_on_error(*a, depth + 1)) return true;
+    return false;
+}
+
 // A `for` loop is bounded when it has the form
 //   for (T i = c0; i OP c1; i++ | i-- | ++i | --i | i += c2 | i -= c2) body
 // with constant c0, c1, c2, OP one of < <= > >= !=, and i not assigned in the body (checked by
@@ -185,13 +201,16 @@ void Sema::check_for_bounds(Stmt& s) {
         return unbounded(counter.name_span, "the counter must be an int or a float");
     counter.is_loop_counter = true;
     auto start = eval_const(*counter.init, false);
+    if (!start && depends_on_error(*counter.init)) return;
     if (!start) return unbounded(counter.init->span, "the initial value is not a constant");
     if (!s.value) return unbounded(s.span, "the loop has no condition");
     const Expr& cond = *s.value;
     auto is_counter = [&](const Expr& x) {
         return x.kind == ExprKind::Name && x.ref == RefKind::Local && x.local == &counter;
     };
-    auto strip = [](const Expr& x) -> const Expr& { return x.kind == ExprKind::Convert ? *x.args[0] : x; };
+    auto strip = [](const Expr& x) -> const Expr& {
+        return x.kind == ExprKind::Convert && !x.args.empty() ? *x.args[0] : x;
+    };
     if (cond.kind != ExprKind::Binary)
         return unbounded(cond.span, "the condition must compare the counter with a constant");
     Op cmp = binary_op(cond.op);
@@ -201,6 +220,7 @@ void Sema::check_for_bounds(Stmt& s) {
         !(cmp == Op::Lt || cmp == Op::Le || cmp == Op::Gt || cmp == Op::Ge || cmp == Op::Ne))
         return unbounded(cond.span, "the condition must compare the counter with a constant");
     auto bound = eval_const(*cond.args[counter_left ? 1 : 0], false);
+    if (!bound && depends_on_error(*cond.args[counter_left ? 1 : 0])) return;
     if (!bound) return unbounded(cond.args[counter_left ? 1 : 0]->span, "the bound is not a constant");
     if (!s.step) return unbounded(s.span, "the loop has no step");
     const Stmt& st = *s.step;
@@ -212,6 +232,7 @@ void Sema::check_for_bounds(Stmt& s) {
     } else if (st.kind == StmtKind::Assign && is_counter(*st.target) &&
                (st.op == Tok::PlusEq || st.op == Tok::MinusEq)) {
         auto c = eval_const(*st.value, false);
+        if (!c && depends_on_error(*st.value)) return;
         if (!c) return unbounded(st.value->span, "the step is not a constant");
         step = *c;
         negate = st.op == Tok::MinusEq;

@@ -50,6 +50,9 @@ class Sema {
 
     // ---- constants (sema_const.cpp) ----
     std::optional<Constant> eval_const(const Expr& e, bool report = true);
+    // `e` has a part that failed to check (or names a constant whose initializer has one): an error
+    // was reported there, so "not a constant" here would only repeat it.
+    bool depends_on_error(const Expr& e, int depth = 0) const;
     Constant const_value(ConstDecl& c);
     void check_for_bounds(Stmt& s);
     bool count_trips(Stmt& s, const CounterLoop& c);

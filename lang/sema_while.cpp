@@ -15,7 +15,8 @@ namespace lobe {
 namespace {
 
 const Expr& strip(const Expr& x) {
-    return x.kind == ExprKind::Convert ? *x.args[0] : x;
+    return x.kind == ExprKind::Convert && !x.args.empty() ? *x.args[0]
+                                                          : x; // (a parse error's placeholder has none)
 }
 
 bool names_local(const Expr& e, const VarDecl* v) {
@@ -126,6 +127,7 @@ void Sema::check_while(Stmt& s) {
         return unbounded(cond.span,
                          "the condition must compare a local int or float counter with a constant");
     auto bound = eval_const(*cond.args[counter_left ? 1 : 0], false);
+    if (!bound && depends_on_error(*cond.args[counter_left ? 1 : 0])) return;
     if (!bound) return unbounded(cond.args[counter_left ? 1 : 0]->span, "the bound is not a constant");
     const Op cmp = binary_op(cond.op);
     if (!(cmp == Op::Lt || cmp == Op::Le || cmp == Op::Gt || cmp == Op::Ge || cmp == Op::Ne))
@@ -147,6 +149,7 @@ void Sema::check_while(Stmt& s) {
     bool negate = step->op == Tok::MinusMinus || step->op == Tok::MinusEq;
     if (step->kind == StmtKind::Assign) {
         auto c = eval_const(*step->value, false);
+        if (!c && depends_on_error(*step->value)) return;
         if (!c) return unbounded(step->value->span, "the step is not a constant");
         inc = *c;
     }
@@ -173,6 +176,7 @@ void Sema::check_while(Stmt& s) {
         }
         if (!init) continue;
         start = eval_const(*init, false);
+        if (!start && depends_on_error(*init)) return;
         if (!start) return unbounded(init->span, "the counter's value before the loop is not a constant");
     }
     if (!start)
