@@ -25,7 +25,7 @@ namespace {
 
 // Mesa's LINTERP(t, from, to) = from + t * (to - from), on every component.
 ClipVertex lerp(const ClipVertex& from, const ClipVertex& to, float t) {
-    return {from.pos + t * (to.pos - from.pos), from.bary + t * (to.bary - from.bary)};
+    return {from.pos + t * (to.pos - from.pos), from.bary + t * (to.bary - from.bary), true};
 }
 
 // The point where the edge a -> b (distances da, db of different signs) crosses the plane.

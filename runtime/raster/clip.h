@@ -9,10 +9,13 @@
 namespace lobe::raster::detail {
 
 // A polygon vertex: clip-space position and its weights on the source triangle's three vertices
-// (varyings are linear in clip space, so they are interpolated later through these weights).
+// (varyings are linear in clip space, so they are interpolated later through these weights), and
+// whether the clipper made it (llvmpipe maps those to the window with other float operations than the
+// vertices the vertex shader wrote: setup.cpp, to_window).
 struct ClipVertex {
     glm::vec4 pos;
     glm::vec3 bary;
+    bool made_by_clipper = false;
 };
 
 // Outcode bits, in Mesa's plane order (clipping order matters for the rounding of new vertices).

@@ -16,12 +16,22 @@ struct WindowVertex {
 };
 
 // The viewport transform as Mesa's draw module computes it (ndc * scale + translate, scale = translate =
-// size / 2), then llvmpipe's snap: round-to-nearest-even of (window - 0.5) * 256.
+// size / 2), then llvmpipe's snap: round-to-nearest-even of (window - 0.5) * 256. The draw module maps
+// a vertex in two places, with different roundings, and a one-ulp difference moves the snapped vertex
+// by 1/256 where (window - 0.5) * 256 is near a half-integer:
+// - a vertex the vertex shader wrote: its JIT code (draw_llvm.c, generate_viewport) computes x * (1/w)
+//   and then llvm.fmuladd(that, scale, translate), which LLVM fuses into one FMA on a CPU that has FMA
+//   (x86-64 since Haswell and Piledriver; on one without, llvmpipe rounds twice here too and can snap
+//   such a vertex 1/256 away from this);
+// - a vertex the clipper made: draw_pipe_clip.c, interp(), in C: x * (1/w) * scale + translate, rounded
+//   after each operation (Mesa is not built for FMA).
+// z's scale is 0.5, so its product is exact and both give the same z.
 WindowVertex to_window(const ClipVertex& v, const Viewport& vp) {
     float inv_w = 1.0f / v.pos.w;
     float sx = 0.5f * float(vp.width), sy = 0.5f * float(vp.height);
-    float xw = v.pos.x * inv_w * sx + sx;
-    float yw = v.pos.y * inv_w * sy + sy;
+    float xn = v.pos.x * inv_w, yn = v.pos.y * inv_w;
+    float xw = v.made_by_clipper ? xn * sx + sx : std::fma(xn, sx, sx);
+    float yw = v.made_by_clipper ? yn * sy + sy : std::fma(yn, sy, sy);
     float zw = v.pos.z * inv_w * 0.5f + 0.5f;
     return {std::lrint((xw - 0.5f) * float(kSubpixelOne)),
             std::lrint((yw - 0.5f) * float(kSubpixelOne)),

@@ -22,7 +22,7 @@ add_executable(gl_runtime_tests
     mesa_glsl_test.cpp
     timing_test.cpp
 )
-target_link_libraries(gl_runtime_tests PRIVATE lobe_gl lobe_glsl GTest::gtest_main)
+target_link_libraries(gl_runtime_tests PRIVATE lobe_gl lobe_glsl lobe_raster GTest::gtest_main)
 add_test(NAME gl.runtime COMMAND gl_runtime_tests)
 
 add_executable(gl_unavailable_tests unavailable_test.cpp)

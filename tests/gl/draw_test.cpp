@@ -1,6 +1,7 @@
 // draw(): the conventions the CPU rasterizer must share with llvmpipe (see docs/gl.md).
 #include "runtime/gl/draw.h"
 #include "tests/gl/gl_test_util.h"
+#include "tests/runtime/snap_cases.h"
 
 #include <gtest/gtest.h>
 
@@ -150,6 +151,25 @@ TEST(GlDraw, FillRuleOwnsLeftAndBottomEdges) {
     EXPECT_EQ(t[size_t(2 * W + 7)], 0); // (7.5, 2.5): on the slanted right edge
     EXPECT_EQ(t[size_t(2 * W + 6)], 1);
     EXPECT_EQ(t[size_t(8 * W + 1)], 0); // (1.5, 8.5): the bottom vertex, on the left and slanted edges
+}
+
+// The window position of a vertex the vertex shader wrote is rounded once (an FMA), that of a vertex the
+// clipper made twice; the CPU rasterizer covers the same pixels (tests/runtime/snap_cases.h). llvmpipe
+// fuses only where the CPU has FMA.
+TEST(GlDraw, SnapsShaderVerticesAfterOneFmaAndClipperVerticesAfterTwoRoundings) {
+    ASSERT_TRUE(test::require_context());
+    if (!__builtin_cpu_supports("fma")) GTEST_SKIP() << "no FMA on this CPU: llvmpipe rounds twice";
+    using namespace lobe::test::snap;
+    for (const Case& c : {shader_vertex_case(), clipper_vertex_case()}) {
+        SCOPED_TRACE(c.name);
+        const std::vector<int> gl =
+            coverage({test::positions_only({c.ndc.begin(), c.ndc.end()})}, kSize, kSize);
+        for (int y = 0; y < kSize; ++y) {
+            const bool want = y >= c.first_row && y <= c.last_row;
+            EXPECT_EQ(gl[size_t(y * kSize + kColumn)], want ? 1 : 0) << "row " << y;
+        }
+        EXPECT_EQ(gl, cpu_coverage(c));
+    }
 }
 
 TEST(GlDraw, SupersamplingBoxFiltersCoverage) {

@@ -13,7 +13,8 @@ if(TARGET lobe_raster)
     raster_clip_test.cpp
     raster_coverage_test.cpp
     raster_interp_test.cpp
-    raster_misc_test.cpp)
+    raster_misc_test.cpp
+    raster_snap_test.cpp)
   target_link_libraries(lobe_raster_tests PRIVATE lobe_raster)
 endif()
 
