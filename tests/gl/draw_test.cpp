@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <random>
 
 namespace lobe::gl {
 namespace {
@@ -170,6 +171,50 @@ TEST(GlDraw, SnapsShaderVerticesAfterOneFmaAndClipperVerticesAfterTwoRoundings) 
         }
         EXPECT_EQ(gl, cpu_coverage(c));
     }
+}
+
+// Random triangles in clip space, drawn at once with additive blending, cover each pixel as many times
+// as the CPU rasterizer's triangles one by one: perspective (w in [0.3, 3]), many cut by the x and y clip
+// planes, on a viewport whose size is no power of two, so that the rounding of the viewport transform
+// matters (rounded twice for every vertex, 6 of these 698,897 pixels differed; the clipper's vertices
+// fused too, none: that rule needs the constructed case above). z stays inside the depth range: with
+// the depth test off, GL draws fragments at depth 1.0, which the CPU rasterizer never shows.
+TEST(GlDraw, RandomClippedTrianglesCoverWhatTheCpuRasterizerCovers) {
+    ASSERT_TRUE(test::require_context());
+    if (!__builtin_cpu_supports("fma")) GTEST_SKIP() << "no FMA on this CPU: llvmpipe rounds twice";
+    static ShaderProgram program = ShaderProgram::from_source(R"(#version 450 core
+layout(location = 0) in vec4 position;
+void main() { gl_Position = position; }
+)",
+                                                              test::fragment_writing("", "vec3(1.0)"));
+    ASSERT_TRUE(program.ok()) << program.log();
+    constexpr int W = 997, H = 701, kTriangles = 600;
+    std::mt19937 rng(1); // fully specified by the standard, unlike the distributions
+    auto uniform = [&](float lo, float hi) { return lo + (hi - lo) * float(rng() >> 8) * 0x1p-24f; };
+    lobe::test::Geometry g;
+    Mesh mesh;
+    mesh.stride_floats = 4;
+    mesh.layout = {{0, 4, 0}};
+    for (int v = 0; v < 3 * kTriangles; ++v) {
+        const float w = uniform(0.3f, 3.0f);
+        const glm::vec4 p(uniform(-1.3f, 1.3f) * w, uniform(-1.3f, 1.3f) * w, uniform(-0.9f, 0.9f) * w, w);
+        g.clip.push_back(p);
+        g.indices.push_back(uint32_t(v));
+        mesh.attributes.insert(mesh.attributes.end(), {p.x, p.y, p.z, p.w});
+    }
+    DrawOptions o = options(W, H);
+    o.blend = Blend::Add;
+    o.depth_test = false;
+    DrawResult result = draw(program, {&mesh, 1}, {}, o);
+    ASSERT_TRUE(result.ok) << result.error;
+    const std::vector<int> cpu = lobe::test::coverage_counts(g, W, H);
+    int differ = 0;
+    for (int y = 0; y < H; ++y)
+        for (int x = 0; x < W; ++x)
+            if (int(pixel(result, W, x, y).x) != cpu[size_t(y * W + x)] && ++differ <= 10)
+                ADD_FAILURE() << "pixel " << x << ", " << y << ": llvmpipe " << pixel(result, W, x, y).x
+                              << ", CPU " << cpu[size_t(y * W + x)];
+    EXPECT_EQ(differ, 0);
 }
 
 TEST(GlDraw, SupersamplingBoxFiltersCoverage) {

@@ -14,22 +14,8 @@ using test::clip_at;
 
 constexpr int W = 32, H = 32;
 
-// Renders each triangle of `g` on its own and counts, per pixel, how many of them shaded it.
-std::vector<int> coverage_counts(const test::Geometry& g, int width = W, int height = H) {
-    std::vector<int> count(size_t(width * height), 0);
-    for (size_t t = 0; t < g.indices.size(); t += 3) {
-        test::Geometry one = g;
-        one.indices = {g.indices[t], g.indices[t + 1], g.indices[t + 2]};
-        raster::Framebuffer fb;
-        raster::render(fb, std::vector{one.draw([&](const FragmentBatch& b) {
-                           for (int i = 0; i < b.count; ++i) {
-                               ++count[size_t(int(b.y[i]) * width + int(b.x[i]))];
-                               b.rgb[0][i] = b.rgb[1][i] = b.rgb[2][i] = 1.0f;
-                           }
-                       })},
-                       test::options(width, height));
-    }
-    return count;
+std::vector<int> coverage_counts(const test::Geometry& g) {
+    return test::coverage_counts(g, W, H);
 }
 
 TEST(RasterFill, SquareOwnsLeftAndGlTopEdges) {

@@ -58,4 +58,23 @@ inline raster::RasterOptions options(int width, int height, int samples = 1, int
     return o;
 }
 
+// Renders each triangle of `g` on its own and counts, per pixel (at y * width + x), how many of them
+// shaded it.
+inline std::vector<int> coverage_counts(const Geometry& g, int width, int height) {
+    std::vector<int> count(size_t(width * height), 0);
+    for (size_t t = 0; t < g.indices.size(); t += 3) {
+        Geometry one = g;
+        one.indices = {g.indices[t], g.indices[t + 1], g.indices[t + 2]};
+        raster::Framebuffer fb;
+        raster::render(fb, std::vector{one.draw([&](const raster::FragmentBatch& b) {
+                           for (int i = 0; i < b.count; ++i) {
+                               ++count[size_t(int(b.y[i]) * width + int(b.x[i]))];
+                               b.rgb[0][i] = b.rgb[1][i] = b.rgb[2][i] = 1.0f;
+                           }
+                       })},
+                       options(width, height));
+    }
+    return count;
+}
+
 } // namespace lobe::test

@@ -7,7 +7,7 @@
 // two roundings to 32.
 #pragma once
 
-#include "runtime/raster/raster.h"
+#include "raster_test_util.h"
 
 #include <array>
 #include <cmath>
@@ -56,25 +56,10 @@ inline Case clipper_vertex_case() {
 
 // 1 where the CPU rasterizer covers pixel (x, y) with the case's triangle, at y * kSize + x.
 inline std::vector<int> cpu_coverage(const Case& c) {
-    std::vector<glm::vec4> clip;
-    for (int v = 0; v < 3; ++v) clip.emplace_back(c.ndc[3 * v], c.ndc[3 * v + 1], c.ndc[3 * v + 2], 1.0f);
-    const std::vector<uint32_t> indices = {0, 1, 2};
-    std::vector<int> covered(size_t(kSize * kSize), 0);
-    raster::DrawCall d;
-    d.clip = clip;
-    d.indices = indices;
-    d.shade = [&](const raster::FragmentBatch& b) {
-        for (int i = 0; i < b.count; ++i) {
-            covered[size_t(int(b.y[i]) * kSize + int(b.x[i]))] = 1;
-            b.rgb[0][i] = b.rgb[1][i] = b.rgb[2][i] = 1.0f;
-        }
-    };
-    raster::RasterOptions o;
-    o.width = o.height = kSize;
-    o.threads = 1;
-    raster::Framebuffer fb;
-    raster::render(fb, std::span(&d, 1), o);
-    return covered;
+    Geometry g;
+    for (int v = 0; v < 3; ++v) g.clip.emplace_back(c.ndc[3 * v], c.ndc[3 * v + 1], c.ndc[3 * v + 2], 1.0f);
+    g.indices = {0, 1, 2};
+    return coverage_counts(g, kSize, kSize);
 }
 
 } // namespace lobe::test::snap
