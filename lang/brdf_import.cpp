@@ -107,9 +107,8 @@ class Writer {
 enum class Section { None, Parameters, Shader, IsFunc };
 
 Section section_named(std::string_view n) {
-    if (n == "parameters") return Section::Parameters;
-    if (n == "shader") return Section::Shader;
-    if (n == "isFunc") return Section::IsFunc;
+    for (size_t k = 0; k < std::size(kBrdfSections); ++k)
+        if (n == kBrdfSections[k]) return Section(k + 1); // Parameters, Shader, IsFunc
     return Section::None;
 }
 
@@ -147,8 +146,8 @@ class Importer {
                 continue;
             }
             std::vector<Word> w = words(l);
-            if (w[0].text == "::begin" || w[0].text == "::end") {
-                const bool begin = w[0].text == "::begin";
+            if (w[0].text == kBrdfSectionMarkers[0] || w[0].text == kBrdfSectionMarkers[1]) {
+                const bool begin = w[0].text == kBrdfSectionMarkers[0];
                 if (w.size() != 2) {
                     error(w[0],
                           "expected '" + std::string(w[0].text) + " NAME' (parameters, shader or isFunc)");
@@ -242,7 +241,9 @@ class Importer {
 
     void parameter(const Line& l, const std::vector<Word>& w) {
         const std::string_view kind = w[0].text;
-        const size_t want = kind == "float" ? 5 : kind == "bool" ? 3 : kind == "color" ? 5 : 0;
+        size_t want = 0;
+        for (const BrdfParamKind& k : kBrdfParamKinds)
+            if (kind == k.name) want = k.words;
         if (want == 0) {
             error(w[0], "unknown parameter type '" + std::string(kind) +
                             "': BRDF Explorer's are 'float NAME MIN MAX DEFAULT', 'bool NAME 0|1' and "
@@ -330,7 +331,7 @@ std::optional<BrdfImport> import_brdf(const SourceManager& sm, uint32_t brdf_fil
 
 bool check_brdf_entry(const Unit& unit, const SourceManager& sm, uint32_t brdf_file, uint32_t shader_begin,
                       Diagnostics& diags) {
-    const char* want = "vec3 BRDF(vec3 L, vec3 V, vec3 N, vec3 X, vec3 Y)";
+    const std::string want(kBrdfEntry);
     if (unit.materials.empty()) return false; // the parser has reported why
     for (const auto& f : unit.materials[0]->funcs) {
         if (f->name != "BRDF") continue;

@@ -23,6 +23,19 @@ bool is_brdf_path(std::string_view path);
 // a leading '_' before a digit, a trailing '_' after a lobe keyword ("phong.brdf" -> phong).
 std::string brdf_material_name(std::string_view path);
 
+// BRDF Explorer's vocabulary, each a closed list the importer reads by (the fuzz target's dictionary
+// is made from them too, tests/fuzz): section markers, section names, parameter kinds with the words
+// of their line, and the entry point the shader must define.
+inline constexpr std::string_view kBrdfSectionMarkers[] = {"::begin", "::end"};
+inline constexpr std::string_view kBrdfSections[] = {"parameters", "shader",
+                                                     "isFunc"}; // enum Section's order
+struct BrdfParamKind {
+    std::string_view name;
+    size_t words; // on its line, the kind included: `float NAME MIN MAX DEFAULT`
+};
+inline constexpr BrdfParamKind kBrdfParamKinds[] = {{"float", 5}, {"bool", 3}, {"color", 5}};
+inline constexpr std::string_view kBrdfEntry = "vec3 BRDF(vec3 L, vec3 V, vec3 N, vec3 X, vec3 Y)";
+
 struct BrdfImport {
     std::string text;               // the lobe material
     std::vector<SourceSegment> map; // generated offsets -> offsets in the .brdf file

@@ -14,6 +14,13 @@ namespace lobe {
 inline constexpr long long kMaxMacroTokens = 1 << 20;
 inline constexpr int kMaxMacroDepth = 200;
 
+// The closed lists of the preprocessor: its directives (what may follow a line's `#`) and the macros
+// every file starts with. (The fuzz targets' dictionaries are made from these too, tests/fuzz.)
+inline constexpr std::string_view kDirectives[] = {"if",    "ifdef",   "ifndef",   "elif",  "else",
+                                                   "endif", "version", "define",   "undef", "line",
+                                                   "error", "pragma",  "extension"};
+inline constexpr std::string_view kPredefinedMacros[] = {"__LINE__", "__FILE__", "__VERSION__"};
+
 // The file's tokens, preprocessed, ending with Eof; line comments as the lexer kept them.
 LexResult preprocess(SourceManager& sm, uint32_t file, Diagnostics& diags);
 

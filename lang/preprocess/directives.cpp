@@ -21,9 +21,12 @@ bool known_version(long long v) {
 
 Preprocessor::Preprocessor(SourceManager& sm, uint32_t file, Diagnostics& diags)
     : sm_(sm), file_(file), diags_(diags), raw_(lex(sm, file, diags)) {
-    for (auto [name, b] : {std::pair{"__LINE__", Builtin::Line}, std::pair{"__FILE__", Builtin::File},
-                           std::pair{"__VERSION__", Builtin::Version}})
-        macros_[name] = Macro{name, {}, false, {}, {}, b, false};
+    static_assert(std::size(kPredefinedMacros) == 3, "one Builtin per predefined macro");
+    const Builtin kinds[] = {Builtin::Line, Builtin::File, Builtin::Version}; // kPredefinedMacros' order
+    for (size_t k = 0; k < std::size(kPredefinedMacros); ++k) {
+        const std::string name(kPredefinedMacros[k]);
+        macros_[name] = Macro{name, {}, false, {}, {}, kinds[k], false};
+    }
 }
 
 LexResult Preprocessor::run() {
@@ -103,7 +106,11 @@ void Preprocessor::directive(const Token& t) {
         return;
     }
     if (name == "pragma" || name == "extension") return; // accepted and ignored (docs/language.md)
-    diags_.error(at, "unknown preprocessor directive '#" + name + "'");
+    // every name of kDirectives is handled above; a near miss gets a suggestion
+    std::vector<std::string> names(std::begin(kDirectives), std::end(kDirectives));
+    const std::string best = closest_match(name, names);
+    Diagnostic& d = diags_.error(at, "unknown preprocessor directive '#" + name + "'");
+    if (!best.empty()) Diagnostics::note(d, at, "did you mean '#" + best + "'?");
 }
 
 void Preprocessor::version_directive(Span at, const std::vector<PPTok>& toks) {

@@ -41,3 +41,14 @@ lobe_fuzz_target(fuzz_glsl lobe lobe_glsl lobe_testgen lobe_stdlib)
 lobe_fuzz_target(fuzz_brdf brdf lobe_lang lobe_testgen lobe_glsl lobe_stdlib)
 lobe_fuzz_target(fuzz_scene scene lobe_scene)
 lobe_fuzz_target(fuzz_obj obj lobe_scene)
+
+# The dictionaries (-dict=) `make fuzz` gives the targets over lobe source and .brdf files, made from
+# the language's tables by fuzz_dict (tests/fuzz/make_dict.cpp).
+add_executable(fuzz_dict make_dict.cpp)
+target_link_libraries(fuzz_dict PRIVATE lobe_lang lobe_stdlib)
+target_include_directories(fuzz_dict PRIVATE ${PROJECT_SOURCE_DIR})
+add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/fuzz/lobe.dict ${CMAKE_BINARY_DIR}/fuzz/brdf.dict
+                   COMMAND fuzz_dict lobe ${CMAKE_BINARY_DIR}/fuzz/lobe.dict
+                   COMMAND fuzz_dict brdf ${CMAKE_BINARY_DIR}/fuzz/brdf.dict
+                   DEPENDS fuzz_dict VERBATIM)
+add_custom_target(fuzz_dicts ALL DEPENDS ${CMAKE_BINARY_DIR}/fuzz/lobe.dict ${CMAKE_BINARY_DIR}/fuzz/brdf.dict)
