@@ -15,8 +15,8 @@ namespace lobe {
 namespace {
 
 const Expr& strip(const Expr& x) {
-    return x.kind == ExprKind::Convert && !x.args.empty() ? *x.args[0]
-                                                          : x; // (a parse error's placeholder has none)
+    // (the parser's placeholder for a failed expression is a conversion without an operand)
+    return x.kind == ExprKind::Convert && !x.args.empty() ? *x.args[0] : x;
 }
 
 bool names_local(const Expr& e, const VarDecl* v) {
