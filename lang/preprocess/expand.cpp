@@ -2,6 +2,8 @@
 // before substitution (except next to '##'); the result is rescanned with the macro disabled, and
 // a token naming a disabled macro is marked never to expand. Frames of rescanned bodies live on
 // stack_ (no recursion); only argument pre-expansion recurses, bounded by kMaxMacroDepth.
+#include <algorithm>
+
 #include "lang/preprocess/preprocessor_impl.h"
 
 namespace lobe::pp {
@@ -10,6 +12,18 @@ Macro* Preprocessor::find_macro(const PPTok& t) {
     if (t.noexpand || !(t.kind == Tok::Ident || t.kind >= Tok::KwMaterial)) return nullptr;
     auto it = macros_.find(spelling(t));
     return it == macros_.end() ? nullptr : &it->second;
+}
+
+std::vector<PPTok> Preprocessor::take_buffer() {
+    if (spare_.empty()) return {};
+    std::vector<PPTok> v = std::move(spare_.back());
+    spare_.pop_back();
+    v.clear();
+    return v;
+}
+
+void Preprocessor::recycle(std::vector<PPTok>&& v) {
+    if (spare_.size() < 256 && v.capacity() <= 4096) spare_.push_back(std::move(v));
 }
 
 PPTok Preprocessor::generated(Tok kind, std::string text, Span at) {
@@ -56,6 +70,8 @@ bool Preprocessor::expand_at_top(const PPTok& name) {
         at.emplace_back(b, static_cast<uint32_t>(text.size()));
     }
     const uint32_t f = sm_.add_expansion(std::move(text), {use_, m->name, m->name_span});
+    if (out_.capacity() < out_.size() + out.size()) // geometric: many small expansions stay linear
+        out_.reserve(std::max(2 * out_.capacity(), out_.size() + out.size()));
     for (size_t k = 0; k < out.size(); ++k) out_.push_back({out[k].kind, {f, at[k].first, at[k].second}});
     return true;
 }
@@ -92,6 +108,7 @@ void Preprocessor::drain(std::vector<PPTok>& out, size_t base) {
 bool Preprocessor::next_token(PPTok& t, size_t base, bool for_args) {
     while (stack_.size() > base && stack_.back().pos >= stack_.back().toks.size()) {
         if (stack_.back().macro) stack_.back().macro->disabled = false;
+        recycle(std::move(stack_.back().toks));
         stack_.pop_back();
     }
     if (stack_.size() > base) {
@@ -126,7 +143,7 @@ bool Preprocessor::try_expand(PPTok& t) {
         return false;
     }
     const size_t base = 0;
-    std::vector<PPTok> body;
+    std::vector<PPTok> body; // substitute's buffer (or one token)
     if (m->builtin != Builtin::None) {
         long long v = m->builtin == Builtin::File ? source_
                       : m->builtin == Builtin::Version
@@ -203,7 +220,7 @@ std::vector<PPTok> Preprocessor::substitute(const Macro& m, const PPTok& name,
         return -1;
     };
     std::vector<std::optional<std::vector<PPTok>>> expanded(args.size());
-    std::vector<PPTok> out;
+    std::vector<PPTok> out = take_buffer();
     const auto& body = m.body;
     for (size_t k = 0; k < body.size() && !failed_; ++k) {
         if (body[k].kind == Tok::HashHash) { // `a ## b`: the operands unexpanded, glued into one token

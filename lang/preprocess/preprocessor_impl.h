@@ -1,7 +1,9 @@
 // Internal to the preprocessor: its state, split over directives.cpp (directives, conditional
 // groups), expand.cpp (macro expansion) and if_expr.cpp (#if expressions).
 #pragma once
-#include <map>
+#include <functional>
+#include <string_view>
+#include <unordered_map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -75,6 +77,10 @@ class Preprocessor {
     void fail_expansion(Span at, const std::string& why);
     bool over_budget(long long tokens); // counts tokens into produced_; true (reported) past the limit
     Macro* find_macro(const PPTok& t);
+    // Token buffers of finished frames, kept for the next bodies: a chain of small macros otherwise
+    // costs an allocation and a free per expansion, most of the expander's time.
+    std::vector<PPTok> take_buffer();
+    void recycle(std::vector<PPTok>&& v);
     std::string_view spelling(const PPTok& t) const {
         return t.gen ? std::string_view(generated_[t.gen]) : sm_.text(t.span);
     }
@@ -88,9 +94,15 @@ class Preprocessor {
     LexResult raw_;
     size_t pos_ = 0; // in raw_.tokens
     std::vector<Token> out_;
-    std::map<std::string, Macro, std::less<>> macros_;
+    // by name; looked up for every identifier the expander sees (a hash, not a chain of compares)
+    struct NameHash {
+        using is_transparent = void;
+        size_t operator()(std::string_view s) const { return std::hash<std::string_view>{}(s); }
+    };
+    std::unordered_map<std::string, Macro, NameHash, std::equal_to<>> macros_;
     std::vector<CondGroup> conds_;
     std::vector<Frame> stack_;
+    std::vector<std::vector<PPTok>> spare_; // recycled token buffers (take_buffer)
     std::vector<std::string> generated_{std::string()};
     bool raw_ok_ = false;     // arguments may be read from the file's tokens (a top-level expansion)
     Span use_;                // the top-level macro use being expanded (its end grows with arguments)
