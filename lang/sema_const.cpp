@@ -194,6 +194,10 @@ void Sema::check_for_bounds(Stmt& s) {
                           "lobe accepts 'for (int i = A; i < B; i++)' (or <=, >, >=, !=, i--, i += C, i -= "
                           "C) with constant A, B, C");
     };
+    // a value that is not constant only because of an error already reported: no second error
+    auto not_constant = [&](const Expr& x, const std::string& why) {
+        if (!depends_on_error(x)) unbounded(x.span, why);
+    };
     if (!s.init || s.init->kind != StmtKind::Var || s.init->vars.size() != 1 || !s.init->vars[0]->init)
         return unbounded(s.span, "the loop must declare and initialize one counter");
     VarDecl& counter = *s.init->vars[0];
@@ -201,8 +205,7 @@ void Sema::check_for_bounds(Stmt& s) {
         return unbounded(counter.name_span, "the counter must be an int or a float");
     counter.is_loop_counter = true;
     auto start = eval_const(*counter.init, false);
-    if (!start && depends_on_error(*counter.init)) return;
-    if (!start) return unbounded(counter.init->span, "the initial value is not a constant");
+    if (!start) return not_constant(*counter.init, "the initial value is not a constant");
     if (!s.value) return unbounded(s.span, "the loop has no condition");
     const Expr& cond = *s.value;
     auto is_counter = [&](const Expr& x) {
@@ -220,8 +223,7 @@ void Sema::check_for_bounds(Stmt& s) {
         !(cmp == Op::Lt || cmp == Op::Le || cmp == Op::Gt || cmp == Op::Ge || cmp == Op::Ne))
         return unbounded(cond.span, "the condition must compare the counter with a constant");
     auto bound = eval_const(*cond.args[counter_left ? 1 : 0], false);
-    if (!bound && depends_on_error(*cond.args[counter_left ? 1 : 0])) return;
-    if (!bound) return unbounded(cond.args[counter_left ? 1 : 0]->span, "the bound is not a constant");
+    if (!bound) return not_constant(*cond.args[counter_left ? 1 : 0], "the bound is not a constant");
     if (!s.step) return unbounded(s.span, "the loop has no step");
     const Stmt& st = *s.step;
     Constant step;
@@ -232,8 +234,7 @@ void Sema::check_for_bounds(Stmt& s) {
     } else if (st.kind == StmtKind::Assign && is_counter(*st.target) &&
                (st.op == Tok::PlusEq || st.op == Tok::MinusEq)) {
         auto c = eval_const(*st.value, false);
-        if (!c && depends_on_error(*st.value)) return;
-        if (!c) return unbounded(st.value->span, "the step is not a constant");
+        if (!c) return not_constant(*st.value, "the step is not a constant");
         step = *c;
         negate = st.op == Tok::MinusEq;
     } else {

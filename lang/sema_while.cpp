@@ -83,6 +83,10 @@ void Sema::check_while(Stmt& s) {
                 "' (or <=, >, >=, !=, i--, i += C, i -= C) with constant A, B, C, the update "
                 "once at the top level of the body and no 'continue' before it");
     };
+    // a value that is not constant only because of an error already reported: no second error
+    auto not_constant = [&](const Expr& x, const std::string& why) {
+        if (!depends_on_error(x)) unbounded(x.span, why);
+    };
     // the counter: the local variable the condition compares with a constant
     const VarDecl* counter = nullptr;
     bool counter_left = false;
@@ -127,8 +131,7 @@ void Sema::check_while(Stmt& s) {
         return unbounded(cond.span,
                          "the condition must compare a local int or float counter with a constant");
     auto bound = eval_const(*cond.args[counter_left ? 1 : 0], false);
-    if (!bound && depends_on_error(*cond.args[counter_left ? 1 : 0])) return;
-    if (!bound) return unbounded(cond.args[counter_left ? 1 : 0]->span, "the bound is not a constant");
+    if (!bound) return not_constant(*cond.args[counter_left ? 1 : 0], "the bound is not a constant");
     const Op cmp = binary_op(cond.op);
     if (!(cmp == Op::Lt || cmp == Op::Le || cmp == Op::Gt || cmp == Op::Ge || cmp == Op::Ne))
         return unbounded(cond.span, "the condition must compare the counter with <, <=, >, >= or !=");
@@ -149,8 +152,7 @@ void Sema::check_while(Stmt& s) {
     bool negate = step->op == Tok::MinusMinus || step->op == Tok::MinusEq;
     if (step->kind == StmtKind::Assign) {
         auto c = eval_const(*step->value, false);
-        if (!c && depends_on_error(*step->value)) return;
-        if (!c) return unbounded(step->value->span, "the step is not a constant");
+        if (!c) return not_constant(*step->value, "the step is not a constant");
         inc = *c;
     }
     // the start: the counter's last write before the loop, in the same block
@@ -176,8 +178,7 @@ void Sema::check_while(Stmt& s) {
         }
         if (!init) continue;
         start = eval_const(*init, false);
-        if (!start && depends_on_error(*init)) return;
-        if (!start) return unbounded(init->span, "the counter's value before the loop is not a constant");
+        if (!start) return not_constant(*init, "the counter's value before the loop is not a constant");
     }
     if (!start)
         return unbounded(s.span,
