@@ -16,7 +16,7 @@ LOBE       := $(BUILD)/lobe
 DEMO       ?= examples/materials/plastic.lobe
 DEMO_SCENE ?= examples/scenes/materials.json
 
-.PHONY: all deps deps-san configure build demo test sanitize sanitize-build fuzz fuzz-smoke bench accuracy \
+.PHONY: all deps deps-san configure build demo test sanitize sanitize-build fuzz fuzz-smoke fuzz-campaign bench accuracy \
         hard-cases difftest plots format clean
 
 all: build
@@ -78,6 +78,15 @@ fuzz: sanitize-build
 # What CI runs after the sanitized suite: every target for a few seconds.
 fuzz-smoke: FUZZ_SECONDS = 15
 fuzz-smoke: fuzz
+
+# A long run of one target toward 10M executions, resumable: `make fuzz-campaign FUZZ_TARGET=fuzz_glsl
+# FUZZ_SECONDS=7200` (default 3600) forks FUZZ_JOBS workers on out/fuzz-campaign/TARGET/corpus and appends a row to its
+# campaign.tsv; the next call resumes from that corpus (tests/fuzz/campaign.sh, docs/testing.md).
+FUZZ_TARGET ?= fuzz_source
+FUZZ_JOBS   ?= $(JOBS)
+fuzz-campaign: FUZZ_SECONDS = 3600
+fuzz-campaign: sanitize-build
+	@tests/fuzz/campaign.sh $(SAN_BUILD) $(FUZZ_TARGET) out/fuzz-campaign/$(FUZZ_TARGET) $(FUZZ_SECONDS) $(FUZZ_JOBS)
 
 # STARTUP_BASELINE=path/to/an/older/lobe: bench_startup also times it, alternating, and prints ratios.
 STARTUP_BASELINE ?=
