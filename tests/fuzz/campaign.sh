@@ -12,6 +12,10 @@ build=$1 t=$2 dir=$3 seconds=$4 jobs=${5:-$(nproc)} goal=${6:-10000000}
 root=$(cd "$(dirname "$0")/../.." && pwd)
 # shellcheck source=tests/fuzz/targets.sh
 source "$root/tests/fuzz/targets.sh"
+if [ -z "${seeds[$t]:-}" ] || [ ! -x "$build/fuzz/$t" ]; then
+  echo "campaign.sh: no fuzz target '$t' in $build/fuzz (targets: ${!seeds[*]}; build them with make sanitize-build)" >&2
+  exit 2
+fi
 mkdir -p "$dir/corpus" "$dir/findings"
 table="$dir/campaign.tsv"
 [ -f "$table" ] || printf 'start\tend\tcommit\tbinary_sha256\texecutions\tseconds\tcorpus\tresult\n' >"$table"
@@ -38,17 +42,18 @@ if [ "$before" -ge "$goal" ]; then
 fi
 start=$(date -u +%Y-%m-%dT%H:%M:%SZ)
 log="$dir/run-$start.log"
-commit=$(git -C "$root" rev-parse --short HEAD)$(git -C "$root" diff --quiet HEAD -- lang runtime tests/fuzz || echo -dirty)
+commit=$(git -C "$root" rev-parse --short HEAD 2>/dev/null || echo unknown)$(git -C "$root" diff --quiet HEAD -- lang runtime tests/fuzz || echo -dirty)
 printf '%s\t%s\t%s\n' "$start" "$commit" "$(sha256sum "$build/fuzz/$t" | cut -c1-16)" >"$dir/run-$start.meta"
 read -ra dict <<<"$(fuzz_dict_option "$t" "$build")"
 echo "$t: run $(wc -l <"$table") of the campaign, from $before executions, $jobs jobs, at most $seconds s; log $log"
+pid=
+trap '[ -n "$pid" ] && kill -INT -- -"$pid" 2>/dev/null' INT TERM
 set +e
 # its own process group, so that an interruption stops the workers with it
 setsid "$build/fuzz/$t" -fork="$jobs" "${dict[@]}" "${fuzz_options[@]}" -runs=$((goal - before)) \
   -max_total_time="$seconds" -timeout=600 -artifact_prefix="$dir/findings/$t-" \
   "$dir/corpus" "$root/tests/fuzz/corpus/$t" "$build/tests/fuzz/seeds/${seeds[$t]}" >"$log" 2>&1 &
 pid=$!
-trap 'kill -INT -- -$pid 2>/dev/null' INT TERM
 wait $pid
 rc=$?
 while kill -0 $pid 2>/dev/null; do wait $pid; rc=$?; done
