@@ -80,8 +80,8 @@ fuzz-smoke: FUZZ_SECONDS = 15
 fuzz-smoke: fuzz
 
 # A long run of one target toward 10M executions, resumable: `make fuzz-campaign FUZZ_TARGET=fuzz_glsl
-# FUZZ_SECONDS=7200` (default 3600) forks FUZZ_JOBS workers on out/fuzz-campaign/TARGET/corpus and appends a row to its
-# campaign.tsv; the next call resumes from that corpus (tests/fuzz/campaign.sh, docs/testing.md).
+# FUZZ_SECONDS=7200` (default 3600) forks FUZZ_JOBS workers on out/fuzz-campaign/TARGET/corpus and
+# appends a row to its campaign.tsv; the next call resumes from that corpus (tests/fuzz/campaign.sh).
 FUZZ_TARGET ?= fuzz_source
 FUZZ_JOBS   ?= $(JOBS)
 fuzz-campaign: FUZZ_SECONDS = 3600

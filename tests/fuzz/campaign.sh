@@ -4,7 +4,7 @@
 # SECONDS, or until the campaign's executions reach GOAL. Every run appends one row to DIR/campaign.tsv
 # (start, end, commit, binary's sha256, executions, seconds, corpus files, result) and the next run
 # resumes from the corpus the last one left. In fork mode libFuzzer itself restarts its workers from
-# the corpus every job (a minute or so), so a resumed run continues where the last one stopped.
+# the corpus every job (10-60 s each), so a resumed run continues where the last one stopped.
 # Findings go to DIR/findings/; the run stops at the first one and the script exits non-zero.
 # Usage: tests/fuzz/campaign.sh BUILD_DIR TARGET DIR SECONDS [JOBS] [GOAL]
 set -euo pipefail
@@ -24,6 +24,7 @@ total() { awk -F'\t' 'NR > 1 { s += $5 } END { print s + 0 }' "$table"; }
 # lines ("#EXECUTIONS: cov: … time: SECONDSs job: …"), and its result ($2).
 record() {
   local log=$1 result=$2 base=${1%.log} execs secs
+  [ -f "$log" ] || : >"$log" # killed before the run started: a row of 0
   execs=$(sed -n 's/^#\([0-9]*\): cov:.*/\1/p' "$log" | tail -1)
   secs=$(sed -n 's/^#[0-9]*: cov:.* time: \([0-9]*\)s.*/\1/p' "$log" | tail -1)
   printf '%s\t%s\t%s\t%s\t%s\t%s\n' "$(cat "$base.meta")" "$(date -u -r "$log" +%Y-%m-%dT%H:%M:%SZ)" \
